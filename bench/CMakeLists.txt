@@ -1,0 +1,16 @@
+# bench/: wires sim, tracker and planner into trials, experiments and the CLI.
+sidestep_module(sidestep_render bench/render PkgConfig::OSMESA PNG::PNG)
+sidestep_module(sidestep_bench_lib bench sidestep_sim sidestep_tracker sidestep_planner sidestep_render
+                nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(sidestep_bench_lib PUBLIC
+  SIDESTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SIDESTEP_VERSION="${PROJECT_VERSION}")
+
+file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
+add_executable(sidestep ${_cli})
+target_link_libraries(sidestep PRIVATE sidestep_bench_lib CLI11::CLI11)
+set_target_properties(sidestep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+file(GLOB _bm CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/benchmarks/*.cpp)
+add_executable(sidestep_bench ${_bm})
+target_link_libraries(sidestep_bench PRIVATE sidestep_bench_lib benchmark::benchmark)
+set_target_properties(sidestep_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,26 @@
+#pragma once
+/// The one error type for bad input from outside: scenario files, CLI values, logs.
+/// Its message names the file, the key or line, and the offending value. The CLI turns it
+/// into a message on stderr and exit code 2; nothing inside the libraries crashes on it.
+#include <stdexcept>
+#include <string>
+
+namespace sidestep {
+
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// "FILE:LINE: key 'KEY': MESSAGE (value 'VALUE')", leaving out the parts that are empty/0.
+inline std::string describe_input_error(const std::string& file, int line, const std::string& key,
+                                        const std::string& message, const std::string& value = {}) {
+  std::string s = file.empty() ? std::string("<input>") : file;
+  if (line > 0) s += ":" + std::to_string(line);
+  s += ": ";
+  if (!key.empty()) s += "key '" + key + "': ";
+  s += message;
+  if (!value.empty()) s += " (value '" + value + "')";
+  return s;
+}
+
+}  // namespace sidestep

@@ -1,0 +1,25 @@
+# One Catch2 v2 executable per module, from tests/<module>/test_*.cpp; every TEST_CASE
+# becomes a CTest test through catch_discover_tests. A test file is named after the stage
+# it tests (test_segment.cpp), its TEST_CASEs start with that stage's name.
+include(Catch)
+add_library(sidestep_catch_main OBJECT catch_main.cpp)
+target_link_libraries(sidestep_catch_main PUBLIC Catch2::Catch2)
+
+set(_module_libs_sim sidestep_sim)
+set(_module_libs_tracker sidestep_tracker)
+set(_module_libs_planner sidestep_planner)
+set(_module_libs_render sidestep_render)
+set(_module_libs_bench sidestep_bench_lib)
+
+foreach(module sim tracker planner render bench)
+  file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/test_*.cpp)
+  if(_tests)
+    add_executable(test_${module} ${_tests} $<TARGET_OBJECTS:sidestep_catch_main>)
+    target_link_libraries(test_${module} PRIVATE ${_module_libs_${module}} Catch2::Catch2)
+    target_compile_definitions(test_${module} PRIVATE
+      SIDESTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      SIDESTEP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    catch_discover_tests(test_${module} TEST_PREFIX "${module}/"
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endif()
+endforeach()
