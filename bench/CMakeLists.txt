@@ -2,7 +2,13 @@
 sidestep_module(sidestep_render bench/render PkgConfig::OSMESA PNG::PNG)
 sidestep_module(sidestep_bench_lib bench sidestep_sim sidestep_tracker sidestep_planner sidestep_render
                 nlohmann_json::nlohmann_json Threads::Threads)
-target_compile_definitions(sidestep_bench_lib PUBLIC
+get_target_property(_bench_type sidestep_bench_lib TYPE)
+if(_bench_type STREQUAL "INTERFACE_LIBRARY")
+  set(_scope INTERFACE)
+else()
+  set(_scope PUBLIC)
+endif()
+target_compile_definitions(sidestep_bench_lib ${_scope}
   SIDESTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SIDESTEP_VERSION="${PROJECT_VERSION}")
 
 file(GLOB _cli CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

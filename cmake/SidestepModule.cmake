@@ -1,8 +1,15 @@
-# sidestep_module(NAME DIR [DEPS ...]): a static library from every .cpp directly in DIR.
-# Headers are included as "module/file.hpp" from the repository root.
+# sidestep_module(NAME DIR [DEPS ...]): a static library from every .cpp directly in DIR
+# (an INTERFACE library while DIR has headers only). Headers are included as
+# "module/file.hpp" from the repository root.
 function(sidestep_module name dir)
   file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${dir}/*.cpp)
-  add_library(${name} STATIC ${_srcs})
-  target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
-  target_link_libraries(${name} PUBLIC ${ARGN})
+  if(_srcs)
+    add_library(${name} STATIC ${_srcs})
+    target_include_directories(${name} PUBLIC ${CMAKE_SOURCE_DIR})
+    target_link_libraries(${name} PUBLIC ${ARGN})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${CMAKE_SOURCE_DIR})
+    target_link_libraries(${name} INTERFACE ${ARGN})
+  endif()
 endfunction()
