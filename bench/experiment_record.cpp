@@ -1,0 +1,263 @@
+#include "bench/experiment_record.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "sim/input_error.hpp"
+
+namespace sidestep::bench {
+namespace {
+
+using nlohmann::json;
+
+Outcome outcome_from_text(const std::string& s, const std::string& file, long line) {
+  for (const Outcome o : {Outcome::success, Outcome::collision, Outcome::timeout})
+    if (s == to_string(o)) return o;
+  throw InputError(describe_input_error(file, static_cast<int>(line), "outcome", "unknown outcome", s));
+}
+
+/// JSON has no NaN: nlohmann writes it as null, and null reads back as NaN.
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+struct FieldReader {
+  const json& j;
+  const std::string& file;
+  long line;
+
+  const json& at(const json& obj, const char* key) const {
+    const auto it = obj.find(key);
+    if (it == obj.end())
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "missing field"));
+    return *it;
+  }
+  double real(const json& obj, const char* key) const {
+    const json& v = at(obj, key);
+    if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!v.is_number())
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a number", v.dump()));
+    return v.get<double>();
+  }
+  long integer(const json& obj, const char* key) const {
+    const json& v = at(obj, key);
+    if (!v.is_number_integer())
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected an integer", v.dump()));
+    return v.get<long>();
+  }
+  std::string text(const json& obj, const char* key) const {
+    const json& v = at(obj, key);
+    if (!v.is_string())
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", v.dump()));
+    return v.get<std::string>();
+  }
+};
+
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
+}
+
+}  // namespace
+
+bool record_order(const TrialRecord& a, const TrialRecord& b) {
+  return std::tie(a.key.experiment, a.key.method, a.condition_index, a.key.condition, a.key.trial) <
+         std::tie(b.key.experiment, b.key.method, b.condition_index, b.key.condition, b.key.trial);
+}
+
+json record_to_json(const TrialRecord& r) {
+  const TrialResult& t = r.result;
+  json j;
+  j["experiment"] = r.key.experiment;
+  j["method"] = r.key.method;
+  j["condition"] = r.key.condition;
+  j["condition_index"] = r.condition_index;
+  j["condition_value"] = r.condition_value ? json(*r.condition_value) : json(nullptr);
+  j["trial"] = r.key.trial;
+  j["seed"] = r.seed;
+  j["outcome"] = to_string(t.outcome);
+  j["time_to_goal_s"] = number_or_null(t.time_to_goal_s);
+  j["path_length_m"] = number_or_null(t.path_length_m);
+  j["min_clearance_m"] = number_or_null(t.min_clearance_m);
+  j["smoothness"] = {{"mean_abs_jerk", number_or_null(t.mean_abs_jerk)},
+                     {"angular_velocity_variation", number_or_null(t.angular_velocity_variation)}};
+  j["time_intimate_s"] = number_or_null(t.time_intimate_s);
+  j["time_personal_s"] = number_or_null(t.time_personal_s);
+  j["perception_us_median"] = number_or_null(t.perception_us_median);
+  j["planning_us_median"] = number_or_null(t.planning_us_median);
+  j["mot"] = {{"gt_objects", t.mot.gt_objects},       {"misses", t.mot.misses},
+              {"false_positives", t.mot.false_positives}, {"id_switches", t.mot.id_switches},
+              {"matches", t.mot.matches},             {"mota", number_or_null(t.mot.mota)},
+              {"motp", number_or_null(t.mot.motp)},   {"velocity_rmse", number_or_null(t.mot.velocity_rmse)}};
+  j["sim_time_s"] = number_or_null(t.sim_time_s);
+  j["wall_time_s"] = number_or_null(t.wall_time_s);
+  return j;
+}
+
+TrialRecord record_from_json(const json& j, const std::string& file, long line) {
+  if (!j.is_object())
+    throw InputError(describe_input_error(file, static_cast<int>(line), "", "a record must be a JSON object"));
+  const FieldReader f{j, file, line};
+  TrialRecord r;
+  r.key.experiment = f.text(j, "experiment");
+  r.key.method = f.text(j, "method");
+  r.key.condition = f.text(j, "condition");
+  r.key.trial = f.integer(j, "trial");
+  r.condition_index = static_cast<int>(f.integer(j, "condition_index"));
+  const auto eq = r.key.condition.find('=');
+  r.condition_name = eq == std::string::npos ? std::string() : r.key.condition.substr(0, eq);
+  if (!f.at(j, "condition_value").is_null()) r.condition_value = f.real(j, "condition_value");
+  const json& seed = f.at(j, "seed");
+  if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
+    throw InputError(describe_input_error(file, static_cast<int>(line), "seed", "expected an unsigned integer", seed.dump()));
+  r.seed = seed.get<std::uint64_t>();
+  TrialResult& t = r.result;
+  t.seed = r.seed;
+  t.method = r.key.method;
+  t.outcome = outcome_from_text(f.text(j, "outcome"), file, line);
+  t.time_to_goal_s = f.real(j, "time_to_goal_s");
+  t.path_length_m = f.real(j, "path_length_m");
+  t.min_clearance_m = f.real(j, "min_clearance_m");
+  const json& sm = f.at(j, "smoothness");
+  t.mean_abs_jerk = f.real(sm, "mean_abs_jerk");
+  t.angular_velocity_variation = f.real(sm, "angular_velocity_variation");
+  t.time_intimate_s = f.real(j, "time_intimate_s");
+  t.time_personal_s = f.real(j, "time_personal_s");
+  t.perception_us_median = f.real(j, "perception_us_median");
+  t.planning_us_median = f.real(j, "planning_us_median");
+  const json& mot = f.at(j, "mot");
+  t.mot.gt_objects = f.integer(mot, "gt_objects");
+  t.mot.misses = f.integer(mot, "misses");
+  t.mot.false_positives = f.integer(mot, "false_positives");
+  t.mot.id_switches = f.integer(mot, "id_switches");
+  t.mot.matches = f.integer(mot, "matches");
+  t.mot.mota = f.real(mot, "mota");
+  t.mot.motp = f.real(mot, "motp");
+  t.mot.velocity_rmse = f.real(mot, "velocity_rmse");
+  t.sim_time_s = f.real(j, "sim_time_s");
+  t.wall_time_s = f.real(j, "wall_time_s");
+  return r;
+}
+
+std::string record_line(const TrialRecord& r) { return record_to_json(r).dump() + "\n"; }
+
+bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
+  const TrialResult &x = a.result, &y = b.result;
+  const bool cond_same = a.condition_value.has_value() == b.condition_value.has_value() &&
+                         (!a.condition_value || same_bits(*a.condition_value, *b.condition_value));
+  return a.key == b.key && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
+         x.outcome == y.outcome && same_bits(x.time_to_goal_s, y.time_to_goal_s) &&
+         same_bits(x.path_length_m, y.path_length_m) && same_bits(x.min_clearance_m, y.min_clearance_m) &&
+         same_bits(x.mean_abs_jerk, y.mean_abs_jerk) &&
+         same_bits(x.angular_velocity_variation, y.angular_velocity_variation) &&
+         same_bits(x.time_intimate_s, y.time_intimate_s) && same_bits(x.time_personal_s, y.time_personal_s) &&
+         x.mot.gt_objects == y.mot.gt_objects && x.mot.misses == y.mot.misses &&
+         x.mot.false_positives == y.mot.false_positives && x.mot.id_switches == y.mot.id_switches &&
+         x.mot.matches == y.mot.matches && same_bits(x.mot.mota, y.mot.mota) &&
+         same_bits(x.mot.motp, y.mot.motp) && same_bits(x.mot.velocity_rmse, y.mot.velocity_rmse) &&
+         same_bits(x.sim_time_s, y.sim_time_s);
+}
+
+TrialsFile read_trials_file(const std::filesystem::path& path) {
+  TrialsFile out;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return out;
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const auto last_newline = text.rfind('\n');
+  out.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
+  out.partial_tail = out.complete_bytes < text.size();
+  std::size_t start = 0;
+  long line = 0;
+  while (start < out.complete_bytes) {
+    const std::size_t end = text.find('\n', start);
+    ++line;
+    const std::string row = text.substr(start, end - start);
+    start = end + 1;
+    if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+    json j;
+    try {
+      j = json::parse(row);
+    } catch (const json::exception& e) {
+      throw InputError(describe_input_error(path.string(), static_cast<int>(line), "",
+                                            std::string("malformed JSON record: ") + e.what()));
+    }
+    out.records.push_back(record_from_json(j, path.string(), line));
+  }
+  return out;
+}
+
+json spec_to_json(const ExperimentSpec& s) {
+  json j;
+  j["name"] = s.name;
+  j["scenario_file"] = s.scenario_file.string();
+  j["trials"] = s.trials;
+  j["methods"] = s.methods;
+  j["seed"] = s.seed;
+  j["overrides"] = s.overrides;
+  if (s.sweep)
+    j["sweep"] = {{"key", s.sweep->key}, {"label", s.sweep->label}, {"unit", s.sweep->unit},
+                  {"values", s.sweep->values}};
+  json p;
+  p["text"] = s.paper.text;
+  p["method"] = s.paper.method;
+  p["margin_over"] = s.paper.margin_over;
+  if (s.paper.success_rate) p["success_rate"] = *s.paper.success_rate;
+  if (s.paper.margin) p["margin"] = *s.paper.margin;
+  j["paper"] = p;
+  return j;
+}
+
+ExperimentSpec spec_from_json(const json& j, const std::string& file) {
+  try {
+    ExperimentSpec s;
+    s.name = j.at("name").get<std::string>();
+    s.scenario_file = j.at("scenario_file").get<std::string>();
+    s.trials = j.at("trials").get<long>();
+    s.methods = j.at("methods").get<std::vector<std::string>>();
+    s.seed = j.at("seed").get<std::uint64_t>();
+    s.overrides = j.value("overrides", std::vector<std::string>{});
+    if (j.contains("sweep")) {
+      const json& w = j.at("sweep");
+      s.sweep = Sweep{w.at("key").get<std::string>(), w.at("label").get<std::string>(),
+                      w.at("unit").get<std::string>(), w.at("values").get<std::vector<double>>()};
+    }
+    const json& p = j.at("paper");
+    s.paper.text = p.at("text").get<std::string>();
+    s.paper.method = p.at("method").get<std::string>();
+    s.paper.margin_over = p.at("margin_over").get<std::string>();
+    if (p.contains("success_rate")) s.paper.success_rate = p.at("success_rate").get<double>();
+    if (p.contains("margin")) s.paper.margin = p.at("margin").get<double>();
+    return s;
+  } catch (const json::exception& e) {
+    throw InputError(describe_input_error(file, 0, "experiments", std::string("malformed spec: ") + e.what()));
+  }
+}
+
+void write_specs_file(const std::filesystem::path& path, const std::vector<ExperimentSpec>& specs) {
+  json j;
+  j["experiments"] = json::array();
+  for (const auto& s : specs) j["experiments"].push_back(spec_to_json(s));
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << j.dump(2) << "\n";
+  if (!out) throw InputError(describe_input_error(path.string(), 0, "", "cannot write"));
+}
+
+std::vector<ExperimentSpec> read_specs_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  json j;
+  try {
+    j = json::parse(in);
+  } catch (const json::exception& e) {
+    throw InputError(describe_input_error(path.string(), 0, "", std::string("malformed JSON: ") + e.what()));
+  }
+  std::vector<ExperimentSpec> out;
+  if (!j.contains("experiments") || !j["experiments"].is_array())
+    throw InputError(describe_input_error(path.string(), 0, "experiments", "missing list"));
+  for (const auto& s : j["experiments"]) out.push_back(spec_from_json(s, path.string()));
+  return out;
+}
+
+}  // namespace sidestep::bench

@@ -1,0 +1,54 @@
+#pragma once
+/// Aggregates trial records per experiment x method x condition: counts, the success rate
+/// with its 95 % Wilson score interval, mean metrics and the real-time factor.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/experiment_record.hpp"
+
+namespace sidestep::bench {
+
+struct WilsonInterval {
+  double low = 0.0;
+  double high = 1.0;
+};
+
+/// z of a two-sided 95 % normal interval.
+inline constexpr double kZ95 = 1.959963984540054;
+
+/// Wilson score interval of `successes` out of `trials` (Wilson 1927):
+/// centre (p + z^2/2n) / (1 + z^2/n), half-width z sqrt(p(1-p)/n + z^2/4n^2) / (1 + z^2/n).
+/// trials == 0 gives [0, 1].
+WilsonInterval wilson_interval(long successes, long trials, double z = kZ95);
+
+struct SummaryRow {
+  std::string experiment;
+  std::string method;
+  std::string condition;          ///< label, "" without a sweep, "all" for the overall row
+  int condition_index = 0;        ///< -1 for the overall row
+  std::optional<double> condition_value;
+  long trials = 0, successes = 0, collisions = 0, timeouts = 0;
+  double success_rate = 0.0;
+  WilsonInterval wilson;
+  double mean_time_to_goal_s = 0.0;   ///< over successes; NaN when none
+  double mean_path_length_m = 0.0;
+  double mean_min_clearance_m = 0.0;
+  double mean_abs_jerk = 0.0;
+  double mean_angular_velocity_variation = 0.0;
+  double mean_time_intimate_s = 0.0;
+  double mean_time_personal_s = 0.0;
+  double mean_perception_us = 0.0;    ///< of the per-trial medians
+  double mean_planning_us = 0.0;
+  double mean_mota = 0.0;             ///< over trials with ground-truth objects; NaN when none
+  double sim_time_s = 0.0;            ///< summed
+  double wall_time_s = 0.0;           ///< summed
+  double real_time_factor = 0.0;      ///< sim_time_s / wall_time_s
+  bool is_overall() const { return condition_index < 0; }
+};
+
+/// One row per experiment x method x condition (record_order), and after each experiment x
+/// method with more than one condition an overall row (condition "all") pooling them.
+std::vector<SummaryRow> summarize(std::vector<TrialRecord> records);
+
+}  // namespace sidestep::bench
