@@ -1,5 +1,6 @@
 # bench/: wires sim, tracker and planner into trials, experiments and the CLI.
-sidestep_module(sidestep_render bench/render PkgConfig::OSMESA PNG::PNG Eigen3::Eigen)
+sidestep_module(sidestep_render bench/render PkgConfig::OSMESA PNG::PNG Eigen3::Eigen
+                nlohmann_json::nlohmann_json)
 sidestep_module(sidestep_bench_lib bench sidestep_sim sidestep_tracker sidestep_planner sidestep_render
                 nlohmann_json::nlohmann_json Threads::Threads)
 get_target_property(_bench_type sidestep_bench_lib TYPE)

@@ -1,0 +1,71 @@
+// Stage: png_io (libpng writing of frames, and reading them back).
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+#include "bench/render/png_io.hpp"
+#include "tests/render/scene_fixtures.hpp"
+
+namespace sidestep::render {
+namespace {
+
+std::filesystem::path temp_dir(const std::string& name) {
+  const auto d = std::filesystem::path(SIDESTEP_BINARY_DIR) / "test_render_tmp" / name;
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("png_io writes a rendered frame that decodes to the same pixels") {
+  RenderOptions o = testing::small_view_options();
+  o.width = 120;  // not square: checks width and height are not swapped
+  o.height = 80;
+  FrameRenderer r(o);
+  const bench::MapView map = testing::wall_map();
+  r.render(testing::wall_and_robot_scene(map));
+  const auto file = temp_dir("png") / "frame.png";
+  write_png(file, r.width(), r.height(), r.rgba());
+  const DecodedImage img = read_png(file);
+  CHECK(img.width == 120);
+  CHECK(img.height == 80);
+  // RGB is written and read back as RGBA with opaque alpha: identical bytes.
+  CHECK(img.rgba == r.rgba());
+}
+
+TEST_CASE("png_io reads back every compression level") {
+  const std::vector<std::uint8_t> rgba = {255, 0, 0, 255, 0, 255, 0, 255,
+                                          0, 0, 255, 255, 10, 20, 30, 255};
+  const auto dir = temp_dir("levels");
+  for (int level : {0, 1, 9}) {
+    for (bool rle : {false, true}) {
+      const auto file = dir / ("l" + std::to_string(level) + (rle ? "r" : "") + ".png");
+      write_png(file, 2, 2, rgba, PngOptions{level, rle});
+      const DecodedImage img = read_png(file);
+      CHECK(img.rgba == rgba);
+    }
+  }
+}
+
+TEST_CASE("png_io reports bad input naming the file") {
+  const auto dir = temp_dir("bad");
+  const auto junk = dir / "junk.png";
+  std::ofstream(junk) << "not a png";
+  CHECK_THROWS_WITH(read_png(junk), Catch::Contains("junk.png") && Catch::Contains("not a PNG"));
+  CHECK_THROWS_WITH(read_png(dir / "missing.png"), Catch::Contains("missing.png"));
+  // Truncated: a valid PNG cut in half.
+  const std::vector<std::uint8_t> rgba(64 * 64 * 4, 128);
+  const auto good = dir / "good.png";
+  write_png(good, 64, 64, rgba, PngOptions{0, false});
+  const auto size = std::filesystem::file_size(good);
+  std::filesystem::resize_file(good, size / 2);
+  CHECK_THROWS_AS(read_png(good), std::runtime_error);
+  // Mismatched buffer.
+  CHECK_THROWS_WITH(write_png(dir / "x.png", 3, 3, rgba), Catch::Contains("x.png"));
+  CHECK_THROWS_WITH(write_png(dir / "no_such_dir" / "x.png", 64, 64, rgba),
+                    Catch::Contains("cannot open"));
+}
+
+}  // namespace sidestep::render
