@@ -1,0 +1,70 @@
+#include "tracker/kalman.hpp"
+
+#include <Eigen/Dense>
+
+namespace sidestep::tracker {
+
+Matrix6 transition_matrix(double s) {
+  Matrix6 f = Matrix6::Identity();
+  for (int b = 0; b < 3; ++b) f(2 * b, 2 * b + 1) = s;
+  return f;
+}
+
+Eigen::Matrix<double, 6, 3> noise_gain(double s) {
+  Eigen::Matrix<double, 6, 3> g = Eigen::Matrix<double, 6, 3>::Zero();
+  for (int b = 0; b < 3; ++b) {
+    g(2 * b, b) = 0.5 * s * s;
+    g(2 * b + 1, b) = s;
+  }
+  return g;
+}
+
+Eigen::Matrix<double, 3, 6> measurement_matrix() {
+  Eigen::Matrix<double, 3, 6> h = Eigen::Matrix<double, 3, 6>::Zero();
+  h(0, 0) = 1.0;
+  h(1, 2) = 1.0;
+  h(2, 4) = 1.0;
+  return h;
+}
+
+Eigen::Matrix3d process_noise(const TrackerParams::Kalman& p) {
+  const double a2 = p.accel_std * p.accel_std;
+  return Eigen::Vector3d(a2, a2, p.radius_rate_std * p.radius_rate_std).asDiagonal();
+}
+
+Eigen::Matrix3d measurement_noise(const TrackerParams::Kalman& p) {
+  const double q2 = p.position_std * p.position_std;
+  return Eigen::Vector3d(q2, q2, p.radius_std * p.radius_std).asDiagonal();
+}
+
+KalmanState kalman_init(const Eigen::Vector3d& m, const TrackerParams::Kalman& p) {
+  KalmanState k;
+  k.x << m(0), 0.0, m(1), 0.0, m(2), 0.0;
+  const double q2 = p.position_std * p.position_std;
+  const double v2 = p.initial_speed_std * p.initial_speed_std;
+  k.P = (Eigen::Matrix<double, 6, 1>() << q2, v2, q2, v2, p.radius_std * p.radius_std,
+         p.initial_radius_rate_std * p.initial_radius_rate_std)
+            .finished()
+            .asDiagonal();
+  return k;
+}
+
+void kalman_predict(KalmanState& k, double s, const TrackerParams::Kalman& p) {
+  if (!(s > 0.0)) return;
+  const Matrix6 f = transition_matrix(s);
+  const Eigen::Matrix<double, 6, 3> g = noise_gain(s);
+  k.x = f * k.x;                                                   // eq. (15)
+  k.P = f * k.P * f.transpose() + g * process_noise(p) * g.transpose();  // eq. (18)
+}
+
+void kalman_update(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p) {
+  const Eigen::Matrix<double, 3, 6> h = measurement_matrix();
+  const Eigen::Matrix<double, 6, 3> pht = k.P * h.transpose();
+  const Eigen::Matrix3d s = h * pht + measurement_noise(p);
+  const Eigen::Matrix<double, 6, 3> gain = pht * s.inverse();  // eq. (16)
+  k.x += gain * (m - h * k.x);                                 // eq. (14)
+  k.P -= gain * h * k.P;                                       // eq. (19)
+  k.P = 0.5 * (k.P + k.P.transpose());  // keep it symmetric against round-off
+}
+
+}  // namespace sidestep::tracker

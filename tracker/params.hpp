@@ -1,0 +1,96 @@
+#pragma once
+/// The tracker's one params struct (paper Section III). Every field: default, unit, source.
+/// "ours" marks a value the paper leaves open, with the reason.
+
+namespace sidestep::tracker {
+
+/// Which scans the 3x3 median of eq. (2) reads.
+enum class MedianMode {
+  centered,  ///< eq. (2) as printed: scans t-1, t, t+1; output for t appears one scan later
+  causal,    ///< scans t-2, t-1, t: no latency, but the output lags the world by one scan
+  off,       ///< no median (range filter only)
+};
+
+/// Eq. (4), the dynamic amplification factor k beyond T_d.
+enum class SegmentationVariant {
+  printed,  ///< k = W R_i R_{i+1} / (100 (R_i + R_{i+1})): shrinks beyond T_d (as printed)
+  growing,  ///< k = k_near * mean_range / T_d: grows with range, continuous at T_d (as the text says)
+};
+
+/// How a small block becomes a circle (Section III-A-3).
+enum class CircleVariant {
+  chord_midpoint,  ///< the paper: centre = chord midpoint, radius = farthest point from it
+  least_squares,   ///< algebraic (Kasa) circle fit, falls back to chord_midpoint when ill-posed
+};
+
+/// Coarse association gates (Section III-B-1a).
+enum class GateVariant {
+  paper,        ///< thresholds 5 and 3 and T_max = 5 only (read as metres)
+  motion_gate,  ///< the paper's thresholds AND a new circle must be reachable at max_speed
+};
+
+struct TrackerParams {
+  struct Preprocess {
+    MedianMode median_mode = MedianMode::centered;  ///< eq. (2); centered is the paper's
+  } preprocess;
+
+  struct Segmentation {
+    double robot_width = 0.354;  ///< [m] W, eq. (3)-(5): Turtlebot-2 width, 2 * 0.177 m (paper IV)
+    double t_d = 10.0;           ///< [m] T_d, eq. (4)
+    double k_near = 0.15;        ///< [-] k for mean range <= T_d, eq. (4)
+    /// ours: `growing` does what the text of III-A-2 says; `printed` shrinks the threshold.
+    SegmentationVariant variant = SegmentationVariant::growing;
+    /// [points] ours: smaller blocks are dropped as noise (2 returns cannot tell a leg from
+    /// speckle; a 0.12 m leg at 7 m still gives 3 beams at 0.35 deg)
+    int min_block_points = 3;
+  } segmentation;
+
+  struct Classification {
+    int t_n = 10;                ///< [points] T_N, Algorithm 1
+    double split_ratio = 0.2;    ///< [-] D_max < split_ratio |S| is a line, Algorithm 1
+    double t_io = 1.0;           ///< [-] T_io, Algorithm 2. ours: convex when inside > outside
+    /// [m] safety margin added to the radius. Paper: "a margin value defined as a safe
+    /// distance", no value; obstacle_detector radius_enlargement = 0.25
+    double safety_margin = 0.25;
+    CircleVariant circle_variant = CircleVariant::chord_midpoint;  ///< paper's, see README
+    /// [m] ours: a least-squares fit larger than this is ill-posed (nearly straight arc);
+    /// fall back to the chord midpoint (obstacle_detector max_circle_radius = 0.6)
+    double max_fit_radius = 0.6;
+  } classification;
+
+  struct Background {
+    /// [m] ours: a point within this distance of an occupied cell lies on known structure
+    /// (two 0.05 m cells: map quantisation plus the Hokuyo's +-30 mm)
+    double tolerance = 0.1;
+    /// [-] ours: a circle is background when at least this share of its points is on structure
+    double min_fraction = 0.5;
+  } background;
+
+  struct Association {
+    double position_threshold = 5.0;  ///< [m] position distance gate, III-B-1a ("5")
+    double radius_threshold = 3.0;    ///< [m] radius distance gate, III-B-1a ("3")
+    double t_max = 5.0;               ///< [m] T_max on M_{n->o}, M_{o->n}, III-B-1a
+    /// ours: with 5 m gates every new person near an old track would be a fission of it
+    GateVariant gate = GateVariant::motion_gate;
+    double max_speed = 2.5;   ///< [m/s] ours (motion_gate): fastest obstacle we expect (a jogger)
+    double gate_slack = 0.3;  ///< [m] ours (motion_gate): detection noise + leg swing allowance
+  } association;
+
+  struct Kalman {
+    double accel_std = 2.0;         ///< [m/s^2] ours: std of w for x and y, eq. (7)/(12) (walking people turn and stop)
+    double radius_rate_std = 0.2;   ///< [m/s^2] ours: std of w for r (legs swing in and out of the block)
+    double position_std = 0.08;     ///< [m] ours: std of v for x, y, eq. (10)/(12) (circle centre noise of leg blocks)
+    double radius_std = 0.05;       ///< [m] ours: std of v for r
+    double initial_speed_std = 1.0; ///< [m/s] ours: std of the first velocity (walking speed)
+    double initial_radius_rate_std = 0.1;  ///< [m/s] ours
+  } kalman;
+
+  struct Management {
+    int confirmation_count = 3;  ///< [scans] ours: "continuously detected more than predefined times" (III-B)
+    double deletion_time = 1.0;  ///< [s] ours: coast this long unmatched, then die (obstacle_detector: 2.0, ghosts walk too far)
+    double dynamic_speed = 0.3;  ///< [m/s] ours: speed gate, static -> dynamic above (KF speed noise of a still object ~0.1)
+    double static_speed = 0.15;  ///< [m/s] ours: dynamic -> static below (hysteresis)
+  } management;
+};
+
+}  // namespace sidestep::tracker

@@ -1,0 +1,130 @@
+#include "tracker/preprocess.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sidestep::tracker {
+
+std::vector<double> range_filter(const Scan& scan) {
+  std::vector<double> out(scan.ranges.size(), 0.0);
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double r = scan.ranges[i];
+    // std::isfinite rejects NaN and inf; r > 0 keeps 0 (and negatives) invalid too.
+    if (std::isfinite(r) && r > 0.0 && r >= scan.range_min && r <= scan.range_max) out[i] = r;
+  }
+  return out;
+}
+
+namespace {
+
+inline void sort2(double& a, double& b) {
+  const double lo = std::min(a, b);
+  b = std::max(a, b);
+  a = lo;
+}
+
+/// Median of three values.
+inline double median3(double a, double b, double c) {
+  return std::max(std::min(a, b), std::min(std::max(a, b), c));
+}
+
+/// The general case: missing rows, edge beams, invalid entries (majority rule).
+double median_with_gaps(const std::array<const std::vector<double>*, 3>& rows, std::size_t i,
+                        std::size_t n_beams) {
+  std::array<double, 9> valid{};
+  int n_available = 0;
+  int n_valid = 0;
+  const std::size_t lo = i == 0 ? 0 : i - 1;
+  const std::size_t hi = std::min(i + 1, n_beams - 1);
+  for (const auto* row : rows) {
+    if (row == nullptr) continue;
+    for (std::size_t j = lo; j <= hi; ++j) {
+      ++n_available;
+      const double r = (*row)[j];
+      if (r > 0.0) valid[static_cast<std::size_t>(n_valid++)] = r;
+    }
+  }
+  if (2 * n_valid <= n_available) return 0.0;
+  std::sort(valid.begin(), valid.begin() + n_valid);
+  return valid[static_cast<std::size_t>((n_valid - 1) / 2)];
+}
+
+}  // namespace
+
+std::vector<double> median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b,
+                                  const std::vector<double>* row_c) {
+  const std::size_t n = row_b.size();
+  std::vector<double> out(n, 0.0);
+  if (n == 0) return out;
+  const std::array<const std::vector<double>*, 3> rows{row_a, &row_b, row_c};
+  const bool full = row_a != nullptr && row_c != nullptr && row_a->size() == n && row_c->size() == n;
+  if (!full || n < 3) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = median_with_gaps(rows, i, n);
+    return out;
+  }
+  const double* a = row_a->data();
+  const double* b = row_b.data();
+  const double* c = row_c->data();
+  // Fast path: with every one of the 9 entries valid, sort each beam's column of three
+  // and take med3(max of minima, med3 of middles, min of maxima), which is the exact
+  // median of the 9 (the classic 3x3 median decomposition).
+  std::vector<std::array<double, 3>> col(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    double x = a[j], y = b[j], z = c[j];
+    sort2(x, y);
+    sort2(y, z);
+    sort2(x, y);
+    col[j] = {x, y, z};
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i == 0 || i + 1 == n || col[i - 1][0] <= 0.0 || col[i][0] <= 0.0 || col[i + 1][0] <= 0.0) {
+      out[i] = median_with_gaps(rows, i, n);
+      continue;
+    }
+    const double max_lo = std::max(col[i - 1][0], std::max(col[i][0], col[i + 1][0]));
+    const double mid = median3(col[i - 1][1], col[i][1], col[i + 1][1]);
+    const double min_hi = std::min(col[i - 1][2], std::min(col[i][2], col[i + 1][2]));
+    out[i] = median3(max_lo, mid, min_hi);
+  }
+  return out;
+}
+
+BeamTable make_beam_table(double angle_min, double angle_increment, std::size_t n) {
+  BeamTable t;
+  t.angle_min = angle_min;
+  t.angle_increment = angle_increment;
+  t.cos.resize(n);
+  t.sin.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = angle_min + static_cast<double>(i) * angle_increment;
+    t.cos[i] = std::cos(a);
+    t.sin[i] = std::sin(a);
+  }
+  return t;
+}
+
+std::vector<Block> find_blocks(const std::vector<double>& ranges, const BeamTable& beams) {
+  std::vector<Block> blocks;
+  const std::size_t n = std::min(ranges.size(), beams.cos.size());
+  std::size_t i = 0;
+  while (i < n) {
+    if (ranges[i] <= 0.0) {
+      ++i;
+      continue;
+    }
+    Block b;
+    b.first_beam = i;
+    while (i < n && ranges[i] > 0.0) {
+      const double r = ranges[i];
+      b.points.push_back(ScanPoint{Vec2(r * beams.cos[i], r * beams.sin[i]), r,
+                                   beams.angle_min + static_cast<double>(i) * beams.angle_increment, false});
+      ++i;
+    }
+    b.last_beam = i - 1;
+    blocks.push_back(std::move(b));
+  }
+  return blocks;
+}
+
+}  // namespace sidestep::tracker

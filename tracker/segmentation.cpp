@@ -1,0 +1,102 @@
+#include "tracker/segmentation.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sidestep::tracker {
+
+double beam_gap(double r_i, double r_next, double d_alpha) {
+  const double d2 = r_i * r_i + r_next * r_next - 2.0 * r_i * r_next * std::cos(d_alpha);
+  return std::sqrt(std::max(0.0, d2));
+}
+
+double amplification_factor(double r_i, double r_next, const TrackerParams::Segmentation& p) {
+  const double mean = 0.5 * (r_i + r_next);
+  if (mean <= p.t_d) return p.k_near;
+  if (p.variant == SegmentationVariant::printed)
+    return p.robot_width * r_i * r_next / (100.0 * (r_i + r_next));
+  return p.k_near * mean / p.t_d;
+}
+
+std::vector<Block> segment(const std::vector<Block>& blocks, double angle_increment,
+                           const TrackerParams::Segmentation& p) {
+  std::vector<Block> out;
+  out.reserve(blocks.size() * 2);
+  const double cos_da = std::cos(angle_increment);
+  for (const Block& b : blocks) {
+    Block cur;
+    cur.first_beam = b.first_beam;
+    for (std::size_t i = 0; i < b.points.size(); ++i) {
+      cur.points.push_back(b.points[i]);
+      if (i + 1 == b.points.size()) break;
+      const double ri = b.points[i].range;
+      const double rn = b.points[i + 1].range;
+      const double d = std::sqrt(std::max(0.0, ri * ri + rn * rn - 2.0 * ri * rn * cos_da));
+      if (d > amplification_factor(ri, rn, p) * p.robot_width) {
+        cur.last_beam = b.first_beam + i;
+        out.push_back(std::move(cur));
+        cur = Block{};
+        cur.first_beam = b.first_beam + i + 1;
+      }
+    }
+    cur.last_beam = b.last_beam;
+    out.push_back(std::move(cur));
+  }
+  return out;
+}
+
+namespace {
+
+/// Sum of adjacent-point distances and their count.
+void add_spacing(const Block& b, double& sum, int& count) {
+  for (std::size_t i = 1; i < b.points.size(); ++i) {
+    sum += (b.points[i].p - b.points[i - 1].p).norm();
+    ++count;
+  }
+}
+
+}  // namespace
+
+std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p) {
+  std::vector<Block> merged;
+  merged.reserve(blocks.size());
+  for (const Block& next : blocks) {
+    if (next.points.empty()) continue;
+    if (merged.empty()) {
+      merged.push_back(next);
+      continue;
+    }
+    Block& prev = merged.back();
+    const ScanPoint& pp = prev.points.back();
+    const ScanPoint& pq = next.points.front();
+    const double gap = (pq.p - pp.p).norm();
+    if (gap >= p.robot_width) {
+      merged.push_back(next);
+      continue;
+    }
+    double sum = 0.0;
+    int count = 0;
+    add_spacing(prev, sum, count);
+    add_spacing(next, sum, count);
+    const double d_aver = count > 0 ? sum / count : 0.0;
+    // N = L / d_aver, at least 1 (nothing compensated), at most what fits the beams apart
+    // several times over (guards a near-zero d_aver).
+    int n = d_aver > 0.0 ? static_cast<int>(std::floor(gap / d_aver)) : 1;
+    n = std::clamp(n, 1, 1000);
+    for (int i = 1; i < n; ++i) {
+      const double f = static_cast<double>(i) / n;
+      const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
+      const double a = pp.angle + f * (pq.angle - pp.angle);
+      prev.points.push_back(ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true});
+    }
+    prev.points.insert(prev.points.end(), next.points.begin(), next.points.end());
+    prev.last_beam = next.last_beam;
+  }
+  const auto too_small = [&](const Block& b) {
+    return static_cast<int>(b.points.size()) < p.min_block_points;
+  };
+  merged.erase(std::remove_if(merged.begin(), merged.end(), too_small), merged.end());
+  return merged;
+}
+
+}  // namespace sidestep::tracker

@@ -1,0 +1,30 @@
+#pragma once
+/// Section III-A-2: segmentation (eq. 3-4) and merging with compensated points (eq. 5).
+#include <vector>
+
+#include "tracker/params.hpp"
+#include "tracker/types.hpp"
+
+namespace sidestep::tracker {
+
+/// Eq. (3): distance between consecutive returns R_i, R_{i+1} that are d_alpha apart.
+double beam_gap(double r_i, double r_next, double d_alpha);
+
+/// Eq. (4): the dynamic amplification factor k for the pair (R_i, R_{i+1}).
+/// Mean range <= T_d: k = k_near (0.15). Beyond T_d:
+///  - printed: k = W R_i R_{i+1} / (100 (R_i + R_{i+1}))  (W = 0.354, R = 20 m: k = 0.0354)
+///  - growing: k = k_near * mean / T_d                   (R = 20 m: k = 0.30)
+double amplification_factor(double r_i, double r_next, const TrackerParams::Segmentation& p);
+
+/// Eq. (3)-(4): splits each block between i and i+1 where beam_gap > k W.
+std::vector<Block> segment(const std::vector<Block>& blocks, double angle_increment,
+                           const TrackerParams::Segmentation& p);
+
+/// Eq. (5) and Fig. 2(c): merges angularly adjacent blocks whose end-to-start gap L is
+/// below W. N = L / d_aver points are compensated between p and q, where d_aver is the mean
+/// spacing of adjacent points in both blocks; point i (1..N-1) gets R_i = R_p + i (R_q - R_p) / N
+/// at the angle interpolated the same way. Blocks left with fewer than min_block_points
+/// points are dropped afterwards.
+std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p);
+
+}  // namespace sidestep::tracker

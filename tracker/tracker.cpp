@@ -1,0 +1,183 @@
+#include "tracker/tracker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "tracker/association.hpp"
+#include "tracker/background.hpp"
+#include "tracker/classify.hpp"
+#include "tracker/kalman.hpp"
+#include "tracker/segmentation.hpp"
+#include "tracker/track_management.hpp"
+
+namespace sidestep::tracker {
+
+const char* to_string(ScanStatus s) {
+  switch (s) {
+    case ScanStatus::processed: return "processed";
+    case ScanStatus::warming_up: return "warming_up";
+    case ScanStatus::rejected_pose: return "rejected_pose";
+    case ScanStatus::rejected_stamp: return "rejected_stamp";
+    case ScanStatus::rejected_geometry: return "rejected_geometry";
+  }
+  return "unknown";
+}
+
+namespace {
+
+struct Rigid {
+  double c, s, x, y;
+  explicit Rigid(const Pose2& pose) : c(std::cos(pose.theta)), s(std::sin(pose.theta)), x(pose.x), y(pose.y) {}
+  Vec2 operator()(const Vec2& p) const { return Vec2(c * p.x() - s * p.y() + x, s * p.x() + c * p.y() + y); }
+};
+
+}  // namespace
+
+Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
+                            const TrackerParams& p, const BackgroundMap* background) {
+  const std::vector<Block> blocks = find_blocks(filtered_ranges, beams);
+  const std::vector<Block> segmented = segment(blocks, scan.angle_increment, p.segmentation);
+  const std::vector<Block> merged = merge_blocks(segmented, p.segmentation);
+  const Classification classes = split_and_classify(merged, p.classification);
+
+  Detections out;
+  const Rigid to_world(scan.sensor_pose);
+  out.segments.reserve(classes.segments.size());
+  for (const Segment& s : classes.segments) out.segments.push_back(Segment{to_world(s.first_point), to_world(s.last_point)});
+  out.circles.reserve(classes.circle_blocks.size());
+  std::vector<Vec2> world_points;
+  for (const Block& b : classes.circle_blocks) {
+    Circle c = circle_from_block(b, p.classification);
+    c.center = to_world(c.center);
+    if (background != nullptr) {
+      world_points.clear();
+      for (const ScanPoint& q : b.points) world_points.push_back(to_world(q.p));
+      c.background = is_background(*background, world_points, p.background);
+    }
+    out.circles.push_back(c);
+  }
+  return out;
+}
+
+void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
+                   const TrackerParams& p, std::int64_t& next_id) {
+  for (Track& t : tracks) {
+    kalman_predict(t.kf, stamp - t.stamp, p.kalman);
+    t.stamp = stamp;
+    t.age += 1;
+  }
+  std::vector<Circle> news;
+  news.reserve(detections.size());
+  for (const Circle& c : detections)
+    if (!c.background) news.push_back(c);
+
+  const CoarseAssociation coarse = coarse_association(tracks, news, stamp, p.association);
+  const FineAssociation fine = fine_association(coarse, static_cast<int>(tracks.size()), static_cast<int>(news.size()));
+
+  std::vector<Track> next;
+  next.reserve(tracks.size() + news.size());
+  for (const Correspondence& c : fine.one_to_one) {
+    Track t = tracks[static_cast<std::size_t>(c.old_index)];
+    record_hit(t, news[static_cast<std::size_t>(c.new_index)], stamp, p);
+    next.push_back(std::move(t));
+  }
+  for (const Fusion& f : fine.fusions) {
+    std::vector<const Track*> olds;
+    for (int i : f.olds) olds.push_back(&tracks[static_cast<std::size_t>(i)]);
+    Track t = fuse_tracks(olds);
+    record_hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p);
+    next.push_back(std::move(t));
+  }
+  for (const Fission& f : fine.fissions) {
+    for (std::size_t k = 0; k < f.news.size(); ++k) {
+      Track t = tracks[static_cast<std::size_t>(f.old_index)];
+      if (k > 0) {  // a copy: the old state, a fresh id and a fresh confirmation
+        t.id = next_id++;
+        t.first_stamp = stamp;
+        t.age = 1;
+        t.hits = 0;
+        t.consecutive_hits = 0;
+        t.confirmed = false;
+      }
+      record_hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p);
+      next.push_back(std::move(t));
+    }
+  }
+  for (int i : fine.unmatched_old) {
+    Track t = tracks[static_cast<std::size_t>(i)];
+    record_miss(t);
+    if (!should_delete(t, stamp, p.management)) next.push_back(std::move(t));
+  }
+  for (int j : fine.unmatched_new) next.push_back(start_track(news[static_cast<std::size_t>(j)], next_id++, stamp, p));
+  std::sort(next.begin(), next.end(), [](const Track& a, const Track& b) { return a.id < b.id; });
+  tracks = std::move(next);
+}
+
+Tracker::Tracker(TrackerParams params, std::optional<BackgroundMap> background)
+    : params_(params), background_(std::move(background)) {}
+
+TrackerOutput Tracker::process(const Scan& scan) {
+  TrackerOutput out;
+  out.stamp = scan.stamp;
+  const Pose2& pose = scan.sensor_pose;
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) {
+    out.status = ScanStatus::rejected_pose;
+    return out;
+  }
+  if (!std::isfinite(scan.stamp) || (last_stamp_ && !(scan.stamp > *last_stamp_))) {
+    out.status = ScanStatus::rejected_stamp;
+    return out;
+  }
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) || std::isnan(scan.range_min) ||
+      std::isnan(scan.range_max)) {
+    out.status = ScanStatus::rejected_geometry;
+    return out;
+  }
+  last_stamp_ = scan.stamp;
+
+  FilteredRow row;
+  row.geometry = scan;
+  row.geometry.ranges.clear();
+  row.ranges = range_filter(scan);
+  if (!history_.empty() && history_.back().ranges.size() != row.ranges.size()) history_.clear();
+  history_.push_back(std::move(row));
+  while (history_.size() > 3) history_.pop_front();
+
+  const std::size_t n = history_.size();
+  const FilteredRow* target = &history_.back();
+  std::vector<double> filtered;
+  switch (params_.preprocess.median_mode) {
+    case MedianMode::centered:
+      if (n < 2) {
+        out.status = ScanStatus::warming_up;
+        return out;
+      }
+      target = &history_[n - 2];
+      filtered = median_filter(n == 3 ? &history_[0].ranges : nullptr, target->ranges, &history_[n - 1].ranges);
+      break;
+    case MedianMode::causal:
+      filtered = median_filter(n >= 3 ? &history_[n - 3].ranges : nullptr, n >= 2 ? history_[n - 2].ranges : target->ranges,
+                               n >= 2 ? &target->ranges : nullptr);
+      break;
+    case MedianMode::off:
+      filtered = target->ranges;
+      break;
+  }
+  const Scan& geometry = target->geometry;
+  if (!beams_.matches(geometry.angle_min, geometry.angle_increment, filtered.size()))
+    beams_ = make_beam_table(geometry.angle_min, geometry.angle_increment, filtered.size());
+
+  Detections d = detect_obstacles(filtered, geometry, beams_, params_, background_ ? &*background_ : nullptr);
+  update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_);
+
+  out.status = ScanStatus::processed;
+  out.stamp = geometry.stamp;
+  out.latency_s = scan.stamp - geometry.stamp;
+  out.segments = std::move(d.segments);
+  out.circles = std::move(d.circles);
+  out.tracks.reserve(tracks_.size());
+  for (const Track& t : tracks_) out.tracks.push_back(to_tracked_circle(t, params_.classification.safety_margin));
+  return out;
+}
+
+}  // namespace sidestep::tracker

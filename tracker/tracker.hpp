@@ -1,0 +1,64 @@
+#pragma once
+/// The paper's Section III as one stateful object that only sequences the stage functions:
+/// range_filter -> median_filter -> find_blocks -> segment -> merge_blocks ->
+/// split_and_classify -> circle_from_block -> (to world) -> is_background ->
+/// kalman_predict -> coarse_association -> fine_association -> kalman_update / track
+/// management.
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "tracker/params.hpp"
+#include "tracker/preprocess.hpp"
+#include "tracker/scan.hpp"
+#include "tracker/types.hpp"
+
+namespace sidestep::tracker {
+
+/// Segments and circles of one (filtered) scan, WORLD frame.
+struct Detections {
+  std::vector<Segment> segments;
+  std::vector<Circle> circles;  ///< background ones flagged
+};
+
+/// Detection (III-A) of one range-filtered, median-filtered scan whose geometry and sensor
+/// pose are in `scan` (its ranges are not read). `beams` must match the scan geometry.
+Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
+                            const TrackerParams& p, const BackgroundMap* background);
+
+/// Tracking (III-B) of one scan's detections at `stamp`: predicts every track, associates,
+/// updates, starts and deletes tracks. Background circles are not associated. `next_id`
+/// hands out persistent ids. Tracks stay ordered by id.
+void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
+                   const TrackerParams& p, std::int64_t& next_id);
+
+class Tracker {
+ public:
+  explicit Tracker(TrackerParams params = {}, std::optional<BackgroundMap> background = std::nullopt);
+
+  /// One scan in (its sensor_pose in the world frame). With the centred median the output
+  /// describes the PREVIOUS scan (status warming_up for the first one). Bad scans (NaN pose,
+  /// non-increasing stamp, non-finite geometry) give an empty output with a rejected_* status
+  /// and leave the state unchanged. A beam count change restarts the median history.
+  TrackerOutput process(const Scan& scan);
+
+  const TrackerParams& params() const { return params_; }
+  const std::vector<Track>& tracks() const { return tracks_; }
+
+ private:
+  struct FilteredRow {
+    Scan geometry;               ///< stamp, angles, limits, pose; ranges left empty
+    std::vector<double> ranges;  ///< after range_filter
+  };
+
+  TrackerParams params_;
+  std::optional<BackgroundMap> background_;
+  std::deque<FilteredRow> history_;  ///< at most 3, oldest first
+  BeamTable beams_;
+  std::vector<Track> tracks_;
+  std::int64_t next_id_ = 0;
+  std::optional<double> last_stamp_;
+};
+
+}  // namespace sidestep::tracker

@@ -1,0 +1,109 @@
+#pragma once
+/// Value types passed between the tracker's stages and handed to the user.
+#include <Eigen/Core>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace sidestep::tracker {
+
+using Vec2 = Eigen::Vector2d;
+
+/// One laser return in the sensor frame (x forward, y left).
+struct ScanPoint {
+  Vec2 p = Vec2::Zero();     ///< [m] Cartesian position
+  double range = 0.0;        ///< [m] R_i
+  double angle = 0.0;        ///< [rad] theta_i
+  bool compensated = false;  ///< inserted by merge_blocks, eq. (5)
+};
+
+/// A point-cloud block: consecutive returns, ordered by angle.
+struct Block {
+  std::size_t first_beam = 0;  ///< beam index of the first point
+  std::size_t last_beam = 0;   ///< beam index of the last point
+  std::vector<ScanPoint> points;
+};
+
+/// A line-segment obstacle (obstacle_detector SegmentObstacle).
+struct Segment {
+  Vec2 first_point = Vec2::Zero();  ///< [m]
+  Vec2 last_point = Vec2::Zero();   ///< [m]
+};
+
+/// A circle detected in one scan.
+struct Circle {
+  Vec2 center = Vec2::Zero();  ///< [m]
+  double radius = 0.0;         ///< [m] true_radius + safety margin
+  double true_radius = 0.0;    ///< [m] as measured
+  bool convex = false;         ///< Algorithm 2: block bulges toward the lidar
+  bool background = false;     ///< lies on the known static map (not tracked)
+  int num_points = 0;          ///< returns in the block (compensated ones included)
+};
+
+/// A known static map; cell (ix, iy) covers [origin + ix*res, origin + (ix+1)*res).
+struct BackgroundMap {
+  Vec2 origin = Vec2::Zero();          ///< [m] world position of cell (0,0)'s corner
+  double resolution = 0.05;            ///< [m]
+  int width = 0;                       ///< cells along x
+  int height = 0;                      ///< cells along y
+  std::vector<std::uint8_t> occupied;  ///< width*height, row-major (iy*width+ix), nonzero = occupied
+};
+
+/// Kalman state [x, xd, y, yd, r, rd] (eq. 6) and its covariance.
+struct KalmanState {
+  Eigen::Matrix<double, 6, 1> x = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 6> P = Eigen::Matrix<double, 6, 6>::Identity();
+};
+
+/// A track as the tracker keeps it.
+struct Track {
+  std::int64_t id = -1;      ///< persistent, never reused
+  KalmanState kf;
+  double stamp = 0.0;        ///< [s] time kf describes
+  double first_stamp = 0.0;  ///< [s] first detection
+  double last_hit_stamp = 0.0;  ///< [s] last matched detection
+  int age = 0;               ///< [scans] since creation
+  int hits = 0;              ///< [scans] matched
+  int consecutive_hits = 0;  ///< [scans]
+  bool confirmed = false;
+  bool dynamic = false;
+  bool matched = false;      ///< updated in the last scan
+};
+
+/// A track as handed out (mirrors obstacle_detector CircleObstacle, plus id and state).
+struct TrackedCircle {
+  std::int64_t id = -1;
+  Vec2 center = Vec2::Zero();    ///< [m] world
+  Vec2 velocity = Vec2::Zero();  ///< [m/s] world
+  double radius = 0.0;           ///< [m] true_radius + safety margin
+  double true_radius = 0.0;      ///< [m]
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();  ///< of [x, xd, y, yd, r, rd]
+  bool confirmed = false;        ///< seen in confirmation_count consecutive scans
+  bool dynamic = false;          ///< speed gate (TrackerParams::Management)
+  bool coasting = false;         ///< not matched in this scan (predicted only)
+  int age = 0;                   ///< [scans]
+  int hits = 0;                  ///< [scans]
+  double track_time = 0.0;       ///< [s] since the first detection
+};
+
+/// What a Tracker::process call did with its scan.
+enum class ScanStatus {
+  processed,         ///< output describes the scan at `stamp`
+  warming_up,        ///< the centred median waits for the next scan; nothing to report yet
+  rejected_pose,     ///< non-finite sensor pose: scan dropped, state unchanged
+  rejected_stamp,    ///< stamp not finite or not increasing: scan dropped, state unchanged
+  rejected_geometry, ///< non-finite angle_min/angle_increment/range limits: dropped
+};
+const char* to_string(ScanStatus s);
+
+/// Everything from one processed scan, in the WORLD frame.
+struct TrackerOutput {
+  ScanStatus status = ScanStatus::warming_up;
+  double stamp = 0.0;      ///< [s] stamp of the scan described (not the newest one)
+  double latency_s = 0.0;  ///< [s] newest stamp - stamp (one scan period with the centred median)
+  std::vector<Segment> segments;
+  std::vector<Circle> circles;        ///< every circle of this scan, background ones flagged
+  std::vector<TrackedCircle> tracks;  ///< all live tracks, tentative ones included
+};
+
+}  // namespace sidestep::tracker
