@@ -1,0 +1,142 @@
+#pragma once
+/// The simulated world of one trial: a zero-gravity Box2D world with the known map, the
+/// randomly spawned new obstacles, scripted moving obstacles and people (kinematic bodies
+/// that do not react to the robot) and the Turtlebot-2 (a dynamic body, so touching
+/// anything is a real Box2D contact = a collision). Physics steps at a fixed rate with
+/// fixed iteration counts; the 10 Hz control loop runs in lockstep; time is a tick count.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.hpp"
+#include "tracker/scan.hpp"
+
+class b2World;
+class b2Body;
+
+namespace sidestep::sim {
+
+/// The KNOWN map rasterized (cells whose centre lies within half a cell diagonal of a
+/// wall, box or circle are occupied). Cell (ix, iy) covers [origin + ix*res, +res).
+struct KnownMapGrid {
+  Vec2 origin = Vec2::Zero();          ///< [m] corner of cell (0, 0) = map.bounds.min
+  double resolution = 0.05;            ///< [m]
+  int width = 0;                       ///< cells along x
+  int height = 0;                      ///< cells along y
+  std::vector<std::uint8_t> occupied;  ///< row-major iy*width+ix, 1 = occupied
+};
+KnownMapGrid rasterize_known_map(const MapSpec& map);
+
+/// Ground truth of the robot.
+struct RobotTruth {
+  Pose2 pose;          ///< [m, m, rad]
+  double v = 0.0;      ///< [m/s] body velocity along the heading
+  double omega = 0.0;  ///< [rad/s]
+};
+
+enum class AgentKind { person, cylinder, box };
+const char* to_string(AgentKind k);
+
+/// Ground truth of one moving thing.
+struct AgentTruth {
+  std::int64_t id = 0;                 ///< obstacles 0..n-1, then people n..n+m-1
+  AgentKind kind = AgentKind::person;
+  Vec2 position = Vec2::Zero();        ///< [m] centre
+  Vec2 velocity = Vec2::Zero();        ///< [m/s]
+  double radius = 0.0;                 ///< [m] bounding radius (person: legs' extent or body)
+  std::vector<CircleShape> legs;       ///< person (legs model): the two leg discs
+  std::vector<Vec2> polygon;           ///< box: corners, CCW
+};
+
+/// What the robot touched first.
+struct CollisionInfo {
+  bool happened = false;
+  std::string with;     ///< "wall 2", "box 0", "circle 1", "spawned 3", "obstacle 0", "person 1"
+  std::int64_t tick = 0;  ///< physics tick of the first contact
+};
+
+class World {
+ public:
+  /// Builds the world; every random draw (start jitter, offsets, spawned obstacles, sensor
+  /// and pose noise) comes from `rng`, which must outlive the world. Throws InputError if
+  /// the spawn regions cannot hold their obstacles.
+  World(const Scenario& scenario, std::mt19937_64& rng);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  /// Commanded unicycle velocities; saturated to max_v / max_omega. Each physics tick moves
+  /// the actual velocities toward them within max_acc_v / max_acc_omega and sets them as
+  /// the robot body's velocity, so contacts are real.
+  void set_command(double v, double omega);
+  /// One physics tick (1 / physics.rate_hz).
+  void step_physics_tick();
+  /// Physics ticks up to the next control tick (physics.rate_hz / lidar.rate_hz of them).
+  void step_control_period();
+
+  /// One lidar scan at the current instant: one b2World::RayCast per beam against every
+  /// fixture but the robot's, closest hit; no return = +inf, below range_min or dropout =
+  /// NaN; Gaussian range noise. stamp = sim time, sensor_pose = ground-truth robot pose.
+  Scan scan();
+  /// The same into an existing Scan (reuses its buffer).
+  void scan_into(Scan& out);
+
+  RobotTruth robot() const;
+  /// The pose handed to the stack: ground truth plus Gaussian noise of robot.pose_noise_*
+  /// (0 by default). The paper localized with AMCL on the SLAM map; we model it as noise.
+  Pose2 estimated_pose();
+  std::vector<AgentTruth> agents() const;
+
+  bool collided() const { return collision_.happened; }
+  const CollisionInfo& collision() const { return collision_; }
+  /// [m] gap between the robot's footprint and the nearest static shape (known or spawned)
+  /// or agent; negative when overlapping.
+  double clearance() const;
+
+  std::int64_t tick() const { return tick_; }   ///< physics ticks since start
+  double time_s() const;                         ///< [s] tick * physics period
+  double physics_period() const { return dt_; }  ///< [s]
+  double control_period() const;                 ///< [s]
+  const Scenario& scenario() const { return scenario_; }
+  Pose2 start_pose() const { return start_; }    ///< after the start jitter
+  const KnownMapGrid& known_grid() const { return grid_; }
+  const MapSpec& known_map() const { return scenario_.map; }
+  const std::vector<CircleShape>& spawned_circles() const { return spawned_circles_; }
+  const std::vector<BoxShape>& spawned_boxes() const { return spawned_boxes_; }
+  /// The moving obstacles' routes after the lateral offset (for drawing / tests).
+  const std::vector<RouteSpec>& obstacle_routes() const { return obstacle_routes_; }
+
+  struct Agent;        // internal
+  class ContactLog;    // internal
+
+ private:
+  void build_static();
+  void spawn_random_obstacles();
+  void build_agents();
+  void drive_agents_to(double t_next);
+  void drive_robot();
+
+  const Scenario& scenario_;
+  std::mt19937_64& rng_;
+  std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  std::uniform_real_distribution<double> unit_uniform_{0.0, 1.0};
+  std::unique_ptr<b2World> world_;
+  std::unique_ptr<ContactLog> contacts_;
+  b2Body* robot_ = nullptr;
+  std::vector<std::unique_ptr<Agent>> agents_;
+  std::vector<std::string> fixture_names_;  // fixture user data = index + 1
+  std::vector<CircleShape> spawned_circles_;
+  std::vector<BoxShape> spawned_boxes_;
+  std::vector<RouteSpec> obstacle_routes_;
+  KnownMapGrid grid_;
+  Pose2 start_;
+  CollisionInfo collision_;
+  double dt_ = 0.01;
+  std::int64_t tick_ = 0;
+  double cmd_v_ = 0.0, cmd_omega_ = 0.0;  // saturated command
+  double v_ = 0.0, omega_ = 0.0;          // acceleration-limited actual
+};
+
+}  // namespace sidestep::sim
