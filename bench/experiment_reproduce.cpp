@@ -1,0 +1,112 @@
+#include "bench/experiment_reproduce.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <thread>
+
+#include "bench/experiment_record.hpp"
+#include "bench/progress.hpp"
+#include "bench/summary_writer.hpp"
+#include "sim/input_error.hpp"
+
+namespace sidestep::bench {
+namespace fs = std::filesystem;
+
+std::vector<std::string> reproduce_studies() { return {"zshape3", "zshape6", "forest", "person", "headon"}; }
+
+long quick_trials(long full_trials) { return std::max(1L, std::lround(static_cast<double>(full_trials) / 10.0)); }
+
+namespace {
+
+std::string first_line_of_command(const std::string& command) {
+  std::FILE* pipe = popen(command.c_str(), "r");
+  if (!pipe) return {};
+  char buf[256];
+  std::string out;
+  if (std::fgets(buf, sizeof buf, pipe)) out = buf;
+  const int status = pclose(pipe);
+  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+  return status == 0 ? out : std::string();
+}
+
+}  // namespace
+
+std::string machine_description() {
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  std::string line, model = "unknown CPU";
+  while (std::getline(cpuinfo, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(line.find_first_not_of(" \t", colon + 1));
+      break;
+    }
+  }
+  return std::to_string(std::max(1u, std::thread::hardware_concurrency())) + " cores (nproc), " + model;
+}
+
+std::string git_revision() {
+  const std::string dir = SIDESTEP_SOURCE_DIR;
+  const std::string rev = first_line_of_command("git -C '" + dir + "' rev-parse --short HEAD 2>/dev/null");
+  if (rev.empty()) return "unknown (not a git checkout)";
+  const std::string dirty = first_line_of_command("git -C '" + dir + "' status --porcelain --untracked-files=no 2>/dev/null");
+  return dirty.empty() ? rev : rev + " (with uncommitted changes)";
+}
+
+void write_reproduce_plots(const fs::path&, const std::vector<SummaryRow>&) {
+  // Hook: the rendering issue's plot API (bench/render/) did not exist when this was written.
+}
+
+std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::string& command_line,
+                                      const std::vector<std::string>& known_methods, const TrialFunction& trial) {
+  if (args.jobs < 0) throw InputError(describe_input_error("<command line>", 0, "--jobs", "must be >= 1", std::to_string(args.jobs)));
+  const fs::path out = !args.out.empty() ? args.out : (args.quick ? fs::path("out/quick") : fs::path("results"));
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<ExperimentSpec> specs;
+  std::vector<TrialRecord> records;
+  long planned = 0;
+  for (const std::string& study : reproduce_studies()) {
+    ExperimentArgs ea;
+    ea.target = study;
+    ea.jobs = args.jobs;
+    ea.resume = args.resume;
+    ea.out = out / study;
+    PreparedExperiment prepared = prepare_experiment(ea, known_methods);
+    if (args.quick) {
+      prepared.spec.trials = quick_trials(prepared.spec.trials);
+      ea.trials = prepared.spec.trials;
+    }
+    StreamProgress progress = StreamProgress::for_stderr();
+    const ExperimentOutcome outcome =
+        run_prepared_experiment(prepared, ea, command_line + "  [study " + study + "]", trial, &progress);
+    planned += outcome.report.planned;
+    specs.push_back(prepared.spec);
+    records.insert(records.end(), outcome.report.records.begin(), outcome.report.records.end());
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  double sim_total = 0.0, trial_wall = 0.0;
+  for (const auto& r : records) {
+    if (std::isfinite(r.result.sim_time_s)) sim_total += r.result.sim_time_s;
+    if (std::isfinite(r.result.wall_time_s)) trial_wall += r.result.wall_time_s;
+  }
+  char rtf[96];
+  std::snprintf(rtf, sizeof rtf, "%.0f s simulated in %.0f s of trial wall time (real-time factor %.1f per core)",
+                sim_total, trial_wall, trial_wall > 0 ? sim_total / trial_wall : 0.0);
+  const SummaryHeader header{
+      {"command", "`" + command_line + "`"},
+      {"git revision", git_revision()},
+      {"wall time", format_duration(wall) + (args.resume ? " (this invocation; resumed trials not counted)" : "")},
+      {"machine", machine_description()},
+      {"trials", std::to_string(records.size()) + " of " + std::to_string(planned) +
+                     (args.quick ? " (--quick: 10 % of the paper's 3,800)" : " (the paper's sizes)")},
+      {"simulated", rtf},
+  };
+  const std::vector<SummaryRow> rows =
+      write_summaries(out, std::string("sidestep reproduce") + (args.quick ? " --quick" : ""), header, specs, records);
+  write_reproduce_plots(out, rows);
+  return rows;
+}
+
+}  // namespace sidestep::bench
