@@ -44,3 +44,14 @@ randomization:
     - {name: top,    min: [1.0, 6.8], max: [6.0, 9.2], count: 6, circle_fraction: 0.5, radius: [0.1, 0.25], side: [0.2, 0.45]}
     - {name: middle, min: [6.0, 1.0], max: [8.0, 7.0], count: 6, circle_fraction: 0.5, radius: [0.1, 0.25], side: [0.2, 0.45]}
     - {name: bottom, min: [8.0, -1.2], max: [13.0, 1.2], count: 6, circle_fraction: 0.5, radius: [0.1, 0.25], side: [0.2, 0.45]}
+
+# Batch study (issue 5): read by `sidestep experiment forest` and `sidestep reproduce`.
+experiment:
+  name: forest
+  trials: 50             # paper Sec. IV-A-1b: 50 trial scenes
+  methods: [proposed]
+  seed: 1
+  paper:
+    text: "obstacle forest, 6 random obstacles in each of 3 areas, 50 trials: 96 % success"
+    method: proposed
+    success_rate: 0.96

@@ -43,3 +43,21 @@ randomization:
   start_theta: 0.05      # +-0.05 rad
   lateral_offset: 0.2    # obstacle path shifted +-0.2 m sideways
   timing_offset_s: 0.5   # obstacle starts 0..0.5 s late
+
+# Batch study (issue 5): read by `sidestep experiment headon` and `sidestep reproduce`.
+experiment:
+  name: headon
+  trials: 200            # paper Sec. IV-A-2: 200 runs per method per obstacle speed
+  methods: [proposed, baseline]
+  seed: 1
+  sweep:
+    key: obstacles.0.speed   # applied as --set obstacles.0.speed=V
+    label: speed
+    unit: m/s
+    values: "0.4:1.2:0.1"    # 9 speeds
+  paper:
+    text: "head-on obstacle 0.4-1.2 m/s, robot 0.7 m/s, 30 s limit, 200 trials per speed per method: proposed 91.12 % overall; \"outperforms the baseline by 40.5 %\""
+    method: proposed
+    success_rate: 0.9112
+    margin: 0.405
+    margin_over: baseline

@@ -48,3 +48,14 @@ people:
   - {model: legs, route: [[3.5, 7.8]], speed: 0.0, heading: 1.5708}   # standing, top leg
   - {model: legs, route: [[7.2, 4.0]], speed: 0.0, heading: 3.1416}   # standing, middle leg
   - {model: legs, route: [[12.8, 0.3]], speed: 0.0, heading: -1.5708} # standing, bottom leg
+
+# Batch study (issue 5): read by `sidestep experiment person` and `sidestep reproduce`.
+experiment:
+  name: person
+  trials: 50             # paper Sec. IV-A-1c: 50 simulations
+  methods: [proposed]
+  seed: 1
+  paper:
+    text: "1 walking person at 0.5 m/s + standing persons, robot 0.75 m/s, 50 trials: 47 of 50 succeed (94 %)"
+    method: proposed
+    success_rate: 0.94

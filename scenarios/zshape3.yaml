@@ -44,3 +44,13 @@ randomization:
     - {name: top,    min: [1.0, 6.8], max: [6.0, 9.2], count: 1, circle_fraction: 0.5, radius: [0.15, 0.35], side: [0.3, 0.6]}
     - {name: middle, min: [6.0, 1.0], max: [8.0, 7.0], count: 1, circle_fraction: 0.5, radius: [0.15, 0.35], side: [0.3, 0.6]}
     - {name: bottom, min: [8.0, -1.2], max: [13.0, 1.2], count: 1, circle_fraction: 0.5, radius: [0.15, 0.35], side: [0.3, 0.6]}
+
+# Batch study (issue 5): read by `sidestep experiment zshape3` and `sidestep reproduce`.
+experiment:
+  name: zshape3
+  trials: 50             # paper Sec. IV-A-1a: 50 trials per obstacle count
+  methods: [proposed]
+  seed: 1                # base seed of the per-trial seeds (bench/seed.hpp)
+  paper:
+    text: "Z-shape, 3 new obstacles, 22 m route, 50 trials: all shown runs succeed (no rate given)"
+    method: proposed
