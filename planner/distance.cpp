@@ -1,0 +1,68 @@
+#include "planner/distance.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sidestep::planner {
+
+namespace {
+PointDistance from_offset(const Vec2& offset, double shift) {
+  PointDistance out;
+  const double n = offset.norm();
+  out.distance = n - shift;
+  if (n > 1e-12) out.gradient = offset / n;
+  return out;
+}
+}  // namespace
+
+PointDistance distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double s = 0.0;
+  if (len2 > 1e-18) s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
+  return from_offset(p - (a + s * ab), 0.0);
+}
+
+PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radius) {
+  return from_offset(p - center, radius);
+}
+
+PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
+  const std::size_t n = v.size();
+  if (n == 0) return {std::numeric_limits<double>::infinity(), Vec2::Zero()};
+  if (n == 1) return from_offset(p - v[0], 0.0);
+  if (n == 2) return distance_to_segment(p, v[0], v[1]);
+  PointDistance best{std::numeric_limits<double>::infinity(), Vec2::Zero()};
+  bool inside = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2& b = v[(i + 1) % n];
+    const Vec2 ab = b - a;
+    const Vec2 ap = p - a;
+    if (ab.x() * ap.y() - ab.y() * ap.x() < 0.0) inside = false;  // right of a CCW edge
+    const PointDistance d = distance_to_segment(p, a, b);
+    if (d.distance < best.distance) best = d;
+  }
+  if (inside) {
+    best.distance = -best.distance;
+    best.gradient = -best.gradient;  // points outward from the nearest edge
+  }
+  return best;
+}
+
+double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obstacles, double t,
+                     bool predict_dynamic) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const CircleObstacle& c : obstacles.circles) {
+    const Vec2 center = (predict_dynamic && c.dynamic) ? Vec2(c.center + c.velocity * t) : c.center;
+    best = std::min(best, distance_to_circle(p, center, c.radius).distance);
+  }
+  for (const SegmentObstacle& s : obstacles.segments)
+    best = std::min(best, distance_to_segment(p, s.first_point, s.last_point).distance);
+  for (const PolygonObstacle& poly : obstacles.polygons)
+    best = std::min(best, distance_to_polygon(p, poly.vertices).distance);
+  return best - robot_radius;
+}
+
+}  // namespace sidestep::planner

@@ -1,0 +1,27 @@
+#pragma once
+/// Point-to-obstacle distances with their gradient, used by the TEB obstacle terms,
+/// the feasibility check and the tests. Eigen only.
+#include "planner/types.hpp"
+
+namespace sidestep::planner {
+
+/// Signed distance from a point to an obstacle's boundary and d(distance)/d(point).
+struct PointDistance {
+  double distance = 0.0;        ///< [m] > 0 outside, < 0 inside (polygons, circles)
+  Vec2 gradient = Vec2::Zero();  ///< unit vector (zero when undefined)
+};
+
+/// Distance from p to the segment [a, b].
+PointDistance distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
+/// Distance from p to a circle's rim (negative inside).
+PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radius);
+/// Distance from p to a convex polygon (1 vertex: point, 2: segment); negative inside.
+/// (Upstream TEB reports 0 inside a polygon; a signed depth keeps a gradient there.)
+PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& vertices);
+
+/// Smallest footprint clearance of a circular robot at `p` to every obstacle in the set,
+/// dynamic circles predicted at c + v t when predict_dynamic is true. [m]
+double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obstacles, double t,
+                     bool predict_dynamic);
+
+}  // namespace sidestep::planner

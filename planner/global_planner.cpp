@@ -1,0 +1,205 @@
+#include "planner/global_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+#include <tuple>
+
+namespace sidestep::planner {
+
+const char* to_string(GlobalPlanStatus s) {
+  switch (s) {
+    case GlobalPlanStatus::ok: return "ok";
+    case GlobalPlanStatus::start_blocked: return "start_blocked";
+    case GlobalPlanStatus::goal_blocked: return "goal_blocked";
+    case GlobalPlanStatus::no_path: return "no_path";
+  }
+  return "?";
+}
+
+GlobalPlanner::GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams& params)
+    : map_(map), params_(params) {
+  const int w = map_.width, h = map_.height;
+  const double res = map_.resolution;
+  cap_ = params_.inflation_radius + std::max(params_.cost_decay_dist, params_.shortcut_clearance) + res;
+  dist_.assign(static_cast<std::size_t>(w) * h, static_cast<float>(cap_));
+  // Stamp a disc of exact distances around every boundary occupied cell (an occupied
+  // cell with a free 4-neighbour); interior occupied cells are distance 0.
+  const int rc = static_cast<int>(std::ceil(cap_ / res));
+  for (int iy = 0; iy < h; ++iy) {
+    for (int ix = 0; ix < w; ++ix) {
+      if (!map_.is_occupied(ix, iy)) continue;
+      dist_[static_cast<std::size_t>(iy) * w + ix] = 0.0f;
+      const bool boundary = !map_.is_occupied(ix + 1, iy) || !map_.is_occupied(ix - 1, iy) ||
+                            !map_.is_occupied(ix, iy + 1) || !map_.is_occupied(ix, iy - 1);
+      if (!boundary) continue;
+      for (int dy = -rc; dy <= rc; ++dy) {
+        for (int dx = -rc; dx <= rc; ++dx) {
+          const int jx = ix + dx, jy = iy + dy;
+          if (!map_.in_bounds(jx, jy)) continue;
+          const float d = static_cast<float>(std::sqrt(double(dx * dx + dy * dy)) * res);
+          float& cell = dist_[static_cast<std::size_t>(jy) * w + jx];
+          if (d < cell) cell = d;
+        }
+      }
+    }
+  }
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  g_.assign(n, 0.0);
+  parent_.assign(n, -1);
+  stamp_.assign(n, 0u);
+  closed_.assign(n, 0);
+}
+
+double GlobalPlanner::obstacle_distance(int ix, int iy) const {
+  if (!map_.in_bounds(ix, iy)) return 0.0;
+  return dist_[static_cast<std::size_t>(iy) * map_.width + ix];
+}
+
+bool GlobalPlanner::inflated(int ix, int iy) const {
+  return obstacle_distance(ix, iy) < params_.inflation_radius;
+}
+
+bool GlobalPlanner::cell_of(const Vec2& p, int& ix, int& iy) const {
+  ix = static_cast<int>(std::floor((p.x() - map_.origin.x()) / map_.resolution));
+  iy = static_cast<int>(std::floor((p.y() - map_.origin.y()) / map_.resolution));
+  return map_.in_bounds(ix, iy);
+}
+
+Vec2 GlobalPlanner::center_of(int idx) const {
+  const int ix = idx % map_.width, iy = idx / map_.width;
+  return map_.origin + Vec2((ix + 0.5) * map_.resolution, (iy + 0.5) * map_.resolution);
+}
+
+bool GlobalPlanner::segment_clear(const Vec2& a, const Vec2& b, double min_dist) const {
+  const double len = (b - a).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(len / (0.5 * map_.resolution))));
+  for (int k = 0; k <= steps; ++k) {
+    const Vec2 p = a + (b - a) * (static_cast<double>(k) / steps);
+    int ix, iy;
+    if (!cell_of(p, ix, iy) || obstacle_distance(ix, iy) < min_dist) return false;
+  }
+  return true;
+}
+
+GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
+  GlobalPlanResult out;
+  int sx, sy, gx, gy;
+  if (!cell_of(start, sx, sy) || map_.is_occupied(sx, sy)) {
+    out.status = GlobalPlanStatus::start_blocked;
+    return out;
+  }
+  if (!cell_of(goal, gx, gy) || inflated(gx, gy)) {
+    out.status = GlobalPlanStatus::goal_blocked;
+    return out;
+  }
+  const int w = map_.width;
+  const double res = map_.resolution;
+  const int s_idx = sy * w + sx, g_idx = gy * w + gx;
+  if (++generation_ == 0) {  // wrapped: clear stamps once
+    std::fill(stamp_.begin(), stamp_.end(), 0u);
+    generation_ = 1;
+  }
+  auto heuristic = [&](int ix, int iy) {
+    const double dx = std::abs(ix - gx), dy = std::abs(iy - gy);
+    return res * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
+  };
+  auto clearance_cost = [&](int idx) {
+    const double d = dist_[static_cast<std::size_t>(idx)] - params_.inflation_radius;
+    if (params_.cost_decay_dist <= 0.0 || d >= params_.cost_decay_dist) return 0.0;
+    return params_.clearance_cost_weight * (1.0 - std::max(d, 0.0) / params_.cost_decay_dist);
+  };
+  using Entry = std::tuple<double, double, int>;  // f, h (tie-break), idx: a total order
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  stamp_[s_idx] = generation_;
+  closed_[s_idx] = 0;
+  g_[s_idx] = 0.0;
+  parent_[s_idx] = -1;
+  open.emplace(heuristic(sx, sy), heuristic(sx, sy), s_idx);
+  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  bool found = false;
+  while (!open.empty()) {
+    const auto [f, h, idx] = open.top();
+    open.pop();
+    if (closed_[idx]) continue;
+    closed_[idx] = 1;
+    ++out.expanded;
+    if (idx == g_idx) {
+      found = true;
+      break;
+    }
+    const int ix = idx % w, iy = idx / w;
+    const bool here_inflated = inflated(ix, iy);
+    for (int k = 0; k < 8; ++k) {
+      const int jx = ix + kDx[k], jy = iy + kDy[k];
+      if (map_.is_occupied(jx, jy)) continue;
+      const int j = jy * w + jx;
+      // Inflated cells are forbidden, except to leave them (start near a wall).
+      if (inflated(jx, jy) && !(here_inflated && dist_[j] >= dist_[idx])) continue;
+      if (k >= 4 && (map_.is_occupied(ix + kDx[k], iy) || map_.is_occupied(ix, iy + kDy[k]))) continue;
+      const double step = (k >= 4 ? std::sqrt(2.0) : 1.0) * res;
+      const double g_new = g_[idx] + step * (1.0 + clearance_cost(j));
+      if (stamp_[j] != generation_) {
+        stamp_[j] = generation_;
+        closed_[j] = 0;
+      } else if (closed_[j] || g_new >= g_[j]) {
+        continue;
+      }
+      g_[j] = g_new;
+      parent_[j] = idx;
+      const double hj = heuristic(jx, jy);
+      open.emplace(g_new + hj, hj, j);
+    }
+  }
+  if (!found) {
+    out.status = GlobalPlanStatus::no_path;
+    return out;
+  }
+  std::vector<Vec2> raw;
+  for (int idx = g_idx; idx != -1; idx = parent_[idx]) raw.push_back(center_of(idx));
+  std::reverse(raw.begin(), raw.end());
+  raw.front() = start;
+  raw.back() = goal;
+  out.path = resample_and_smooth(prune(raw));
+  for (std::size_t i = 1; i < out.path.size(); ++i) out.length += (out.path[i] - out.path[i - 1]).norm();
+  out.status = GlobalPlanStatus::ok;
+  return out;
+}
+
+std::vector<Vec2> GlobalPlanner::prune(const std::vector<Vec2>& raw) const {
+  // Greedy line of sight: from each kept waypoint advance while the chord to the next raw
+  // point keeps inflation_radius + shortcut_clearance; the next raw point is always allowed.
+  const double min_dist = params_.inflation_radius + params_.shortcut_clearance;
+  std::vector<Vec2> out{raw.front()};
+  std::size_t i = 0;
+  while (i + 1 < raw.size()) {
+    std::size_t best = i + 1;
+    for (std::size_t j = i + 2; j < raw.size() && segment_clear(raw[i], raw[j], min_dist); ++j) best = j;
+    out.push_back(raw[best]);
+    i = best;
+  }
+  return out;
+}
+
+std::vector<Vec2> GlobalPlanner::resample_and_smooth(const std::vector<Vec2>& pruned) const {
+  std::vector<Vec2> pts{pruned.front()};
+  const double ds = params_.waypoint_spacing;
+  for (std::size_t i = 1; i < pruned.size(); ++i) {
+    const Vec2 a = pruned[i - 1], b = pruned[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / ds)));
+    for (int k = 1; k <= n; ++k) pts.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  for (int pass = 0; pass < params_.smoothing_iterations; ++pass) {
+    for (std::size_t i = 1; i + 1 < pts.size(); ++i) {
+      const Vec2 target = 0.5 * (pts[i - 1] + pts[i + 1]);
+      const Vec2 moved = pts[i] + params_.smoothing_weight * (target - pts[i]);
+      int ix, iy;
+      if (cell_of(moved, ix, iy) && !inflated(ix, iy)) pts[i] = moved;
+    }
+  }
+  return pts;
+}
+
+}  // namespace sidestep::planner

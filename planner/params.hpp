@@ -1,0 +1,125 @@
+#pragma once
+/// sidestep::planner::PlannerParams: the ONE params struct of planner/ (global planner,
+/// compact TEB, rolling costmap, costmap converter). Every field: default, unit, source.
+/// Sources: teb_local_planner (noetic, TebConfig / TebLocalPlannerReconfigure.cfg),
+/// costmap_2d (ObstacleLayer, Costmap2DROS), costmap_converter (CostmapToPolygonsDBSMCCH),
+/// global_planner / navfn. Facts in ../shared/reference/anchors.md.
+/// A "CHANGED" note marks a value that differs from upstream, with the reason.
+#include <numbers>
+
+namespace sidestep::planner {
+
+/// The robot the planner drives. Defaults: Turtlebot-2 (Kobuki), anchors.md "Hardware".
+struct RobotLimits {
+  double radius = 0.177;                 ///< [m] circular footprint (TEB footprint_model type "circular", radius)
+  double max_v = 0.7;                    ///< [m/s] TEB max_vel_x; CHANGED from 0.4: Turtlebot-2 / paper's 0.7 m/s
+  double max_v_backwards = 0.2;          ///< [m/s] TEB max_vel_x_backwards, upstream 0.2
+  double max_omega = std::numbers::pi;   ///< [rad/s] TEB max_vel_theta; CHANGED from 0.3: Kobuki max ~pi
+  double acc_v = 1.0;                    ///< [m/s^2] TEB acc_lim_x; CHANGED from 0.5: Turtlebot-2 limit
+  double acc_omega = 2.0;                ///< [rad/s^2] TEB acc_lim_theta; CHANGED from 0.5: Turtlebot-2 limit
+};
+
+/// A* on the known map (ROS global_planner with use_dijkstra=false, 8-connected).
+struct GlobalPlannerParams {
+  double inflation_radius = 0.177;  ///< [m] obstacles grown by the robot radius (costmap_2d inscribed radius)
+  double clearance_cost_weight = 2.0;  ///< [1] extra cost per cell for cells within cost_decay_dist of a wall;
+                                       ///< like costmap_2d's inflation cost; 0 = pure shortest path
+  double cost_decay_dist = 0.3;     ///< [m] beyond the inflated obstacle; CHANGED from inflation_radius 0.55
+                                    ///< (costmap_2d) because the Z-map corridors are narrow
+  double shortcut_clearance = 0.15;  ///< [m] pruning: a shortcut between waypoints must keep this much beyond
+                                     ///< inflation_radius (own choice; keeps pruned corners off the walls)
+  int smoothing_iterations = 10;     ///< [1] fixed passes of Laplacian smoothing after pruning (own choice)
+  double smoothing_weight = 0.25;    ///< [1] per pass: point moves this fraction toward its neighbours' mean
+  double waypoint_spacing = 0.1;     ///< [m] output path resampled at this arc-length step
+};
+
+/// Compact TEB (Rösmann et al.; teb_local_planner names).
+struct TebParams {
+  // --- trajectory ---
+  double dt_ref = 0.3;             ///< [s] dt_ref, upstream 0.3
+  double dt_hysteresis = 0.1;      ///< [s] dt_hysteresis, upstream 0.1
+  int min_samples = 3;             ///< [1] min_samples, upstream 3
+  int max_samples = 60;            ///< [1] max_samples; CHANGED from 500: bounds per-cycle cost (a 3 m band
+                                   ///< at 0.7 m/s has ~15 poses; 60 only binds while waiting)
+  double max_global_plan_lookahead_dist = 3.0;  ///< [m] upstream cfg 1.0, common configs 3.0 (issue 4)
+  double global_plan_viapoint_sep = 0.5;  ///< [m] via-points on the global path; CHANGED from -1 (off):
+                                          ///< issue 4 asks the band to follow the global path
+  double force_reinit_new_goal_dist = 1.0;  ///< [m] force_reinit_new_goal_dist, upstream 1.0
+  // --- obstacles ---
+  double min_obstacle_dist = 0.25;  ///< [m] footprint-to-obstacle clearance; CHANGED from 0.5 (meant for the
+                                    ///< default "point" footprint): circular footprint, value of the
+                                    ///< teb_local_planner_tutorials diff-drive config; tracked circles already
+                                    ///< carry radius_enlargement
+  double inflation_dist = 0.6;      ///< [m] inflation_dist, upstream 0.6
+  double dynamic_obstacle_inflation_dist = 0.6;  ///< [m] upstream 0.6
+  bool include_dynamic_obstacles = true;  ///< predict circles at c + v t_i; upstream default false (experimental),
+                                          ///< CHANGED: the paper's method is exactly this
+  double obstacle_association_force_inclusion_factor = 1.5;  ///< [1] upstream 1.5
+  double obstacle_association_cutoff_factor = 5.0;           ///< [1] upstream 5
+  // --- optimization ---
+  int no_inner_iterations = 5;     ///< [1] upstream 5 (LM iterations per outer loop)
+  int no_outer_iterations = 4;     ///< [1] upstream 4 (resize + weight adaptation loops)
+  double penalty_epsilon = 0.05;   ///< [m|m/s|...] penalty_epsilon (anchors.md 0.05)
+  double weight_max_vel_x = 2.0;   ///< [1] upstream 2
+  double weight_max_vel_theta = 1.0;  ///< [1] upstream 1
+  double weight_acc_lim_x = 1.0;   ///< [1] upstream 1
+  double weight_acc_lim_theta = 1.0;  ///< [1] upstream 1
+  double weight_kinematics_nh = 1000.0;  ///< [1] upstream 1000
+  double weight_kinematics_forward_drive = 1.0;  ///< [1] upstream 1
+  double weight_optimaltime = 1.0;  ///< [1] upstream 1
+  double weight_obstacle = 50.0;    ///< [1] upstream 50
+  double weight_inflation = 0.1;    ///< [1] upstream 0.1
+  double weight_dynamic_obstacle = 50.0;  ///< [1] upstream 50
+  double weight_dynamic_obstacle_inflation = 0.1;  ///< [1] upstream 0.1
+  double weight_viapoint = 1.0;     ///< [1] upstream 1
+  double weight_adapt_factor = 2.0;  ///< [1] obstacle weights x this per outer loop, upstream 2
+  double convergence_rel_tol = 1e-3;  ///< [1] inner loop stops when the cost falls by less than this fraction
+                                      ///< (g2o stops on a tiny step; deterministic, no wall clock)
+  // --- homotopy classes ---
+  bool enable_homotopy_class_planning = true;  ///< upstream true
+  int max_number_classes = 5;        ///< [1] upstream 5 (anchors: some configs 4)
+  double selection_cost_hysteresis = 0.9;  ///< [1] the kept band's cost is scaled by this when comparing;
+                                           ///< CHANGED from 1.0 (= no hysteresis): issue 4 asks for hysteresis
+  double selection_obst_cost_scale = 100.0;  ///< [1] obstacle terms scaled in the selection cost, upstream 100
+  double homotopy_obstacle_max_path_dist = 1.5;  ///< [m] obstacles within this of the path ahead spawn
+                                                 ///< left/right candidates (upstream: roadmap region)
+  int homotopy_max_obstacles = 3;    ///< [1] nearest such obstacles considered for new classes
+  // --- feasibility and goal ---
+  int feasibility_check_no_poses = 5;  ///< [1] upstream 5
+  double xy_goal_tolerance = 0.2;   ///< [m] upstream 0.2: stop when this close to the final goal
+  double control_period = 0.1;      ///< [s] command period (sidestep's 10 Hz loop); the command's change from
+                                    ///< the current (v, omega) is limited to acc * control_period (the Kobuki's
+                                    ///< velocity smoother does this on the robot); <= 0 disables
+  double recovery_omega_fraction = 0.5;  ///< [1] recovery rotates in place at this x max_omega (move_base
+                                         ///< rotate recovery); own choice
+};
+
+/// Rolling local costmap (costmap_2d ObstacleLayer, rolling_window true).
+struct CostmapParams {
+  double width = 6.0;        ///< [m] window side; costmap_2d local costmap common config 6 x 6 (issue 4)
+  double height = 6.0;       ///< [m]
+  double resolution = 0.05;  ///< [m] cell side, upstream local-costmap configs 0.05
+  double obstacle_range = 2.5;   ///< [m] obstacle_range: hits farther are not marked, upstream 2.5
+  double raytrace_range = 3.0;   ///< [m] raytrace_range: clearing ray length, upstream 3.0
+  bool use_static_map = true;    ///< static_layer: known-map cells in the window stay lethal (ROS local
+                                 ///< costmaps commonly include it; the converter then sees the walls)
+};
+
+/// costmap_converter::CostmapToPolygonsDBSMCCH.
+struct ConverterParams {
+  double cluster_max_distance = 0.4;  ///< [m] DBSCAN eps, upstream 0.4
+  int cluster_min_pts = 2;            ///< [1] DBSCAN min points (incl. itself), upstream 2
+  int cluster_max_pts = 30;           ///< [1] clusters are capped at this size, upstream 30
+  double convex_hull_min_pt_separation = 0.1;  ///< [m] hull vertices closer than this are merged, upstream 0.1
+};
+
+/// The planner module's parameters.
+struct PlannerParams {
+  RobotLimits robot;
+  GlobalPlannerParams global;
+  TebParams teb;
+  CostmapParams costmap;
+  ConverterParams converter;
+};
+
+}  // namespace sidestep::planner

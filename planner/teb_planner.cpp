@@ -1,0 +1,396 @@
+#include "planner/teb_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "planner/distance.hpp"
+
+namespace sidestep::planner {
+
+namespace {
+
+constexpr double kMaxHomotopyObstacleExtent = 1.0;  ///< [m] larger obstacles (walls) spawn no classes
+
+/// Arc-length parametrised polyline helpers.
+std::vector<double> arc_lengths(const std::vector<Vec2>& path) {
+  std::vector<double> s(path.size(), 0.0);
+  for (std::size_t i = 1; i < path.size(); ++i) s[i] = s[i - 1] + (path[i] - path[i - 1]).norm();
+  return s;
+}
+
+Vec2 point_at(const std::vector<Vec2>& path, const std::vector<double>& s, double at) {
+  if (at <= 0.0) return path.front();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (s[i] >= at) {
+      const double seg = s[i] - s[i - 1];
+      const double u = seg > 1e-12 ? (at - s[i - 1]) / seg : 0.0;
+      return path[i - 1] + u * (path[i] - path[i - 1]);
+    }
+  }
+  return path.back();
+}
+
+std::vector<Vec2> densify(const std::vector<Vec2>& path, double step) {
+  std::vector<Vec2> out{path.front()};
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], b = path[i];
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int k = 1; k <= n; ++k) out.push_back(a + (b - a) * (static_cast<double>(k) / n));
+  }
+  return out;
+}
+
+/// Closest point on the polyline: arc length and signed lateral offset (+ left).
+void project(const std::vector<Vec2>& path, const std::vector<double>& s, const Vec2& q, double& s_out,
+             double& lateral, double& dist) {
+  dist = std::numeric_limits<double>::infinity();
+  s_out = 0.0;
+  lateral = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], ab = path[i] - path[i - 1];
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 1e-18 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 c = a + u * ab;
+    const double d = (q - c).norm();
+    if (d < dist) {
+      dist = d;
+      s_out = s[i - 1] + u * (s[i] - s[i - 1]);
+      const Vec2 rel = q - a;
+      lateral = (ab.x() * rel.y() - ab.y() * rel.x()) >= 0.0 ? d : -d;
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Vec2> lookahead_path(const std::vector<Vec2>& path, const Vec2& position, double lookahead) {
+  if (path.empty()) return {};
+  if (path.size() == 1) return {position, path.front()};
+  // Closest point on the polyline (segments, not just vertices).
+  std::size_t seg = 0;
+  Vec2 closest = path.front();
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Vec2 a = path[i - 1], ab = path[i] - path[i - 1];
+    const double len2 = ab.squaredNorm();
+    const double u = len2 > 1e-18 ? std::clamp((position - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 c = a + u * ab;
+    const double d = (c - position).squaredNorm();
+    if (d < best) { best = d; closest = c; seg = i; }
+  }
+  std::vector<Vec2> out{closest};
+  double length = 0.0;
+  for (std::size_t i = seg; i < path.size(); ++i) {
+    const Vec2 from = out.back();
+    const double step = (path[i] - from).norm();
+    if (length + step > lookahead) {
+      const double u = step > 1e-12 ? (lookahead - length) / step : 0.0;
+      out.push_back(from + u * (path[i] - from));
+      break;
+    }
+    length += step;
+    if (step > 1e-9) out.push_back(path[i]);
+  }
+  return out;
+}
+
+TebPlanner::TebPlanner(const PlannerParams& params) : TebPlanner(params, params.robot) {}
+
+TebPlanner::TebPlanner(const PlannerParams& params, const RobotLimits& robot)
+    : params_(params), optimizer_(params.teb, robot) {
+  params_.robot = robot;
+}
+
+void TebPlanner::reset() {
+  candidates_.clear();
+  selected_ = -1;
+}
+
+std::vector<Band> TebPlanner::candidate_bands() const {
+  std::vector<Band> out;
+  for (const Candidate& c : candidates_) out.push_back(c.band);
+  return out;
+}
+
+std::vector<TebPlanner::HomotopyPoint> TebPlanner::homotopy_points(const std::vector<Vec2>& path,
+                                                                   const ObstacleSet& obstacles) const {
+  const TebParams& teb = params_.teb;
+  const std::vector<double> s = arc_lengths(path);
+  struct Ranked { double s; HomotopyPoint hp; };
+  std::vector<Ranked> ranked;
+  auto consider = [&](const Vec2& point, double radius) {
+    if (radius > kMaxHomotopyObstacleExtent) return;
+    double sp, lat, dist;
+    project(path, s, point, sp, lat, dist);
+    if (dist - radius > teb.homotopy_obstacle_max_path_dist) return;
+    if (sp <= 1e-9 && path.size() >= 2 && (point - path.front()).dot(path[1] - path.front()) < 0.0) return;  // behind
+    ranked.push_back({sp, {point, radius}});
+  };
+  const double total = s.empty() ? 0.0 : s.back();
+  for (const CircleObstacle& c : obstacles.circles) {
+    Vec2 at = c.center;
+    if (c.dynamic && teb.include_dynamic_obstacles && c.velocity.squaredNorm() > 0.0) {
+      // Where the robot, driving the path at max_v, comes closest to the moving obstacle.
+      double best = std::numeric_limits<double>::infinity();
+      const double horizon = total / params_.robot.max_v + 1.0;
+      for (double t = 0.0; t <= horizon; t += 0.1) {
+        const Vec2 o = c.center + c.velocity * t;
+        const double d = (point_at(path, s, params_.robot.max_v * t) - o).norm();
+        if (d < best) { best = d; at = o; }
+      }
+    }
+    consider(at, c.radius);
+  }
+  for (const SegmentObstacle& seg : obstacles.segments)
+    consider(0.5 * (seg.first_point + seg.last_point), 0.5 * (seg.last_point - seg.first_point).norm());
+  for (const PolygonObstacle& poly : obstacles.polygons) {
+    if (poly.vertices.empty()) continue;
+    Vec2 c = Vec2::Zero();
+    for (const Vec2& v : poly.vertices) c += v;
+    c /= static_cast<double>(poly.vertices.size());
+    double r = 0.0;
+    for (const Vec2& v : poly.vertices) r = std::max(r, (v - c).norm());
+    consider(c, r);
+  }
+  std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) { return a.s < b.s; });
+  std::vector<HomotopyPoint> out;
+  for (const Ranked& r : ranked) {
+    if (static_cast<int>(out.size()) >= teb.homotopy_max_obstacles) break;
+    out.push_back(r.hp);
+  }
+  return out;
+}
+
+std::vector<double> TebPlanner::signature(const Band& band, const std::vector<HomotopyPoint>& points) const {
+  // Winding angle of the band around each point (an H-signature for point obstacles):
+  // bands passing on opposite sides differ by about 2 pi.
+  std::vector<double> sig;
+  sig.reserve(points.size());
+  for (const HomotopyPoint& hp : points) {
+    double w = 0.0;
+    double prev = std::atan2(band.poses.front().y - hp.point.y(), band.poses.front().x - hp.point.x());
+    for (std::size_t k = 1; k < band.size(); ++k) {
+      const double a = std::atan2(band.poses[k].y - hp.point.y(), band.poses[k].x - hp.point.x());
+      w += wrap_angle(a - prev);
+      prev = a;
+    }
+    sig.push_back(w);
+  }
+  return sig;
+}
+
+namespace {
+bool same_class(const std::vector<double>& a, const std::vector<double>& b) {
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::abs(a[k] - b[k]) >= std::numbers::pi) return false;
+  return true;
+}
+}  // namespace
+
+bool TebPlanner::feasible(const Band& band, const ObstacleSet& obstacles) const {
+  // Poses 1..K and the midpoints before them, dynamic obstacles at their times. A pose
+  // inside an obstacle is accepted only when it is shallower than the robot is now
+  // (moving out of an enlarged obstacle margin is allowed, moving deeper never).
+  const bool dyn = params_.teb.include_dynamic_obstacles;
+  const double r = params_.robot.radius;
+  const double now = min_clearance(band.poses.front().position(), r, obstacles, 0.0, dyn);
+  const std::size_t k_max = std::min(band.size(), static_cast<std::size_t>(params_.teb.feasibility_check_no_poses) + 1);
+  double t = 0.0;
+  for (std::size_t k = 1; k < k_max; ++k) {
+    const Vec2 a = band.poses[k - 1].position(), b = band.poses[k].position();
+    const double dt = band.dts[k - 1];
+    const double c_mid = min_clearance(0.5 * (a + b), r, obstacles, t + 0.5 * dt, dyn);
+    t += dt;
+    const double c_end = min_clearance(b, r, obstacles, t, dyn);
+    for (double c : {c_mid, c_end})
+      if (c < 0.0 && c < now) return false;
+  }
+  return true;
+}
+
+VelocityCommand TebPlanner::command_from(const Band& band) const {
+  const BandPose& a = band.poses[0];
+  const BandPose& b = band.poses[1];
+  const double dt = std::max(band.dts[0], 1e-3);
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double sign = (dx * std::cos(a.theta) + dy * std::sin(a.theta)) >= 0.0 ? 1.0 : -1.0;
+  VelocityCommand cmd;
+  cmd.v = std::clamp(sign * std::hypot(dx, dy) / dt, -params_.robot.max_v_backwards, params_.robot.max_v);
+  cmd.omega = std::clamp(wrap_angle(b.theta - a.theta) / dt, -params_.robot.max_omega, params_.robot.max_omega);
+  return cmd;
+}
+
+LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& global_path,
+                           const ObstacleSet& obstacles) {
+  stats_ = {};
+  LocalPlan out;
+  out.trajectory.push_back({state.position, state.theta, 0.0});
+  if (global_path.empty()) {
+    out.status = PlanStatus::no_global_path;
+    return out;
+  }
+  const TebParams& teb = params_.teb;
+  const RobotLimits& robot = params_.robot;
+  if ((global_path.back() - state.position).norm() < teb.xy_goal_tolerance) {
+    reset();  // goal reached: stop, decelerating at the limits
+    stats_.feasible = true;
+    const double dv = teb.control_period > 0.0 ? robot.acc_v * teb.control_period : 1e9;
+    const double dw = teb.control_period > 0.0 ? robot.acc_omega * teb.control_period : 1e9;
+    out.command.v = state.v > 0.0 ? std::max(0.0, state.v - dv) : std::min(0.0, state.v + dv);
+    out.command.omega = state.omega > 0.0 ? std::max(0.0, state.omega - dw) : std::min(0.0, state.omega + dw);
+    return out;
+  }
+  std::vector<Vec2> local = lookahead_path(global_path, state.position, teb.max_global_plan_lookahead_dist);
+  if (local.size() < 2 || (local.back() - state.position).norm() < 1e-6) local = {state.position, global_path.back()};
+  const BandPose start{state.position.x(), state.position.y(), state.theta};
+  const Vec2 g = local.back();
+  const Vec2 g_prev = local.size() >= 2 ? local[local.size() - 2] : state.position;
+  const BandPose goal{g.x(), g.y(), std::atan2(g.y() - g_prev.y(), g.x() - g_prev.x())};
+  if (!candidates_.empty() && (g - last_goal_).norm() > teb.force_reinit_new_goal_dist) reset();
+  last_goal_ = g;
+
+  TebProblem problem;
+  problem.obstacles = &obstacles;
+  problem.start_v = state.v;
+  problem.start_omega = state.omega;
+  if (teb.global_plan_viapoint_sep > 0.0) {
+    const std::vector<double> s = arc_lengths(local);
+    for (double at = teb.global_plan_viapoint_sep; at < s.back() - teb.global_plan_viapoint_sep;
+         at += teb.global_plan_viapoint_sep)
+      problem.via_points.push_back(point_at(local, s, at));
+  }
+
+  // Warm start the kept bands.
+  {
+    std::vector<Candidate> kept;
+    int new_selected = -1;
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      if (!update_and_prune(candidates_[i].band, start, goal, teb)) continue;
+      if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
+      kept.push_back(std::move(candidates_[i]));
+    }
+    candidates_ = std::move(kept);
+    selected_ = new_selected;
+  }
+  const int max_classes = teb.enable_homotopy_class_planning ? std::max(1, teb.max_number_classes) : 1;
+  const std::vector<HomotopyPoint> hps =
+      teb.enable_homotopy_class_planning ? homotopy_points(local, obstacles) : std::vector<HomotopyPoint>{};
+  std::vector<std::vector<double>> sigs;
+  for (const Candidate& c : candidates_) sigs.push_back(signature(c.band, hps));
+  auto try_add = [&](Band band, bool from_global) {
+    if (static_cast<int>(candidates_.size()) >= max_classes) return;
+    std::vector<double> sig = signature(band, hps);
+    for (const auto& other : sigs)
+      if (same_class(sig, other)) return;
+    candidates_.push_back({std::move(band), from_global, 0.0});
+    sigs.push_back(std::move(sig));
+  };
+  try_add(init_band_along_path(local, start, goal, teb, robot), true);
+  if (!hps.empty()) {
+    const std::vector<Vec2> dense = densify(local, 0.1);
+    const std::vector<double> s = arc_lengths(dense);
+    for (const HomotopyPoint& hp : hps) {
+      double sp, lat, dist;
+      project(dense, s, hp.point, sp, lat, dist);
+      const double needed = hp.radius + robot.radius + teb.min_obstacle_dist + 0.1;
+      const double half_width = std::max(1.0, 2.0 * needed);
+      for (double shift : {lat + needed, lat - needed}) {
+        std::vector<Vec2> seed = dense;
+        for (std::size_t i = 1; i + 1 < seed.size(); ++i) {
+          const double u = (s[i] - sp) / half_width;
+          if (std::abs(u) >= 1.0) continue;
+          const Vec2 tangent = (dense[i + 1] - dense[i - 1]).normalized();
+          const double bump = std::cos(0.5 * std::numbers::pi * u);
+          seed[i] += Vec2(-tangent.y(), tangent.x()) * (shift * bump * bump);
+        }
+        try_add(init_band_along_path(seed, start, goal, teb, robot), false);
+      }
+    }
+  }
+
+  // Optimize every candidate, then drop duplicates that converged into one class.
+  for (Candidate& c : candidates_) {
+    const TebOptimizeStats st = optimizer_.optimize(c.band, problem);
+    stats_.iterations += st.iterations;
+    stats_.solves += st.solves;
+    ++stats_.candidates;
+    c.cost = optimizer_.evaluate_cost(c.band, problem).total(teb.selection_obst_cost_scale);
+  }
+  {
+    std::vector<std::vector<double>> final_sigs;
+    for (const Candidate& c : candidates_) final_sigs.push_back(signature(c.band, hps));
+    std::vector<char> drop(candidates_.size(), 0);
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      for (std::size_t j = i + 1; j < candidates_.size(); ++j) {
+        if (drop[i] || drop[j] || !same_class(final_sigs[i], final_sigs[j])) continue;
+        const bool keep_i = static_cast<int>(i) == selected_ ||
+                            (static_cast<int>(j) != selected_ && candidates_[i].cost <= candidates_[j].cost);
+        drop[keep_i ? j : i] = 1;
+      }
+    }
+    std::vector<Candidate> kept;
+    int new_selected = -1;
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      if (drop[i]) continue;
+      if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
+      kept.push_back(std::move(candidates_[i]));
+    }
+    candidates_ = std::move(kept);
+    selected_ = new_selected;
+  }
+  for (const Candidate& c : candidates_)
+    if (c.from_global_path) stats_.single_band_cost = c.cost;
+
+  // Selection with hysteresis, then the feasibility check in cost order.
+  std::vector<int> order(candidates_.size());
+  std::vector<double> score(candidates_.size());
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    order[i] = static_cast<int>(i);
+    score[i] = candidates_[i].cost * (static_cast<int>(i) == selected_ ? teb.selection_cost_hysteresis : 1.0);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return score[a] < score[b]; });
+  int chosen = -1;
+  for (int i : order) {
+    if (feasible(candidates_[static_cast<std::size_t>(i)].band, obstacles)) {
+      chosen = i;
+      break;
+    }
+  }
+  out.iterations = stats_.iterations;
+  if (chosen < 0) {
+    // Recovery: stop, rotate in place toward the path, start cold next cycle.
+    const double heading_error =
+        wrap_angle(std::atan2(g.y() - state.position.y(), g.x() - state.position.x()) - state.theta);
+    out.command.v = 0.0;
+    out.command.omega = std::abs(heading_error) > 0.1
+                            ? std::copysign(teb.recovery_omega_fraction * robot.max_omega, heading_error)
+                            : 0.0;
+    out.status = PlanStatus::recovering;
+    reset();
+    return out;
+  }
+  selected_ = chosen;
+  const Band& band = candidates_[static_cast<std::size_t>(chosen)].band;
+  stats_.selected = chosen;
+  stats_.selected_cost = candidates_[static_cast<std::size_t>(chosen)].cost;
+  stats_.feasible = true;
+  stats_.band_poses = static_cast<int>(band.size());
+  out.command = command_from(band);
+  if (teb.control_period > 0.0) {  // acceleration saturation relative to the current state
+    const double dv = robot.acc_v * teb.control_period, dw = robot.acc_omega * teb.control_period;
+    out.command.v = std::clamp(out.command.v, state.v - dv, state.v + dv);
+    out.command.omega = std::clamp(out.command.omega, state.omega - dw, state.omega + dw);
+    out.command.v = std::clamp(out.command.v, -robot.max_v_backwards, robot.max_v);
+    out.command.omega = std::clamp(out.command.omega, -robot.max_omega, robot.max_omega);
+  }
+  out.status = PlanStatus::ok;
+  out.trajectory.clear();
+  const std::vector<double> times = band.pose_times();
+  for (std::size_t k = 0; k < band.size(); ++k)
+    out.trajectory.push_back({band.poses[k].position(), band.poses[k].theta, times[k]});
+  return out;
+}
+
+}  // namespace sidestep::planner

@@ -1,0 +1,80 @@
+#pragma once
+/// TebPlanner: the compact TEB local planner with alternatives in distinct topologies
+/// (teb_local_planner's HomotopyClassPlanner, simplified). One plan() per control cycle:
+///  1. cut the global path to max_global_plan_lookahead_dist, place via-points on it;
+///  2. warm-start the kept candidate bands (prune passed poses, new start and goal);
+///  3. seed new candidates passing left and right of the nearest obstacles near the path,
+///     keep one band per topology class (winding angle around each such obstacle), at
+///     most max_number_classes;
+///  4. optimize every candidate (TebOptimizer), pick the cheapest, the kept choice's cost
+///     scaled by selection_cost_hysteresis;
+///  5. check the first feasibility_check_no_poses poses (and the midpoints between them)
+///     against the obstacles (dynamic ones predicted at t_i); when the best band fails,
+///     take the next feasible candidate; when none is feasible: RECOVERY = stop (v = 0)
+///     and rotate in place toward the path at recovery_omega_fraction * max_omega (safe
+///     for a circular footprint), reset all bands, status `recovering`;
+///  6. command (v, omega) from the first band segment, saturated to the velocity limits and to
+///     acc * control_period around the current (v, omega).
+/// Deterministic: fixed iteration counts, no wall clock, no randomness.
+#include <vector>
+
+#include "planner/params.hpp"
+#include "planner/teb_band.hpp"
+#include "planner/teb_optimizer.hpp"
+#include "planner/types.hpp"
+
+namespace sidestep::planner {
+
+/// Per-cycle statistics of the last plan() call.
+struct TebPlanStats {
+  int candidates = 0;          ///< bands optimized this cycle
+  int iterations = 0;          ///< LM iterations summed over candidates (= LocalPlan::iterations)
+  int solves = 0;              ///< linear solves summed over candidates
+  int selected = -1;           ///< index of the chosen candidate, -1 when recovering
+  double selected_cost = 0.0;  ///< its selection cost
+  double single_band_cost = 0.0;  ///< selection cost of the candidate seeded on the global path
+  bool feasible = false;       ///< the commanded band passed the feasibility check
+  int band_poses = 0;          ///< poses in the chosen band
+};
+
+class TebPlanner {
+ public:
+  explicit TebPlanner(const PlannerParams& params = {});
+  TebPlanner(const PlannerParams& params, const RobotLimits& robot);
+
+  /// One control cycle; global_path runs from near the robot to the final goal.
+  LocalPlan plan(const RobotState& state, const std::vector<Vec2>& global_path, const ObstacleSet& obstacles);
+  /// Forgets every band (next plan() starts cold).
+  void reset();
+
+  const TebPlanStats& last_stats() const { return stats_; }
+  /// Candidate bands after the last plan(), for rendering and tests.
+  std::vector<Band> candidate_bands() const;
+  const PlannerParams& params() const { return params_; }
+
+ private:
+  struct Candidate {
+    Band band;
+    bool from_global_path = false;  ///< seeded on the unmodified global path
+    double cost = 0.0;
+  };
+  struct HomotopyPoint { Vec2 point; double radius; };
+
+  std::vector<HomotopyPoint> homotopy_points(const std::vector<Vec2>& local_path, const ObstacleSet& obstacles) const;
+  std::vector<double> signature(const Band& band, const std::vector<HomotopyPoint>& points) const;
+  bool feasible(const Band& band, const ObstacleSet& obstacles) const;
+  VelocityCommand command_from(const Band& band) const;
+
+  PlannerParams params_;
+  TebOptimizer optimizer_;
+  std::vector<Candidate> candidates_;
+  int selected_ = -1;  ///< index into candidates_ of last cycle's choice
+  Vec2 last_goal_ = Vec2::Zero();
+  TebPlanStats stats_;
+};
+
+/// The part of `path` from its point closest to `position` forward until
+/// `lookahead` [m] of arc length (teb transformGlobalPlan, max_global_plan_lookahead_dist).
+std::vector<Vec2> lookahead_path(const std::vector<Vec2>& path, const Vec2& position, double lookahead);
+
+}  // namespace sidestep::planner

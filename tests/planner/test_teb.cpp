@@ -1,0 +1,228 @@
+// Tests of the compact TEB: derivatives, closed loop on an empty map, static and
+// dynamic obstacles, warm start, alternatives.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "planner/distance.hpp"
+#include "planner/teb_optimizer.hpp"
+#include "planner/teb_planner.hpp"
+
+using namespace sidestep::planner;
+
+namespace {
+
+struct LoopResult {
+  bool reached = false;
+  int cycles = 0;
+  double max_v = 0.0, max_omega = 0.0, max_acc = 0.0, max_acc_omega = 0.0;
+  double min_clearance = 1e9;  // footprint clearance to the obstacles (dynamic at sim time)
+};
+
+/// Closed loop at 10 Hz with exact unicycle integration of the command.
+LoopResult drive(TebPlanner& planner, RobotState state, const Vec2& goal, ObstacleSet obstacles, int max_cycles,
+                 double goal_tol = 0.25) {
+  LoopResult r;
+  const double dt = 0.1;
+  const std::vector<Vec2> path{state.position, goal};
+  for (int k = 0; k < max_cycles; ++k) {
+    const LocalPlan plan = planner.plan(state, path, obstacles);
+    const VelocityCommand c = plan.command;
+    r.max_v = std::max(r.max_v, std::abs(c.v));
+    r.max_omega = std::max(r.max_omega, std::abs(c.omega));
+    r.max_acc = std::max(r.max_acc, std::abs(c.v - state.v) / dt);
+    r.max_acc_omega = std::max(r.max_acc_omega, std::abs(c.omega - state.omega) / dt);
+    // integrate in 10 sub-steps
+    for (int s = 0; s < 10; ++s) {
+      state.position += Vec2(std::cos(state.theta), std::sin(state.theta)) * (c.v * dt / 10);
+      state.theta += c.omega * dt / 10;
+    }
+    state.v = c.v;
+    state.omega = c.omega;
+    for (CircleObstacle& o : obstacles.circles)
+      if (o.dynamic) o.center += o.velocity * dt;
+    r.min_clearance = std::min(r.min_clearance, min_clearance(state.position, 0.177, obstacles, 0.0, false));
+    r.cycles = k + 1;
+    if ((state.position - goal).norm() < goal_tol) {
+      r.reached = true;
+      break;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("teb_optimizer analytic Jacobian matches finite differences") {
+  // A bent band near a circle, a segment and a polygon, with the robot moving: every
+  // term family is active somewhere. Central differences with h = 1e-6 agree to 1e-4.
+  TebParams teb;
+  RobotLimits robot;
+  TebOptimizer opt(teb, robot);
+  Band band;
+  for (int i = 0; i < 7; ++i) band.poses.push_back({0.25 * i, 0.05 * i * i, 0.3 * i - 0.5});
+  band.dts = {0.2, 0.1, 0.4, 0.3, 0.05, 0.3};
+  ObstacleSet obs;
+  // Dynamic circle with zero velocity: t_i is frozen per outer loop (as upstream
+  // EdgeDynamicObstacle), so d/d(dT) of a moving obstacle term is 0 by design.
+  obs.circles.push_back({{0.8, 0.5}, {0.0, 0.0}, 0.2, 0.2, true, 1});
+  obs.segments.push_back({{0.0, -0.4}, {1.5, -0.3}});
+  obs.polygons.push_back({{{1.0, 0.9}, {1.4, 0.9}, {1.2, 1.3}}});
+  TebProblem problem;
+  problem.obstacles = &obs;
+  problem.via_points = {{0.6, 0.0}, {1.1, 0.5}};
+  problem.start_v = 0.3;
+  problem.start_omega = -0.2;
+  std::vector<double> r0;
+  std::vector<std::vector<double>> J;
+  opt.residuals_and_jacobian(band, problem, r0, J);
+  REQUIRE(r0.size() > 20);
+  const int n_vars = 4 * 7 - 7;
+  auto perturbed = [&](int var, double h) {
+    Band b = band;
+    if (var % 4 == 0) {
+      b.dts[var / 4] += h;
+    } else {
+      const int pose = (var + 3) / 4;
+      const int comp = (var + 3) % 4;
+      if (comp == 0) b.poses[pose].x += h;
+      if (comp == 1) b.poses[pose].y += h;
+      if (comp == 2) b.poses[pose].theta += h;
+    }
+    std::vector<double> r;
+    std::vector<std::vector<double>> j;
+    opt.residuals_and_jacobian(b, problem, r, j);
+    return r;
+  };
+  int checked = 0;
+  for (int v = 0; v < n_vars; ++v) {
+    const double h = 1e-6;
+    const std::vector<double> rp = perturbed(v, h), rm = perturbed(v, -h);
+    if (rp.size() != r0.size() || rm.size() != r0.size()) continue;  // a penalty switched on/off
+    for (std::size_t k = 0; k < r0.size(); ++k) {
+      const double numeric = (rp[k] - rm[k]) / (2 * h);
+      INFO("var " << v << " residual " << k);
+      CHECK(J[k][static_cast<std::size_t>(v)] == Approx(numeric).margin(1e-4).epsilon(1e-4));
+      ++checked;
+    }
+  }
+  CHECK(checked > 500);
+}
+
+TEST_CASE("teb_planner reaches the goal on an empty map within the limits") {
+  // 4 m straight ahead from rest, done within 0.25 m. Accelerating 0 -> 0.7 m/s at 1 m/s^2
+  // takes 0.7 s over 0.245 m, the remaining 3.505 m at 0.7 m/s take 5.0 s: at least
+  // 5.7 s = 57 cycles (55 with the 10 Hz discretisation); allow 110. Limits are the Turtlebot-2's:
+  // |v| <= 0.7, |omega| <= pi, |dv|/dt <= 1.0, |domega|/dt <= 2.0 (+1e-9).
+  TebPlanner planner;
+  RobotState s;
+  const LoopResult r = drive(planner, s, {4.0, 0.0}, {}, 110);
+  CHECK(r.reached);
+  CHECK(r.cycles >= 55);
+  CHECK(r.max_v <= 0.7 + 1e-9);
+  CHECK(r.max_v >= 0.65);  // it actually drives at cruise speed
+  CHECK(r.max_omega <= M_PI + 1e-9);
+  CHECK(r.max_acc <= 1.0 + 1e-9);
+  CHECK(r.max_acc_omega <= 2.0 + 1e-9);
+}
+
+TEST_CASE("teb_planner turns toward a goal behind it within the limits") {
+  // Goal 2 m behind: the robot must rotate ~pi and drive; omega never exceeds pi rad/s.
+  TebPlanner planner;
+  RobotState s;
+  const LoopResult r = drive(planner, s, {-2.0, 0.3}, {}, 150);
+  CHECK(r.reached);
+  CHECK(r.max_omega <= M_PI + 1e-9);
+  CHECK(r.max_acc_omega <= 2.0 + 1e-9);
+}
+
+TEST_CASE("teb_planner passes a static obstacle on the straight line at min_obstacle_dist") {
+  // Circle r = 0.3 at (2.5, 0.02) on the straight line (0,0) -> (5,0). The footprint
+  // (r = 0.177) must stay >= min_obstacle_dist = 0.25 from it, i.e. the centre >= 0.727 m
+  // from the obstacle centre; allow 0.01 m for the 10 Hz integration.
+  TebPlanner planner;
+  ObstacleSet obs;
+  obs.circles.push_back({{2.5, 0.02}, {0, 0}, 0.3, 0.3, false, 1});
+  RobotState s;
+  const LoopResult r = drive(planner, s, {5.0, 0.0}, obs, 200);
+  CHECK(r.reached);
+  CHECK(r.min_clearance >= planner.params().teb.min_obstacle_dist - 0.01);
+}
+
+TEST_CASE("teb_planner with velocity information clears a head-on obstacle's predicted positions") {
+  // Robot at rest at the origin, goal 3 m ahead; obstacle r = 0.3 at (3.5, 0) moving at
+  // -0.8 m/s along x. At the time t_i of each band pose the obstacle is at
+  // (3.5 - 0.8 t_i, 0). The band planned with velocities keeps every pose's footprint
+  // >= 0 from those predicted positions (soft constraint, aims at 0.25 + eps); the band
+  // planned with the obstacle static at (3.5, 0) drives straight to (3, 0) on the axis and
+  // meets the predicted obstacle (clearance < 0 for some pose).
+  ObstacleSet obs;
+  obs.circles.push_back({{3.5, 0.0}, {-0.8, 0.0}, 0.3, 0.3, true, 7});
+  const std::vector<Vec2> path{{0, 0}, {3, 0}};
+  RobotState s;
+  auto worst_predicted_clearance = [&](const LocalPlan& plan) {
+    double worst = 1e9;
+    for (const TimedPose& p : plan.trajectory) {
+      const Vec2 c = obs.circles[0].center + obs.circles[0].velocity * p.t;
+      worst = std::min(worst, (p.position - c).norm() - 0.3 - 0.177);
+    }
+    return worst;
+  };
+  PlannerParams with;
+  TebPlanner aware(with);
+  const LocalPlan a = aware.plan(s, path, obs);
+  PlannerParams without;
+  without.teb.include_dynamic_obstacles = false;
+  TebPlanner blind(without);
+  const LocalPlan b = blind.plan(s, path, obs);
+  INFO("aware worst " << worst_predicted_clearance(a) << " blind worst " << worst_predicted_clearance(b));
+  CHECK(a.status == PlanStatus::ok);
+  CHECK(worst_predicted_clearance(a) >= 0.0);
+  CHECK(worst_predicted_clearance(b) < 0.0);
+}
+
+TEST_CASE("teb_planner warm start needs fewer iterations than a cold start") {
+  // Same state, path and obstacle twice: the second call starts from the converged band
+  // and stops its inner loops early (relative cost decrease < 1e-3), a cold planner
+  // spends (about) the full 4 x 5 per candidate.
+  ObstacleSet obs;
+  obs.circles.push_back({{1.5, 0.3}, {0, 0}, 0.3, 0.3, false, 1});
+  const std::vector<Vec2> path{{0, 0}, {3, 0}};
+  RobotState s;
+  PlannerParams p;
+  p.teb.enable_homotopy_class_planning = false;
+  TebPlanner warm(p);
+  const LocalPlan cold = warm.plan(s, path, obs);
+  const LocalPlan hot = warm.plan(s, path, obs);
+  INFO("cold " << cold.iterations << " warm " << hot.iterations);
+  CHECK(hot.iterations < cold.iterations);
+  TebPlanner fresh(p);
+  CHECK(fresh.plan(s, path, obs).iterations == cold.iterations);  // deterministic
+}
+
+TEST_CASE("teb_planner reports no_global_path and stops at the goal") {
+  TebPlanner planner;
+  RobotState s;
+  CHECK(planner.plan(s, {}, {}).status == PlanStatus::no_global_path);
+  const LocalPlan at_goal = planner.plan(s, {{0.1, 0.0}}, {});
+  CHECK(at_goal.status == PlanStatus::ok);
+  CHECK(at_goal.command.v == 0.0);
+  CHECK(at_goal.command.omega == 0.0);
+}
+
+TEST_CASE("teb_planner recovers by stopping when boxed in") {
+  // Obstacles ring the robot at 0.3 m clearance... moving inward: every band's first poses
+  // collide, so the planner must not drive: v = 0 and status recovering.
+  ObstacleSet obs;
+  for (int k = 0; k < 12; ++k) {
+    const double a = k * M_PI / 6;
+    const Vec2 c(0.6 * std::cos(a), 0.6 * std::sin(a));
+    obs.circles.push_back({c, -c.normalized() * 1.0, 0.2, 0.2, true, k});
+  }
+  TebPlanner planner;
+  RobotState s;
+  const LocalPlan plan = planner.plan(s, {{0, 0}, {3, 0}}, obs);
+  CHECK(plan.status == PlanStatus::recovering);
+  CHECK(plan.command.v == 0.0);
+}
