@@ -101,6 +101,8 @@ struct CostmapParams {
   double resolution = 0.05;  ///< [m] cell side, upstream local-costmap configs 0.05
   double obstacle_range = 2.5;   ///< [m] obstacle_range: hits farther are not marked, upstream 2.5
   double raytrace_range = 3.0;   ///< [m] raytrace_range: clearing ray length, upstream 3.0
+  bool inf_is_valid = false;     ///< ObstacleLayer inf_is_valid, upstream false: beams without a return do
+                                 ///< not clear (no_return_ray_ends ignored); true clears them to raytrace_range
   bool use_static_map = true;    ///< static_layer: known-map cells in the window stay lethal (ROS local
                                  ///< costmaps commonly include it; the converter then sees the walls)
 };

@@ -1,0 +1,158 @@
+#include "planner/costmap_to_polygons.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sidestep::planner {
+
+namespace {
+
+/// Uniform buckets of side eps for neighbour queries (costmap_converter's neighbour grid).
+class NeighbourGrid {
+ public:
+  NeighbourGrid(const std::vector<Vec2>& pts, double eps) : pts_(pts), eps_(eps) {
+    if (pts.empty()) return;
+    min_ = pts.front();
+    Vec2 max = pts.front();
+    for (const Vec2& p : pts) {
+      min_ = min_.cwiseMin(p);
+      max = max.cwiseMax(p);
+    }
+    nx_ = static_cast<int>((max.x() - min_.x()) / eps_) + 1;
+    ny_ = static_cast<int>((max.y() - min_.y()) / eps_) + 1;
+    buckets_.resize(static_cast<std::size_t>(nx_) * ny_);
+    for (int i = 0; i < static_cast<int>(pts.size()); ++i) buckets_[bucket(pts[static_cast<std::size_t>(i)])].push_back(i);
+  }
+  void query(int i, std::vector<int>& out) const {
+    out.clear();
+    const Vec2& p = pts_[static_cast<std::size_t>(i)];
+    const int bx = static_cast<int>((p.x() - min_.x()) / eps_), by = static_cast<int>((p.y() - min_.y()) / eps_);
+    const double eps2 = eps_ * eps_;
+    for (int y = std::max(0, by - 1); y <= std::min(ny_ - 1, by + 1); ++y)
+      for (int x = std::max(0, bx - 1); x <= std::min(nx_ - 1, bx + 1); ++x)
+        for (int j : buckets_[static_cast<std::size_t>(y) * nx_ + x])
+          if (j != i && (pts_[static_cast<std::size_t>(j)] - p).squaredNorm() <= eps2) out.push_back(j);
+  }
+
+ private:
+  std::size_t bucket(const Vec2& p) const {
+    const int bx = static_cast<int>((p.x() - min_.x()) / eps_), by = static_cast<int>((p.y() - min_.y()) / eps_);
+    return static_cast<std::size_t>(by) * nx_ + bx;
+  }
+  const std::vector<Vec2>& pts_;
+  double eps_;
+  Vec2 min_ = Vec2::Zero();
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::vector<int>> buckets_;
+};
+
+double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double u = len2 > 1e-18 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + u * ab)).norm();
+}
+
+/// Douglas-Peucker on an open chain [first, last], keeps both ends.
+void douglas_peucker(const std::vector<Vec2>& pts, std::size_t first, std::size_t last, double eps,
+                     std::vector<char>& keep) {
+  if (last <= first + 1) return;
+  double dmax = -1.0;
+  std::size_t at = first;
+  for (std::size_t i = first + 1; i < last; ++i) {
+    const double d = segment_distance(pts[i], pts[first], pts[last]);
+    if (d > dmax) { dmax = d; at = i; }
+  }
+  if (dmax < eps) return;
+  keep[at] = 1;
+  douglas_peucker(pts, first, at, eps, keep);
+  douglas_peucker(pts, at, last, eps, keep);
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> dbscan_clusters(const std::vector<Vec2>& points, const ConverterParams& params) {
+  std::vector<std::vector<int>> clusters(1);  // [0] = noise
+  const NeighbourGrid grid(points, params.cluster_max_distance);
+  std::vector<char> visited(points.size(), 0);
+  std::vector<int> neighbours, further;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    if (visited[static_cast<std::size_t>(i)]) continue;
+    visited[static_cast<std::size_t>(i)] = 1;
+    grid.query(i, neighbours);
+    if (static_cast<int>(neighbours.size()) < params.cluster_min_pts) {
+      clusters[0].push_back(i);
+      continue;
+    }
+    clusters.emplace_back();
+    std::vector<int>& cluster = clusters.back();
+    cluster.push_back(i);
+    // Expand through core points until the cluster holds cluster_max_pts (upstream: the
+    // size cap breaks the expansion; unvisited cells seed later clusters).
+    for (std::size_t k = 0; k < neighbours.size(); ++k) {
+      if (static_cast<int>(cluster.size()) >= params.cluster_max_pts) break;
+      const int j = neighbours[k];
+      if (visited[static_cast<std::size_t>(j)]) continue;
+      visited[static_cast<std::size_t>(j)] = 1;
+      grid.query(j, further);
+      if (static_cast<int>(further.size()) >= params.cluster_min_pts) {
+        neighbours.insert(neighbours.end(), further.begin(), further.end());
+        cluster.push_back(j);
+      }
+    }
+  }
+  return clusters;
+}
+
+std::vector<Vec2> convex_hull(std::vector<Vec2> pts, double min_pt_separation) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+  if (pts.size() <= 2) return pts;
+  std::vector<Vec2> hull(2 * pts.size());
+  std::size_t k = 0;
+  for (const Vec2& p : pts) {  // lower
+    while (k >= 2 && cross(hull[k - 2], hull[k - 1], p) <= 0.0) --k;
+    hull[k++] = p;
+  }
+  for (std::size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {  // upper
+    while (k >= t && cross(hull[k - 2], hull[k - 1], pts[i]) <= 0.0) --k;
+    hull[k++] = pts[i];
+  }
+  hull.resize(k - 1);  // last == first
+  if (hull.size() <= 3 || min_pt_separation <= 0.0) return hull;
+  // Simplify the closed chain hull[0] .. hull[0] (costmap_converter simplifyPolygon).
+  std::vector<Vec2> closed = hull;
+  closed.push_back(hull.front());
+  std::vector<char> keep(closed.size(), 0);
+  keep.front() = keep.back() = 1;
+  douglas_peucker(closed, 0, closed.size() - 1, min_pt_separation, keep);
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i + 1 < closed.size(); ++i)
+    if (keep[i]) out.push_back(closed[i]);
+  return out;
+}
+
+std::vector<PolygonObstacle> points_to_polygons(const std::vector<Vec2>& points, const ConverterParams& params) {
+  std::vector<PolygonObstacle> out;
+  const std::vector<std::vector<int>> clusters = dbscan_clusters(points, params);
+  for (std::size_t c = 1; c < clusters.size(); ++c) {
+    std::vector<Vec2> pts;
+    pts.reserve(clusters[c].size());
+    for (int i : clusters[c]) pts.push_back(points[static_cast<std::size_t>(i)]);
+    out.push_back({convex_hull(std::move(pts), params.convex_hull_min_pt_separation)});
+  }
+  for (int i : clusters[0]) out.push_back({{points[static_cast<std::size_t>(i)]}});
+  return out;
+}
+
+std::vector<PolygonObstacle> costmap_to_polygons(const RollingCostmap& costmap, const ConverterParams& params) {
+  return points_to_polygons(costmap.lethal_cell_centers(), params);
+}
+
+}  // namespace sidestep::planner

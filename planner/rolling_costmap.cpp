@@ -1,0 +1,128 @@
+#include "planner/rolling_costmap.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sidestep::planner {
+
+RollingCostmap::RollingCostmap(const CostmapParams& params, const OccupancyGrid* static_map)
+    : params_(params), static_map_(params.use_static_map ? static_map : nullptr) {
+  nx_ = std::max(1, static_cast<int>(std::lround(params_.width / params_.resolution)));
+  ny_ = std::max(1, static_cast<int>(std::lround(params_.height / params_.resolution)));
+  obstacle_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+  static_.assign(static_cast<std::size_t>(nx_) * ny_, 0);
+}
+
+bool RollingCostmap::lethal(int ix, int iy) const {
+  if (ix < 0 || iy < 0 || ix >= nx_ || iy >= ny_) return false;
+  const std::size_t i = static_cast<std::size_t>(iy) * nx_ + ix;
+  return obstacle_[i] != 0 || static_[i] != 0;
+}
+
+Vec2 RollingCostmap::cell_center(int ix, int iy) const {
+  return origin_ + Vec2((ix + 0.5) * params_.resolution, (iy + 0.5) * params_.resolution);
+}
+
+std::vector<Vec2> RollingCostmap::lethal_cell_centers() const {
+  std::vector<Vec2> out;
+  for (int ix = 0; ix < nx_; ++ix)
+    for (int iy = 0; iy < ny_; ++iy)
+      if (lethal(ix, iy)) out.push_back(cell_center(ix, iy));
+  return out;
+}
+
+bool RollingCostmap::world_to_cell(const Vec2& p, int& ix, int& iy) const {
+  ix = static_cast<int>(std::floor((p.x() - origin_.x()) / params_.resolution));
+  iy = static_cast<int>(std::floor((p.y() - origin_.y()) / params_.resolution));
+  return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_;
+}
+
+void RollingCostmap::recenter(const Vec2& center) {
+  // costmap_2d updateOrigin: snap the new origin to the cell grid, keep the overlap.
+  const double res = params_.resolution;
+  const long cx = static_cast<long>(std::floor((center.x() - 0.5 * nx_ * res) / res));
+  const long cy = static_cast<long>(std::floor((center.y() - 0.5 * ny_ * res) / res));
+  if (!initialised_ || cx != origin_cx_ || cy != origin_cy_) {
+    std::vector<std::uint8_t> moved(obstacle_.size(), 0);
+    if (initialised_) {
+      const long sx = cx - origin_cx_, sy = cy - origin_cy_;
+      for (int iy = 0; iy < ny_; ++iy) {
+        const long oy = iy + sy;
+        if (oy < 0 || oy >= ny_) continue;
+        for (int ix = 0; ix < nx_; ++ix) {
+          const long ox = ix + sx;
+          if (ox < 0 || ox >= nx_) continue;
+          moved[static_cast<std::size_t>(iy) * nx_ + ix] = obstacle_[static_cast<std::size_t>(oy) * nx_ + ox];
+        }
+      }
+    }
+    obstacle_.swap(moved);
+    origin_cx_ = cx;
+    origin_cy_ = cy;
+    origin_ = Vec2(cx * res, cy * res);
+    std::fill(static_.begin(), static_.end(), 0);
+    if (static_map_) {
+      const OccupancyGrid& m = *static_map_;
+      for (int iy = 0; iy < ny_; ++iy) {
+        for (int ix = 0; ix < nx_; ++ix) {
+          const Vec2 c = cell_center(ix, iy);
+          const int mx = static_cast<int>(std::floor((c.x() - m.origin.x()) / m.resolution));
+          const int my = static_cast<int>(std::floor((c.y() - m.origin.y()) / m.resolution));
+          // Outside the known map counts as unknown (not lethal), as in a static layer.
+          if (m.in_bounds(mx, my) && m.is_occupied(mx, my)) static_[static_cast<std::size_t>(iy) * nx_ + ix] = 1;
+        }
+      }
+    }
+    initialised_ = true;
+  }
+}
+
+void RollingCostmap::raytrace_clear(const Vec2& from, const Vec2& to, double max_len) {
+  // Clear the cells on the ray from `from`, stopping before the end cell and at max_len.
+  Vec2 end = to;
+  const double len = (to - from).norm();
+  if (len > max_len && len > 0.0) end = from + (to - from) * (max_len / len);
+  const double res = params_.resolution;
+  int x0 = static_cast<int>(std::floor((from.x() - origin_.x()) / res));
+  int y0 = static_cast<int>(std::floor((from.y() - origin_.y()) / res));
+  const int x1 = static_cast<int>(std::floor((end.x() - origin_.x()) / res));
+  const int y1 = static_cast<int>(std::floor((end.y() - origin_.y()) / res));
+  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
+  const int step_x = x0 < x1 ? 1 : -1, step_y = y0 < y1 ? 1 : -1;
+  int err = dx + dy;
+  const bool clip = len > max_len;  // clipped rays clear their last cell too
+  while (true) {
+    const bool last = (x0 == x1 && y0 == y1);
+    if (last && !clip) break;
+    if (x0 < 0 || y0 < 0 || x0 >= nx_ || y0 >= ny_) break;  // left the window (the sensor is inside it)
+    obstacle_[static_cast<std::size_t>(y0) * nx_ + x0] = 0;
+    if (last) break;
+    const int e2 = 2 * err;
+    if (e2 >= dy) { err += dy; x0 += step_x; }
+    if (e2 <= dx) { err += dx; y0 += step_y; }
+  }
+}
+
+void RollingCostmap::update(const Vec2& sensor_origin, const std::vector<Vec2>& hit_points,
+                            const std::vector<Vec2>& no_return_ray_ends) {
+  recenter(sensor_origin);
+  // Clear first, then mark (costmap_2d ObstacleLayer::updateBounds order).
+  for (const Vec2& hit : hit_points) {
+    if (!std::isfinite(hit.x()) || !std::isfinite(hit.y())) continue;
+    raytrace_clear(sensor_origin, hit, params_.raytrace_range);
+  }
+  if (params_.inf_is_valid) {
+    for (const Vec2& end : no_return_ray_ends) {
+      if (!std::isfinite(end.x()) || !std::isfinite(end.y())) continue;
+      raytrace_clear(sensor_origin, end, params_.raytrace_range);
+    }
+  }
+  for (const Vec2& hit : hit_points) {
+    if (!std::isfinite(hit.x()) || !std::isfinite(hit.y())) continue;
+    if ((hit - sensor_origin).norm() > params_.obstacle_range) continue;
+    int ix, iy;
+    if (world_to_cell(hit, ix, iy)) obstacle_[static_cast<std::size_t>(iy) * nx_ + ix] = 1;
+  }
+}
+
+}  // namespace sidestep::planner

@@ -1,0 +1,141 @@
+// Tests of the baseline perception: rolling costmap (mark / clear / roll) and
+// CostmapToPolygonsDBSMCCH (DBSCAN + convex hull).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/costmap_to_polygons.hpp"
+#include "planner/rolling_costmap.hpp"
+
+using namespace sidestep::planner;
+
+namespace {
+int lethal_count(const RollingCostmap& c) {
+  int n = 0;
+  for (int ix = 0; ix < c.size_x(); ++ix)
+    for (int iy = 0; iy < c.size_y(); ++iy) n += c.lethal(ix, iy) ? 1 : 0;
+  return n;
+}
+bool lethal_at(const RollingCostmap& c, const Vec2& p) {
+  const int ix = static_cast<int>(std::floor((p.x() - c.origin().x()) / c.resolution()));
+  const int iy = static_cast<int>(std::floor((p.y() - c.origin().y()) / c.resolution()));
+  return c.lethal(ix, iy);
+}
+}  // namespace
+
+TEST_CASE("rolling_costmap marks hits, clears them by ray tracing and rolls with the robot") {
+  // 6 m x 6 m at 0.05 m = 120 x 120 cells centred on the sensor.
+  CostmapParams p;
+  RollingCostmap map(p);
+  map.update({0.0, 0.0}, {{1.02, 0.02}, {-2.0, 1.0}, {2.9, 0.0}});
+  CHECK(map.size_x() == 120);
+  CHECK(map.size_y() == 120);
+  // (2.9, 0) is beyond obstacle_range 2.5: not marked.
+  CHECK(lethal_count(map) == 2);
+  CHECK(lethal_at(map, {1.02, 0.02}));
+  CHECK(lethal_at(map, {-2.0, 1.0}));
+  // The obstacle at (1.02, 0.02) moved away: a beam along the same ray now hits at 2.0 m,
+  // so the old cell lies on the cleared ray; (-2, 1) is not re-observed and stays.
+  map.update({0.0, 0.0}, {{2.0, 0.04}});
+  CHECK_FALSE(lethal_at(map, {1.02, 0.02}));
+  CHECK(lethal_at(map, {2.0, 0.04}));
+  CHECK(lethal_at(map, {-2.0, 1.0}));
+  // Beams without a return do not clear (inf_is_valid false upstream).
+  map.update({0.0, 0.0}, {}, {{-4.0, 2.0}});
+  CHECK(lethal_at(map, {-2.0, 1.0}));
+  // Rolling 1.5 m to +x: the world cell (2, 0.04) keeps its mark; (-2, 1) is now outside
+  // the window [-1.5, 4.5] and is forgotten.
+  map.update({1.5, 0.0}, {});
+  CHECK(lethal_at(map, {2.0, 0.04}));
+  CHECK(lethal_count(map) == 1);
+}
+
+TEST_CASE("rolling_costmap static layer keeps the known walls lethal") {
+  // Known map: a wall column at x in [1.0, 1.05), 0.05 m cells, 4 m x 4 m from (-2, -2).
+  OccupancyGrid known;
+  known.origin = {-2.0, -2.0};
+  known.width = known.height = 80;
+  known.occupied.assign(80 * 80, 0);
+  for (int iy = 0; iy < 80; ++iy) known.occupied[static_cast<std::size_t>(iy) * 80 + 60] = 1;
+  RollingCostmap map({}, &known);
+  map.update({0.0, 0.0}, {{2.5, 0.0}});  // a ray through the wall cannot clear the static layer
+  CHECK(lethal_at(map, {1.02, 0.0}));
+  CHECK(lethal_at(map, {1.02, 1.9}));
+  CHECK_FALSE(lethal_at(map, {1.02, 2.1}));  // beyond the known map: unknown, not lethal
+}
+
+TEST_CASE("costmap_to_polygons clusters a synthetic costmap into the expected polygons") {
+  // Cell centres at 0.05 m: (a) a 5 x 5 block at [0, 0.2]^2 -> 25 points, one cluster
+  // (< 30), hull = the 4 corners (0,0), (0.2,0), (0.2,0.2), (0,0.2), CCW;
+  // (b) a row of 8 cells y = 2, x = 2.0 .. 2.35 -> a collinear cluster, hull = its two ends
+  // (a line); (c) an isolated cell at (-2, -2): noise -> a single point;
+  // (d) a 50-cell row y = -1, x = 0 .. 2.45: cluster_max_pts 30 splits it into 30 + 20.
+  std::vector<Vec2> pts;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) pts.push_back({0.05 * i, 0.05 * j});
+  for (int i = 0; i < 8; ++i) pts.push_back({2.0 + 0.05 * i, 2.0});
+  pts.push_back({-2.0, -2.0});
+  for (int i = 0; i < 50; ++i) pts.push_back({0.05 * i, -1.0});
+  ConverterParams p;
+  const std::vector<PolygonObstacle> polys = points_to_polygons(pts, p);
+  REQUIRE(polys.size() == 5);  // block, short row, two pieces of the long row, one point
+  const std::vector<Vec2>& block = polys[0].vertices;
+  REQUIRE(block.size() == 4);
+  CHECK(block[0].isApprox(Vec2(0.0, 0.0)));
+  CHECK(block[1].isApprox(Vec2(0.2, 0.0)));
+  CHECK(block[2].isApprox(Vec2(0.2, 0.2)));
+  CHECK(block[3].isApprox(Vec2(0.0, 0.2)));
+  const std::vector<Vec2>& row = polys[1].vertices;
+  REQUIRE(row.size() == 2);
+  CHECK(row[0].isApprox(Vec2(2.0, 2.0)));
+  CHECK(row[1].isApprox(Vec2(2.35, 2.0)));
+  REQUIRE(polys[2].vertices.size() == 2);
+  REQUIRE(polys[3].vertices.size() == 2);
+  const double len_a = (polys[2].vertices[1] - polys[2].vertices[0]).norm();
+  const double len_b = (polys[3].vertices[1] - polys[3].vertices[0]).norm();
+  CHECK(len_a + len_b == Approx(0.05 * 48).margin(1e-9));  // 30 + 20 points, one gap between
+  REQUIRE(polys[4].vertices.size() == 1);
+  CHECK(polys[4].vertices[0].isApprox(Vec2(-2.0, -2.0)));
+}
+
+TEST_CASE("costmap_to_polygons hull simplification drops vertices within 0.1 m of a chord") {
+  // A disc of cells of radius 0.5 m: its raw hull has many vertices 0.05 m apart;
+  // Douglas-Peucker with 0.1 m keeps fewer, and every raw point stays within 0.1 m of
+  // the simplified polygon (it can only cut corners by < epsilon).
+  std::vector<Vec2> pts;
+  for (int i = -10; i <= 10; ++i)
+    for (int j = -10; j <= 10; ++j)
+      if (i * i + j * j <= 100) pts.push_back({0.05 * i, 0.05 * j});
+  const std::vector<Vec2> raw = convex_hull(pts, 0.0);
+  const std::vector<Vec2> simple = convex_hull(pts, 0.1);
+  CHECK(raw.size() > 12);
+  CHECK(simple.size() < raw.size());
+  CHECK(simple.size() >= 4);
+  for (const Vec2& v : raw) {
+    double best = 1e9;
+    for (std::size_t k = 0; k < simple.size(); ++k) {
+      const Vec2 a = simple[k], b = simple[(k + 1) % simple.size()];
+      const double u = std::clamp((v - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (v - (a + u * (b - a))).norm());
+    }
+    CHECK(best < 0.1);
+  }
+}
+
+TEST_CASE("costmap_to_polygons on a costmap returns one polygon per blob") {
+  // Two 0.3 m blobs 2 m apart marked from hits: two polygons, each within its blob.
+  RollingCostmap map;
+  std::vector<Vec2> hits;
+  for (int i = 0; i < 6; ++i) {
+    hits.push_back({1.0 + 0.05 * i, 1.0});
+    hits.push_back({1.0 + 0.05 * i, -1.0});
+  }
+  map.update({0.0, 0.0}, hits);
+  const std::vector<PolygonObstacle> polys = costmap_to_polygons(map, ConverterParams{});
+  REQUIRE(polys.size() == 2);
+  for (const PolygonObstacle& poly : polys) {
+    REQUIRE_FALSE(poly.vertices.empty());
+    for (const Vec2& v : poly.vertices) CHECK(std::abs(std::abs(v.y()) - 1.0) < 0.05);
+  }
+}
