@@ -42,6 +42,8 @@ struct FrameSnapshot {
   std::int64_t tick = 0;             ///< control ticks since start
   double time_s = 0.0;               ///< [s] sim time
   Pose2 robot_pose;                  ///< ground truth
+  double robot_v = 0.0;              ///< [m/s] ground-truth linear velocity (for the recorder)
+  double robot_omega = 0.0;          ///< [rad/s] ground-truth angular velocity
   double robot_radius = 0.177;       ///< [m]
   planner::VelocityCommand command;  ///< last command sent
   const MapView* map = nullptr;      ///< static, owned by the trial

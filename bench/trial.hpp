@@ -40,6 +40,7 @@ struct TrialResult {
   double wall_time_s = 0.0;          ///< [s] measured outside the simulated loop
   std::uint64_t seed = 0;
   std::string method;
+  std::string collision_with;        ///< what the robot touched ("wall 0", "person 1", ...); empty otherwise
   double mean_abs_jerk = 0.0;            ///< [m/s^3] of the commanded linear velocity
   double angular_velocity_variation = 0.0;  ///< [rad/s] mean |omega_k - omega_{k-1}|
   double time_intimate_s = 0.0;      ///< [s] a person closer than 0.45 m (centre gap minus radii)

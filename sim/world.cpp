@@ -246,7 +246,7 @@ void World::drive_agents_to(double t_next) {
 
 void World::step_physics_tick() {
   drive_robot();
-  drive_agents_to(static_cast<double>(tick_ + 1) * dt_);
+  drive_agents_to(static_cast<double>(tick_ + 1) / scenario_.physics.rate_hz);
   world_->Step(static_cast<float>(dt_), scenario_.physics.velocity_iterations, scenario_.physics.position_iterations);
   ++tick_;
   if (!collision_.happened && contacts_->first() != 0) {
@@ -261,7 +261,7 @@ void World::step_control_period() {
   for (int i = 0; i < n; ++i) step_physics_tick();
 }
 
-double World::time_s() const { return static_cast<double>(tick_) * dt_; }
+double World::time_s() const { return static_cast<double>(tick_) / scenario_.physics.rate_hz; }  // exact for whole rates
 double World::control_period() const { return 1.0 / scenario_.lidar.rate_hz; }
 
 RobotTruth World::robot() const {
