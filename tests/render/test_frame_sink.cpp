@@ -1,0 +1,172 @@
+// Stage: frame_sink (every N-th snapshot -> PNG frames, optional video through ffmpeg).
+#include <catch2/catch.hpp>
+
+#include <sys/stat.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "bench/render/frame_sink.hpp"
+#include "sim/input_error.hpp"
+#include "tests/render/scene_fixtures.hpp"
+
+namespace sidestep::render {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const auto d = fs::path(SIDESTEP_BINARY_DIR) / "test_render_tmp" / "sink" / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+long count_files(const fs::path& dir) {
+  long n = 0;
+  if (fs::is_directory(dir))
+    for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+/// Sets PATH for the scope of a test, restoring it after (tests run one at a time).
+struct ScopedPath {
+  std::string saved;
+  explicit ScopedPath(const std::string& path) {
+    if (const char* p = std::getenv("PATH")) saved = p;
+    ::setenv("PATH", path.c_str(), 1);
+  }
+  ~ScopedPath() { ::setenv("PATH", saved.c_str(), 1); }
+};
+
+/// A stand-in `ffmpeg` shell script in `dir` running `body`.
+void fake_ffmpeg(const fs::path& dir, const std::string& body) {
+  const auto f = dir / "ffmpeg";
+  std::ofstream(f) << "#!/bin/sh\n" << body << "\n";
+  ::chmod(f.c_str(), 0755);
+}
+
+FrameSinkOptions small_options(const fs::path& frames) {
+  FrameSinkOptions o;
+  o.frames_dir = frames;
+  o.render = testing::small_view_options();
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("frame_sink creates nothing before a frame is due") {
+  const auto dir = fresh_dir("lazy") / "frames";
+  FrameSink sink(small_options(dir));
+  // The directory exists (created up front, so a bad --frames fails before the trial),
+  // but no GL context and no file until the first snapshot.
+  CHECK(fs::is_directory(dir));
+  CHECK_FALSE(sink.stats().renderer_created);
+  CHECK(count_files(dir) == 0);
+  const bench::MapView map = testing::wall_map();
+  sink.consume(testing::wall_and_robot_scene(map));
+  CHECK(sink.stats().renderer_created);
+  CHECK(count_files(dir) == 1);
+}
+
+TEST_CASE("frame_sink renders every N-th snapshot into frame_TICK.png") {
+  const auto dir = fresh_dir("every");
+  FrameSinkOptions o = small_options(dir);
+  o.every = 3;
+  FrameSink sink(o);
+  const bench::MapView map = testing::wall_map();
+  bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
+  // Ticks 10..16 (7 snapshots): the 1st, 4th and 7th are due -> ticks 10, 13, 16.
+  for (int k = 10; k <= 16; ++k) {
+    s.tick = k;
+    sink.consume(s);
+  }
+  CHECK(sink.stats().snapshots_seen == 7);
+  CHECK(sink.stats().frames_rendered == 3);
+  CHECK(sink.stats().pngs_written == 3);
+  CHECK(count_files(dir) == 3);
+  for (int k : {10, 13, 16}) CHECK(fs::exists(dir / ("frame_0000" + std::to_string(k) + ".png")));
+  const DecodedImage img = read_png(sink.frame_path(13));
+  CHECK(img.width == 100);
+  CHECK(img.height == 100);
+  // Decoded robot centre (pixel 70, 79; see scene_fixtures.hpp) keeps the robot colour.
+  const std::size_t i = (79 * 100 + 70) * 4;
+  CHECK(Rgba{img.rgba[i], img.rgba[i + 1], img.rgba[i + 2], img.rgba[i + 3]} == colors::robot);
+}
+
+TEST_CASE("frame_sink rejects bad options naming the option") {
+  const auto dir = fresh_dir("bad");
+  FrameSinkOptions o = small_options(dir);
+  o.every = 0;
+  CHECK_THROWS_WITH(FrameSink(o), Catch::Contains("--every") && Catch::Contains("'0'"));
+  std::ofstream(dir / "a_file") << "x";
+  o = small_options(dir / "a_file" / "frames");
+  CHECK_THROWS_AS(FrameSink(o), InputError);
+  CHECK(parse_frame_size("800x600") == std::pair<int, int>(800, 600));
+  for (const char* bad : {"800", "800x", "x600", "800x600x", "8x8", "800 x 600", "-800x600"}) {
+    INFO(bad);
+    CHECK_THROWS_WITH(parse_frame_size(bad), Catch::Contains("--size"));
+  }
+}
+
+TEST_CASE("frame_sink says clearly when ffmpeg is missing and keeps the PNG frames") {
+  const auto dir = fresh_dir("noffmpeg");
+  const auto empty_bin = fresh_dir("empty_bin");
+  ScopedPath path(empty_bin.string());
+  FrameSinkOptions o = small_options(dir / "frames");
+  o.video_file = dir / "out.mp4";
+  std::ostringstream log;
+  FrameSink sink(o, &log);
+  CHECK_THAT(log.str(), Catch::Contains("ffmpeg is not installed") &&
+                            Catch::Contains("apt-get install ffmpeg") &&
+                            Catch::Contains("PNG frames are still written"));
+  const bench::MapView map = testing::wall_map();
+  sink.consume(testing::wall_and_robot_scene(map));
+  sink.finish();
+  CHECK(sink.stats().pngs_written == 1);
+  CHECK(sink.stats().video_frames == 0);
+  CHECK_FALSE(fs::exists(dir / "out.mp4"));
+}
+
+TEST_CASE("frame_sink pipes raw RGBA frames to ffmpeg") {
+  const auto dir = fresh_dir("pipe");
+  const auto bin = fresh_dir("pipe_bin");
+  // The stand-in writes its stdin to the last argument, the output file.
+  fake_ffmpeg(bin, "for last; do :; done\n/bin/cat > \"$last\"");
+  ScopedPath path(bin.string());
+  FrameSinkOptions o = small_options(dir / "frames");
+  o.video_file = dir / "out.mp4";
+  std::ostringstream log;
+  {
+    FrameSink sink(o, &log);
+    const bench::MapView map = testing::wall_map();
+    for (int k = 0; k < 4; ++k) sink.consume(testing::wall_and_robot_scene(map));
+    sink.finish();
+    CHECK(sink.stats().video_frames == 4);
+  }
+  // 4 frames x 100 x 100 px x 4 bytes = 160000 bytes of raw video.
+  CHECK(fs::file_size(dir / "out.mp4") == 160000);
+  CHECK_THAT(log.str(), Catch::Contains("wrote 4 frames"));
+}
+
+TEST_CASE("frame_sink survives an ffmpeg that dies (no SIGPIPE crash)") {
+  const auto dir = fresh_dir("dies");
+  const auto bin = fresh_dir("dies_bin");
+  fake_ffmpeg(bin, "exit 1");
+  ScopedPath path(bin.string());
+  FrameSinkOptions o = small_options(dir / "frames");
+  o.video_file = dir / "out.mp4";
+  std::ostringstream log;
+  FrameSink sink(o, &log);
+  const bench::MapView map = testing::wall_map();
+  // 40 KB per frame: the pipe buffer (64 KB) fills after two frames, then writes fail.
+  for (int k = 0; k < 20; ++k) REQUIRE_NOTHROW(sink.consume(testing::wall_and_robot_scene(map)));
+  sink.finish();
+  CHECK(sink.stats().pngs_written == 20);
+  CHECK(sink.stats().video_frames < 20);
+  CHECK_THAT(log.str(), Catch::Contains("video:"));
+}
+
+}  // namespace sidestep::render
