@@ -1,11 +1,15 @@
 // The built-in navigation stacks, by name.
 #include "bench/stack.hpp"
+#include "bench/stack_baseline.hpp"
 #include "bench/stack_direct.hpp"
+#include "bench/stack_proposed.hpp"
 
 namespace sidestep::bench {
 
 StackRegistry builtin_stacks() {
   StackRegistry r;
+  r.add("proposed", make_proposed_stack);
+  r.add("baseline", make_baseline_stack);
   r.add("direct", make_direct_stack);
   return r;
 }
