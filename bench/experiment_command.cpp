@@ -24,6 +24,16 @@ bool looks_like_file(const std::string& target) {
   return ends_with(".yaml") || ends_with(".yml") || target.find('/') != std::string::npos;
 }
 
+/// The `experiment:` node straight from the file: the sim loader keeps a clone without
+/// line marks, and the errors of the block must name its lines.
+YAML::Node experiment_block_of(const fs::path& file) {
+  try {
+    return YAML::LoadFile(file.string())["experiment"];
+  } catch (const YAML::Exception& e) {
+    throw InputError(describe_input_error(file.string(), e.mark.line + 1, "experiment", e.msg));
+  }
+}
+
 }  // namespace
 
 fs::path resolve_scenario_path(const std::string& target) {
@@ -52,7 +62,8 @@ PreparedExperiment prepare_experiment(const ExperimentArgs& args, const std::vec
 
   const fs::path file = resolve_scenario_path(args.target);
   const sim::Scenario base = sim::load_scenario(file, args.sets);
-  p.spec = parse_experiment_block(base.experiment, file, known_methods);
+  (void)base;  // loaded for its validation; the block is re-read below for its line numbers
+  p.spec = parse_experiment_block(experiment_block_of(file), file, known_methods);
   p.spec.overrides = args.sets;
   if (args.trials) p.spec.trials = *args.trials;
   if (args.seed) p.spec.seed = *args.seed;
@@ -62,7 +73,16 @@ PreparedExperiment prepare_experiment(const ExperimentArgs& args, const std::vec
       throw flag_error("--speeds", "experiment '" + p.spec.name + "' (" + file.string() + ") has no sweep", *args.speeds);
     p.spec.sweep->values = parse_value_list(*args.speeds, "--speeds");
   }
-  for (const Condition& c : conditions_of(p.spec)) p.scenarios.push_back(sim::load_scenario(file, c.overrides));
+  for (const Condition& c : conditions_of(p.spec)) {
+    try {
+      p.scenarios.push_back(sim::load_scenario(file, c.overrides));
+    } catch (const InputError& e) {
+      // Name the sweep's line: the override it applies is the experiment block's.
+      throw InputError(describe_input_error(file.string(), p.spec.sweep ? p.spec.sweep->line : 0,
+                                            "experiment.sweep", std::string("condition '") + c.label +
+                                                "' does not load: " + e.what()));
+    }
+  }
 
   p.out_dir = args.out;
   if (p.out_dir.empty()) {

@@ -85,6 +85,7 @@ Sweep parse_sweep(const BlockReader& r, const YAML::Node& node) {
   Sweep sweep;
   if (!node["key"]) r.fail(node, "experiment.sweep.key", "missing (the --set key to sweep)");
   sweep.key = r.scalar(node["key"], "experiment.sweep.key");
+  sweep.line = node["key"].Mark().line + 1;
   if (sweep.key.empty() || sweep.key.find('=') != std::string::npos)
     r.fail(node["key"], "experiment.sweep.key", "must be a dotted key without '='", sweep.key);
   if (node["label"]) sweep.label = r.scalar(node["label"], "experiment.sweep.label");

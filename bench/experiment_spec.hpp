@@ -19,6 +19,7 @@ struct Sweep {
   std::string label = "value"; ///< record/column name of the value, e.g. "speed"
   std::string unit;            ///< e.g. "m/s"; display only
   std::vector<double> values;  ///< in sweep order; each a condition
+  int line = 0;                ///< 1-based line of `sweep.key` in the file (0: not from a file)
 };
 
 /// The paper's reported result for this study (the anchors of `reproduce`).

@@ -1,0 +1,105 @@
+// The runner: the same trials with --jobs 1 and --jobs 2 give the same records, every
+// record is in trials.jsonl, and the summaries count them right.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+#include "bench/summary_stats.hpp"
+#include "bench/summary_writer.hpp"
+#include "sim/input_error.hpp"
+#include "tests/bench/test_experiment_fakes.hpp"
+
+using namespace sidestep::bench;
+using sidestep::testing::fake_spec;
+using sidestep::testing::run_fake;
+using sidestep::testing::scratch_dir;
+
+namespace {
+void require_same_records(std::vector<TrialRecord> a, std::vector<TrialRecord> b) {
+  std::sort(a.begin(), a.end(), record_order);
+  std::sort(b.begin(), b.end(), record_order);
+  REQUIRE(a.size() == b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) CHECK(same_deterministic_fields(a[i], b[i]));
+}
+}  // namespace
+
+TEST_CASE("experiment_runner: 6 trials with jobs 1 and jobs 2 give identical records") {
+  ExperimentSpec spec = fake_spec(3);  // 2 speeds x 2 methods x 3 trials = 12; take speed 0.4 only
+  spec.sweep->values = {0.4};          // -> 2 methods x 3 trials = 6
+  const auto dir1 = scratch_dir("runner-jobs1"), dir2 = scratch_dir("runner-jobs2");
+  RunOptions one;
+  one.jobs = 1;
+  RunOptions two;
+  two.jobs = 2;
+  const RunReport r1 = run_fake(spec, dir1, one);
+  const RunReport r2 = run_fake(spec, dir2, two);
+  CHECK(r1.ran == 6);
+  CHECK(r2.ran == 6);
+  require_same_records(r1.records, r2.records);
+  // And what the files hold, re-read, equals what the runs returned.
+  require_same_records(read_trials_file(dir1 / "trials.jsonl").records, r1.records);
+  require_same_records(read_trials_file(dir2 / "trials.jsonl").records, r2.records);
+  // Seeds are the documented derivation, shared by both methods (paired trials).
+  for (const auto& rec : r1.records)
+    CHECK(rec.seed == derive_trial_seed(7, "fake", "speed=0.4", static_cast<std::uint64_t>(rec.key.trial)));
+}
+
+TEST_CASE("experiment_runner: records round-trip through JSON, NaN as null") {
+  const auto dir = scratch_dir("runner-json");
+  const RunReport r = run_fake(fake_spec(4), dir, RunOptions{});
+  REQUIRE(r.records.size() == 16);
+  for (const auto& rec : r.records) {
+    const auto back = record_from_json(nlohmann::json::parse(record_line(rec)), "mem", 1);
+    CHECK(same_deterministic_fields(rec, back));
+    CHECK(back.result.wall_time_s == rec.result.wall_time_s);
+  }
+}
+
+TEST_CASE("experiment_runner: summary counts match the records") {
+  const auto dir = scratch_dir("runner-summary");
+  const RunReport r = run_fake(fake_spec(10), dir, RunOptions{});
+  const auto rows = summarize(r.records);
+  // 2 methods x (2 speeds + 1 overall) = 6 rows.
+  REQUIRE(rows.size() == 6);
+  for (const auto& row : rows) {
+    long s = 0, c = 0, t = 0, n = 0;
+    for (const auto& rec : r.records) {
+      if (rec.key.method != row.method || (!row.is_overall() && rec.key.condition != row.condition)) continue;
+      ++n;
+      s += rec.result.outcome == Outcome::success;
+      c += rec.result.outcome == Outcome::collision;
+      t += rec.result.outcome == Outcome::timeout;
+    }
+    CHECK(row.trials == n);
+    CHECK(row.successes == s);
+    CHECK(row.collisions == c);
+    CHECK(row.timeouts == t);
+    CHECK(row.trials == (row.is_overall() ? 20 : 10));
+    CHECK(row.wilson.low <= row.success_rate);
+    CHECK(row.wilson.high >= row.success_rate);
+  }
+  write_summaries(dir, "t", {}, {fake_spec(10)}, r.records);
+  std::ifstream csv(dir / "summary.csv");
+  long lines = 0;
+  for (std::string line; std::getline(csv, line);) ++lines;
+  CHECK(lines == 7);  // header + 6 rows
+}
+
+TEST_CASE("experiment_runner: the paper's margin has two readings") {
+  // 91.12 % with a 40.5 % margin: points -> baseline 50.62 %; relative -> 91.12 / 1.405 = 64.85 %.
+  const MarginReadings m = paper_margin_readings(0.9112, 0.405);
+  CHECK(m.baseline_if_points == Approx(0.5062));
+  CHECK(m.baseline_if_relative == Approx(0.648541).margin(1e-6));
+}
+
+TEST_CASE("experiment_runner: a throwing trial stops the run and propagates") {
+  const auto dir = scratch_dir("runner-throw");
+  RunOptions o;
+  o.jobs = 2;
+  o.trial = [](const TrialRequest& rq) -> TrialResult {
+    if (rq.method == "baseline") throw sidestep::InputError("unknown method 'baseline'");
+    return sidestep::testing::fake_trial(rq);
+  };
+  const std::vector<const sidestep::sim::Scenario*> sc(2, nullptr);
+  CHECK_THROWS_AS(run_experiment(fake_spec(2), sc, dir, o), sidestep::InputError);
+}

@@ -1,0 +1,99 @@
+// --resume after a killed run: the finished trials are kept, a partial last line (the
+// write the kill interrupted) is dropped, and the rest is run: no duplicate, no gap.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <set>
+
+#include "sim/input_error.hpp"
+#include "tests/bench/test_experiment_fakes.hpp"
+
+using namespace sidestep::bench;
+using sidestep::testing::fake_spec;
+using sidestep::testing::run_fake;
+using sidestep::testing::scratch_dir;
+
+namespace {
+/// Every planned key appears exactly once in the file.
+void require_complete_and_unique(const std::filesystem::path& file, const ExperimentSpec& spec) {
+  const TrialsFile f = read_trials_file(file);
+  CHECK_FALSE(f.partial_tail);
+  std::set<TrialKey> keys;
+  for (const auto& r : f.records) CHECK(keys.insert(r.key).second);  // no duplicate
+  const auto plan = plan_trials(spec, {}, Shard{});
+  CHECK(keys.size() == plan.size());  // no gap
+  for (const auto& job : plan) CHECK(keys.count(job.identity.key) == 1);
+}
+}  // namespace
+
+TEST_CASE("resume: a run stopped after K trials completes without duplicates") {
+  const ExperimentSpec spec = fake_spec(4);  // 16 trials
+  const auto dir = scratch_dir("resume-stop"), reference = scratch_dir("resume-ref");
+  RunOptions o;
+  o.jobs = 2;
+  o.stop_after = 5;
+  const RunReport first = run_fake(spec, dir, o);
+  CHECK(first.ran == 5);
+  CHECK(read_trials_file(dir / "trials.jsonl").records.size() == 5);
+  o.stop_after = -1;
+  o.resume = true;
+  const RunReport second = run_fake(spec, dir, o);
+  CHECK(second.resumed == 5);
+  CHECK(second.ran == 11);
+  require_complete_and_unique(dir / "trials.jsonl", spec);
+  // Same bits as a run that was never interrupted.
+  const RunReport whole = run_fake(spec, reference, RunOptions{});
+  REQUIRE(whole.records.size() == second.records.size());
+  for (std::size_t i = 0; i < whole.records.size(); ++i)
+    CHECK(same_deterministic_fields(whole.records[i], second.records[i]));
+}
+
+TEST_CASE("resume: a partial last line from a kill is dropped and re-run") {
+  const ExperimentSpec spec = fake_spec(3);  // 12 trials
+  const auto dir = scratch_dir("resume-truncate");
+  RunOptions o;
+  o.stop_after = 7;
+  run_fake(spec, dir, o);
+  // Simulate the kill mid-write: cut the file in the middle of its 7th line.
+  const auto file = dir / "trials.jsonl";
+  const auto size = std::filesystem::file_size(file);
+  std::string text;
+  {
+    std::ifstream in(file, std::ios::binary);
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  const auto sixth_end = text.rfind('\n', text.size() - 2) + 1;  // end of line 6
+  const auto cut = sixth_end + (size - sixth_end) / 2;
+  std::filesystem::resize_file(file, cut);
+  const TrialsFile damaged = read_trials_file(file);
+  CHECK(damaged.partial_tail);
+  CHECK(damaged.records.size() == 6);
+
+  o.stop_after = -1;
+  o.resume = true;
+  const RunReport r = run_fake(spec, dir, o);
+  CHECK(r.dropped_partial_line);
+  CHECK(r.resumed == 6);
+  CHECK(r.ran == 6);
+  require_complete_and_unique(file, spec);
+}
+
+TEST_CASE("resume: records written with another seed are refused") {
+  ExperimentSpec spec = fake_spec(2);
+  const auto dir = scratch_dir("resume-seed");
+  run_fake(spec, dir, RunOptions{});
+  spec.seed = 8;
+  RunOptions o;
+  o.resume = true;
+  CHECK_THROWS_WITH(run_fake(spec, dir, o), Catch::Matchers::Contains("another seed"));
+}
+
+TEST_CASE("resume: a malformed complete line is an error naming the line") {
+  const auto dir = scratch_dir("resume-malformed");
+  run_fake(fake_spec(1), dir, RunOptions{});
+  {
+    std::ofstream out(dir / "trials.jsonl", std::ios::app);
+    out << "{\"experiment\": oops}\n";
+  }
+  CHECK_THROWS_WITH(read_trials_file(dir / "trials.jsonl"), Catch::Matchers::Contains("trials.jsonl:5"));
+}
