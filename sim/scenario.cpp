@@ -19,11 +19,23 @@ int Scenario::ticks_per_control() const { return static_cast<int>(std::lround(ph
 
 namespace {
 
+void make_flow(YAML::Node n) {
+  if (n.IsScalar() || !n.IsDefined()) return;
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  if (n.IsSequence())
+    for (std::size_t i = 0; i < n.size(); ++i) make_flow(n[i]);
+  if (n.IsMap())
+    for (auto kv : n) make_flow(kv.second);
+}
+
+/// A value as one line of YAML, for error messages.
 std::string dump(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return {};
   if (n.IsScalar()) return n.Scalar();
+  YAML::Node copy = YAML::Clone(n);
+  make_flow(copy);
   YAML::Emitter out;
-  out << YAML::Flow << n;
+  out << copy;
   return out.c_str();
 }
 
@@ -64,7 +76,7 @@ class MapReader {
     return node_[key].IsDefined() && !node_[key].IsNull();
   }
   YAML::Node required(const std::string& key) {
-    if (!has(key)) src_.fail(node_, key_path(key), "missing required key", "");
+    if (!has(key)) src_.fail(node_, key_path(key), "missing required key in this mapping");
     return node_[key];
   }
 
@@ -128,6 +140,12 @@ class MapReader {
   }
   MapReader child(const std::string& key) { return MapReader(src_, required(key), key_path(key)); }
   YAML::Node node(const std::string& key) { return node_[key]; }
+  /// 1-based line of `key` itself (not of its value), 0 if absent.
+  int key_line(const std::string& key) const {
+    for (const auto& kv : node_)
+      if (kv.first.Scalar() == key) return line_of(kv.first);
+    return 0;
+  }
 
   void finish() const {
     for (const auto& kv : node_) {
@@ -395,7 +413,7 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
   if (top.has("randomization")) read_randomization(top.child("randomization"), s.randomization);
   if (top.has("experiment")) {
     s.experiment = YAML::Clone(top.node("experiment"));
-    s.experiment_line = line_of(top.node("experiment"));
+    s.experiment_line = top.key_line("experiment");
   }
   top.finish();
   check_start_and_goals(src, root, s);

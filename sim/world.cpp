@@ -269,7 +269,9 @@ RobotTruth World::robot() const {
   const Vec2 p = from_b2(robot_->GetPosition());
   t.pose = {p.x(), p.y(), robot_->GetAngle()};
   const Vec2 vel = from_b2(robot_->GetLinearVelocity());
-  t.v = vel.x() * std::cos(t.pose.theta) + vel.y() * std::sin(t.pose.theta);
+  // Speed along the heading (sign from the heading; the velocity points at the midpoint heading).
+  const double along = vel.x() * std::cos(t.pose.theta) + vel.y() * std::sin(t.pose.theta);
+  t.v = along < 0.0 ? -vel.norm() : vel.norm();
   t.omega = robot_->GetAngularVelocity();
   return t;
 }

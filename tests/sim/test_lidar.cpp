@@ -1,0 +1,112 @@
+// Lidar model: ray-cast ranges against walls and legs, beam layout, no-return = +inf.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "scenario_text.hpp"
+#include "sim/world.hpp"
+
+using namespace sidestep;
+
+TEST_CASE("lidar range to a wall at a known distance") {
+  const sim::Scenario s = testing::scenario_from(testing::base_scenario_lines());
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  const Scan scan = world.scan();
+  // Beam 375 points straight ahead (-135 deg + 375 * 0.36 deg = 0): the wall x = 3 is 3 m away.
+  CHECK(scan.angle(375) == Approx(0.0).margin(1e-12));
+  CHECK(scan.ranges[375] == Approx(3.0).margin(1e-5));
+  // Beam 500 is at +45 deg: 3 / cos(45 deg) = 4.242641 m.
+  CHECK(scan.ranges[500] == Approx(3.0 / std::cos(std::numbers::pi / 4)).margin(1e-5));
+  CHECK(scan.stamp == 0.0);
+  CHECK(scan.sensor_pose.x == 0.0);
+}
+
+TEST_CASE("lidar range noise has the configured sigma") {
+  auto lines = testing::base_scenario_lines();
+  lines[11] = "  noise_sigma: 0.05";
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(3);
+  sim::World world(s, rng);
+  // 200 scans of beam 375 (true range 3 m): sample sd within 15 % of 0.05 (sd of the sd
+  // estimate is 0.05 / sqrt(2 * 200) = 0.0025, so 15 % is 3 of those).
+  double sum = 0, sum2 = 0;
+  const int n = 200;
+  for (int i = 0; i < n; ++i) {
+    const double e = world.scan().ranges[375] - 3.0;
+    sum += e;
+    sum2 += e * e;
+  }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  CHECK(std::abs(mean) < 0.02);
+  CHECK(sd == Approx(0.05).epsilon(0.15));
+}
+
+TEST_CASE("lidar has 751 beams for 270 deg at 0.36 deg") {
+  const sim::Scenario s = testing::scenario_from(testing::base_scenario_lines());
+  CHECK(s.lidar.beam_count() == 751);  // 270 / 0.36 = 750 gaps -> 751 beams
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  const Scan scan = world.scan();
+  REQUIRE(scan.size() == 751);
+  CHECK(scan.angle(0) == Approx(-135.0 * std::numbers::pi / 180.0));
+  CHECK(scan.angle(750) == Approx(135.0 * std::numbers::pi / 180.0));
+  CHECK(scan.range_min == 0.02);
+  CHECK(scan.range_max == 20.0);
+}
+
+TEST_CASE("lidar beyond max range reads +inf") {
+  auto lines = testing::base_scenario_lines();
+  lines[11] = "  range_max: 2.5";  // the wall is 3 m away
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  const Scan scan = world.scan();
+  CHECK(std::isinf(scan.ranges[375]));
+  CHECK(scan.ranges[375] > 0);
+  // Nothing behind the robot at all: every beam there is +inf too (beam 0 points at -135 deg).
+  CHECK(std::isinf(scan.ranges[0]));
+}
+
+TEST_CASE("lidar dropout reads NaN at about the configured rate") {
+  auto lines = testing::base_scenario_lines();
+  lines[11] = "  dropout_prob: 0.2";
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(5);
+  sim::World world(s, rng);
+  const Scan scan = world.scan();
+  int nan = 0;
+  for (double r : scan.ranges) nan += std::isnan(r) ? 1 : 0;
+  // Binomial(751, 0.2): mean 150.2, sd 11: accept 150 +- 45 (4 sd).
+  CHECK(nan > 105);
+  CHECK(nan < 195);
+}
+
+TEST_CASE("lidar beam hits a walking person's leg") {
+  auto lines = testing::base_scenario_lines();
+  lines[3] = "    - [[9, -5], [9, 5]]";  // wall far away, behind the person
+  lines.push_back("people:");
+  lines.push_back("  - {model: legs, route: [[2.0, -2.0], [2.0, 5.0]], speed: 0.5}");
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  for (int step = 0; step < 3; ++step) {  // t = 0, 1, 2 s: the legs have moved
+    const Scan scan = world.scan();
+    const auto agents = world.agents();
+    REQUIRE(agents.size() == 1);
+    REQUIRE(agents[0].legs.size() == 2);
+    // The nearer leg (the far one may hide behind it mid-stride).
+    const auto& legs = agents[0].legs;
+    const auto& leg = legs[0].center.norm() < legs[1].center.norm() ? legs[0] : legs[1];
+    {
+      // The beam aimed nearest the leg centre c passes within d = |c| sin(0.18 deg) of it and
+      // reads |c| - r up to r - sqrt(r^2 - d^2) < 1e-3 m (r = 0.06, |c| <= 2.9).
+      const double bearing = std::atan2(leg.center.y(), leg.center.x());
+      const auto i = static_cast<std::size_t>(std::lround((bearing - scan.angle_min) / scan.angle_increment));
+      CHECK(scan.ranges[i] == Approx(leg.center.norm() - 0.06).margin(2e-3));
+    }
+    for (int k = 0; k < 10; ++k) world.step_control_period();
+  }
+}
