@@ -23,7 +23,9 @@ double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(
 void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::size_t hi,
                         std::size_t first_beam, const TrackerParams::Classification& p, Classification& out) {
   const std::size_t n = hi - lo + 1;
-  if (static_cast<int>(n) < p.t_n) {
+  const bool short_chord = p.circle_rule == CircleRule::point_count_or_chord &&
+                           (pts[hi].p - pts[lo].p).norm() < p.max_circle_chord;
+  if (static_cast<int>(n) < p.t_n || short_chord) {
     Block b;
     b.first_beam = first_beam;
     b.last_beam = first_beam;

@@ -17,7 +17,8 @@ struct Classification {
 /// Algorithm 1: a block with >= T_N points whose farthest point from the chord p-q is
 /// D_max <= split_ratio |S| becomes the line p-q; otherwise it is split at that point
 /// (which both halves keep) and each half is classified again. Blocks (and halves) with
-/// fewer than T_N points become circle blocks.
+/// fewer than T_N points become circle blocks; with CircleRule::point_count_or_chord so do
+/// blocks whose chord is shorter than max_circle_chord.
 Classification split_and_classify(const std::vector<Block>& blocks, const TrackerParams::Classification& p);
 
 /// Algorithm 2: point p_i is inside the triangle (o_l, p_1, p_N) when the cross products

@@ -8,6 +8,7 @@ namespace sidestep::tracker {
 enum class MedianMode {
   centered,  ///< eq. (2) as printed: scans t-1, t, t+1; output for t appears one scan later
   causal,    ///< scans t-2, t-1, t: no latency, but the output lags the world by one scan
+  spatial,   ///< ours: beams i-1..i+1 of scan t only (moving legs survive; see README)
   off,       ///< no median (range filter only)
 };
 
@@ -21,6 +22,12 @@ enum class SegmentationVariant {
 enum class CircleVariant {
   chord_midpoint,  ///< the paper: centre = chord midpoint, radius = farthest point from it
   least_squares,   ///< algebraic (Kasa) circle fit, falls back to chord_midpoint when ill-posed
+};
+
+/// Which blocks Algorithm 1 turns into circles.
+enum class CircleRule {
+  point_count,           ///< the paper: fewer than T_N points
+  point_count_or_chord,  ///< ours: also blocks whose chord |S| < max_circle_chord (a person at 2 m has > T_N points)
 };
 
 /// Coarse association gates (Section III-B-1a).
@@ -53,6 +60,10 @@ struct TrackerParams {
     /// distance", no value; obstacle_detector radius_enlargement = 0.25
     double safety_margin = 0.25;
     CircleVariant circle_variant = CircleVariant::chord_midpoint;  ///< paper's, see README
+    /// ours: at 0.36 deg a walking person closer than ~5 m gives >= T_N points and would be a
+    /// line, never tracked; a chord this short is a person-sized object, so a circle
+    CircleRule circle_rule = CircleRule::point_count_or_chord;
+    double max_circle_chord = 0.7;  ///< [m] ours (point_count_or_chord): a walking person's two legs, side on
     /// [m] ours: a least-squares fit larger than this is ill-posed (nearly straight arc);
     /// fall back to the chord midpoint (obstacle_detector max_circle_radius = 0.6)
     double max_fit_radius = 0.6;

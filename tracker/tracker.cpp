@@ -159,6 +159,9 @@ TrackerOutput Tracker::process(const Scan& scan) {
       filtered = median_filter(n >= 3 ? &history_[n - 3].ranges : nullptr, n >= 2 ? history_[n - 2].ranges : target->ranges,
                                n >= 2 ? &target->ranges : nullptr);
       break;
+    case MedianMode::spatial:
+      filtered = median_filter(nullptr, target->ranges, nullptr);
+      break;
     case MedianMode::off:
       filtered = target->ranges;
       break;
