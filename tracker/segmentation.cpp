@@ -79,9 +79,9 @@ std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerP
     add_spacing(prev, sum, count);
     add_spacing(next, sum, count);
     const double d_aver = count > 0 ? sum / count : 0.0;
-    // N = L / d_aver, at least 1 (nothing compensated), at most what fits the beams apart
+    // N = L / d_aver rounded, at least 1 (nothing compensated), at most what fits the beams apart
     // several times over (guards a near-zero d_aver).
-    int n = d_aver > 0.0 ? static_cast<int>(std::floor(gap / d_aver)) : 1;
+    int n = d_aver > 0.0 ? static_cast<int>(std::lround(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
     for (int i = 1; i < n; ++i) {
       const double f = static_cast<double>(i) / n;

@@ -1,0 +1,90 @@
+#include <catch2/catch.hpp>
+
+#include "tracker/association.hpp"
+
+using namespace sidestep::tracker;
+
+namespace {
+Track track_at(double x, double y, double r, double last_hit = 0.0) {
+  Track t;
+  t.kf.x << x, 0, y, 0, r, 0;
+  t.last_hit_stamp = last_hit;
+  return t;
+}
+Circle circle_at(double x, double y, double r) {
+  Circle c;
+  c.center = Vec2(x, y);
+  c.true_radius = r;
+  return c;
+}
+}  // namespace
+
+TEST_CASE("coarse_association: nearest neighbour both ways, M_r is their union") {
+  TrackerParams::Association p;
+  const std::vector<Track> olds{track_at(0, 0, 0.1), track_at(2, 0, 0.1)};
+  const std::vector<Circle> news{circle_at(0.1, 0, 0.1), circle_at(2.0, 0.2, 0.1), circle_at(2.3, 0, 0.1)};
+  const auto a = coarse_association(olds, news, 0.1, p);
+  // Old 0 -> new 0 (0.1 m). Old 1 -> new 1 (0.2 m; new 2 is 0.3 m).
+  // New 0 -> old 0, new 1 -> old 1, new 2 -> old 1 (0.3 m; old 0 is 2.3 m, beyond the
+  // motion gate 2.5 * 0.1 + 0.3 = 0.55 m).
+  CHECK(a.old_to_new == std::vector<int>{0, 1});
+  CHECK(a.new_to_old == std::vector<int>{0, 1, 1});
+  REQUIRE(a.m_r.size() == 3);
+  CHECK(a.m_r[2].old_index == 1);
+  CHECK(a.m_r[2].new_index == 2);
+  CHECK(a.m_r[2].distance == Approx(0.3));
+}
+
+TEST_CASE("coarse_association: the paper's gates 5 and 3, T_max, and the motion gate") {
+  TrackerParams::Association p;
+  p.gate = GateVariant::paper;
+  const std::vector<Track> olds{track_at(0, 0, 0.1)};
+  // 4.9 m passes the position threshold 5 (radius distance 0); 5.1 m does not.
+  CHECK(coarse_association(olds, {circle_at(4.9, 0, 0.1)}, 0.1, p).old_to_new[0] == 0);
+  CHECK(coarse_association(olds, {circle_at(5.1, 0, 0.1)}, 0.1, p).old_to_new[0] == -1);
+  // Position 4 m and radius difference 3.5 > 3: rejected.
+  CHECK(coarse_association(olds, {circle_at(4, 0, 3.6)}, 0.1, p).old_to_new[0] == -1);
+  // Position 4, radius difference 2.9: both pass, but sqrt(16 + 8.41) = 4.94 < T_max = 5: kept;
+  // position 4.5, radius difference 2.9: sqrt(20.25 + 8.41) = 5.35 > T_max: removed.
+  CHECK(coarse_association(olds, {circle_at(4, 0, 3.0)}, 0.1, p).old_to_new[0] == 0);
+  CHECK(coarse_association(olds, {circle_at(4.5, 0, 3.0)}, 0.1, p).old_to_new[0] == -1);
+  // Motion gate: 0.1 s after the last hit a circle 1 m away is out (2.5 * 0.1 + 0.3 = 0.55),
+  // 1 s after it is in (2.8 m).
+  p.gate = GateVariant::motion_gate;
+  CHECK(coarse_association({track_at(0, 0, 0.1, 0.9)}, {circle_at(1, 0, 0.1)}, 1.0, p).old_to_new[0] == -1);
+  CHECK(coarse_association({track_at(0, 0, 0.1, 0.0)}, {circle_at(1, 0, 0.1)}, 1.0, p).old_to_new[0] == 0);
+}
+
+TEST_CASE("fine_association: one-to-one, fusion, fission, unmatched") {
+  CoarseAssociation c;
+  // Olds 0..4, news 0..4. 0-0 one-to-one; olds 1, 2 -> new 1 (fusion); old 3 -> news 2, 3
+  // (fission, new 3 nearer); old 4 and new 4 unmatched.
+  c.m_r = {{0, 0, 0.1}, {1, 1, 0.2}, {2, 1, 0.3}, {3, 2, 0.4}, {3, 3, 0.1}};
+  const auto f = fine_association(c, 5, 5);
+  REQUIRE(f.one_to_one.size() == 1);
+  CHECK(f.one_to_one[0].old_index == 0);
+  REQUIRE(f.fusions.size() == 1);
+  CHECK(f.fusions[0].olds == std::vector<int>{1, 2});
+  CHECK(f.fusions[0].new_index == 1);
+  REQUIRE(f.fissions.size() == 1);
+  CHECK(f.fissions[0].old_index == 3);
+  CHECK(f.fissions[0].news == std::vector<int>{3, 2});
+  CHECK(f.unmatched_old == std::vector<int>{4});
+  CHECK(f.unmatched_new == std::vector<int>{4});
+}
+
+TEST_CASE("fine_association: a component with several of both pairs greedily") {
+  CoarseAssociation c;
+  // Olds 0, 1; news 0, 1, 2, all in one component: 0-0 (0.1), 1-1 (0.2), 0-1 (0.3), 1-2 (0.5).
+  // Greedy: 0-0, 1-1; new 2 is left over and joins old 1: fission of old 1 into news {1, 2}.
+  c.m_r = {{0, 0, 0.1}, {0, 1, 0.3}, {1, 1, 0.2}, {1, 2, 0.5}};
+  const auto f = fine_association(c, 2, 3);
+  REQUIRE(f.one_to_one.size() == 1);
+  CHECK(f.one_to_one[0].old_index == 0);
+  CHECK(f.one_to_one[0].new_index == 0);
+  REQUIRE(f.fissions.size() == 1);
+  CHECK(f.fissions[0].old_index == 1);
+  CHECK(f.fissions[0].news == std::vector<int>{1, 2});
+  CHECK(f.unmatched_new.empty());
+  CHECK(f.unmatched_old.empty());
+}

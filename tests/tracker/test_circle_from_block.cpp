@@ -1,0 +1,79 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tracker/classify.hpp"
+
+using namespace sidestep::tracker;
+
+namespace {
+/// n points on the circle (cx, cy, r) between angles a0 and a1 (circle parameter).
+Block arc(double cx, double cy, double r, double a0, double a1, int n) {
+  Block b;
+  for (int i = 0; i < n; ++i) {
+    const double a = a0 + (a1 - a0) * i / (n - 1);
+    const Vec2 p(cx + r * std::cos(a), cy + r * std::sin(a));
+    b.points.push_back(ScanPoint{p, p.norm(), std::atan2(p.y(), p.x()), false});
+  }
+  return b;
+}
+}  // namespace
+
+TEST_CASE("circle_from_block: is_convex, Algorithm 2") {
+  // Near side of a disc at (2, 0): the arc bulges toward the lidar, inner points fall inside
+  // the triangle (o, p_1, p_N): convex.
+  CHECK(is_convex(arc(2, 0, 0.3, M_PI * 5 / 6, M_PI * 7 / 6, 7).points, Vec2::Zero(), 1.0));
+  // The inside of a ring around (1.7, 0) seen from the origin (a concave corner): the arc
+  // bulges away, inner points are outside the triangle: concave.
+  CHECK_FALSE(is_convex(arc(1.7, 0, 0.3, -M_PI / 6, M_PI / 6, 7).points, Vec2::Zero(), 1.0));
+  // Collinear points are on the chord, never strictly inside: concave (false). Two points: false.
+  CHECK_FALSE(is_convex(arc(2, 0, 0.3, -0.1, 0.1, 2).points, Vec2::Zero(), 1.0));
+}
+
+TEST_CASE("circle_from_block: the paper's chord-midpoint circle") {
+  // p1 = (2, -0.1), p2 = (1.9, 0), p3 = (2, 0.1): centre (2, 0), farthest point 0.1 away;
+  // radius 0.1 + safety margin 0.25 = 0.35; p2 is inside (o, p1, p3): convex.
+  Block b;
+  for (const Vec2& p : {Vec2(2, -0.1), Vec2(1.9, 0), Vec2(2, 0.1)}) b.points.push_back(ScanPoint{p, p.norm(), 0, false});
+  TrackerParams::Classification p;
+  const Circle c = circle_chord_midpoint(b, p);
+  CHECK(c.center.isApprox(Vec2(2, 0)));
+  CHECK(c.true_radius == Approx(0.1));
+  CHECK(c.radius == Approx(0.35));
+  CHECK(c.convex);
+  CHECK(c.num_points == 3);
+}
+
+TEST_CASE("circle_from_block: least-squares fit recovers the centre the chord midpoint misses") {
+  // 9 exact points on the near half-arc (+-60 deg) of a 0.2 m disc at (3, 0).
+  const Block b = arc(3, 0, 0.2, M_PI * 2 / 3, M_PI * 4 / 3, 9);
+  TrackerParams::Classification p;
+  const Circle fit = circle_least_squares(b, p);
+  CHECK(fit.center.x() == Approx(3.0).margin(1e-9));
+  CHECK(fit.center.y() == Approx(0.0).margin(1e-9));
+  CHECK(fit.true_radius == Approx(0.2).margin(1e-9));
+  // Chord midpoint: x = 3 + 0.2 cos(120 deg) = 2.9, i.e. 0.1 m toward the lidar.
+  const Circle mid = circle_chord_midpoint(b, p);
+  CHECK(mid.center.x() == Approx(2.9));
+  p.circle_variant = CircleVariant::least_squares;
+  CHECK(circle_from_block(b, p).center.isApprox(fit.center));
+  p.circle_variant = CircleVariant::chord_midpoint;
+  CHECK(circle_from_block(b, p).center.isApprox(mid.center));
+}
+
+TEST_CASE("circle_from_block: least squares falls back to the chord midpoint when ill-posed") {
+  TrackerParams::Classification p;
+  // Collinear: the fit is singular or huge (> max_fit_radius 0.6).
+  Block line;
+  for (int i = 0; i < 5; ++i) {
+    const Vec2 q(2, -0.1 + 0.05 * i);
+    line.points.push_back(ScanPoint{q, q.norm(), 0, false});
+  }
+  CHECK(circle_least_squares(line, p).center.isApprox(circle_chord_midpoint(line, p).center));
+  // Two points: no fit.
+  Block two;
+  two.points = {line.points[0], line.points[4]};
+  CHECK(circle_least_squares(two, p).center.isApprox(Vec2(2, 0)));
+  // A concave arc: the fitted centre (1.7, 0) is nearer the lidar than the returns: fall back.
+  const Block concave = arc(1.7, 0, 0.3, -M_PI / 6, M_PI / 6, 7);
+  CHECK(circle_least_squares(concave, p).center.isApprox(circle_chord_midpoint(concave, p).center));
+}

@@ -1,0 +1,76 @@
+#include <catch2/catch.hpp>
+
+#include "tracker/kalman.hpp"
+
+using namespace sidestep::tracker;
+
+TEST_CASE("kalman: F, G, H of eq. (8), (9), (11)") {
+  const Matrix6 f = transition_matrix(0.1);
+  CHECK(f(0, 1) == 0.1);
+  CHECK(f(2, 3) == 0.1);
+  CHECK(f(4, 5) == 0.1);
+  CHECK(f(0, 2) == 0.0);
+  CHECK(f.diagonal() == Eigen::Matrix<double, 6, 1>::Ones());
+  const auto g = noise_gain(0.2);
+  // B = [s^2 / 2; s] = [0.02; 0.2] in each block.
+  CHECK(g(0, 0) == Approx(0.02));
+  CHECK(g(1, 0) == Approx(0.2));
+  CHECK(g(4, 2) == Approx(0.02));
+  CHECK(g(0, 1) == 0.0);
+  const auto h = measurement_matrix();
+  CHECK(h(0, 0) == 1.0);
+  CHECK(h(1, 2) == 1.0);
+  CHECK(h(2, 4) == 1.0);
+  CHECK(h.sum() == 3.0);
+}
+
+TEST_CASE("kalman: predict over the actual sampling period, eq. (15) and (18)") {
+  TrackerParams::Kalman p;  // accel_std 2 -> q = 4
+  KalmanState k;
+  k.x << 1, 2, 0, -1, 0.3, 0;
+  k.P.setIdentity();
+  kalman_predict(k, 0.5, p);
+  // x: 1 + 0.5 * 2 = 2; y: 0 + 0.5 * -1 = -0.5.
+  CHECK(k.x(0) == Approx(2.0));
+  CHECK(k.x(2) == Approx(-0.5));
+  CHECK(k.x(4) == Approx(0.3));
+  // P = F I F^T + G Q G^T: P00 = 1 + s^2 + (s^2/2)^2 q = 1 + 0.25 + 0.015625 * 4 = 1.3125;
+  // P01 = s + (s^2/2) s q = 0.5 + 0.0625 * 4 = 0.75; P11 = 1 + s^2 q = 2.
+  CHECK(k.P(0, 0) == Approx(1.3125));
+  CHECK(k.P(0, 1) == Approx(0.75));
+  CHECK(k.P(1, 1) == Approx(2.0));
+  // s <= 0 (a repeated stamp) leaves the state as it is.
+  const KalmanState before = k;
+  kalman_predict(k, 0.0, p);
+  CHECK(k.x == before.x);
+  CHECK(k.P == before.P);
+}
+
+TEST_CASE("kalman: update, eq. (14), (16), (19)") {
+  TrackerParams::Kalman p;  // position_std 0.08 -> R = 0.0064
+  KalmanState k;
+  k.x.setZero();
+  k.P.setIdentity();
+  kalman_update(k, Eigen::Vector3d(1.0, 0.0, 0.0), p);
+  // With P = I the x block is scalar: K = 1 / (1 + 0.0064); x = K * 1 = 0.993641;
+  // P00 = 1 - K = 0.0064 / 1.0064 = 0.006359; xd is uncorrelated: unchanged.
+  CHECK(k.x(0) == Approx(1.0 / 1.0064));
+  CHECK(k.P(0, 0) == Approx(0.0064 / 1.0064));
+  CHECK(k.x(1) == 0.0);
+  CHECK(k.P(1, 1) == Approx(1.0));
+}
+
+TEST_CASE("kalman: a constant-velocity target's velocity is recovered") {
+  // Target at (t * 0.8, 2 - t * 0.5), radius 0.2, measured exactly every 0.1 s for 3 s.
+  TrackerParams::Kalman p;
+  KalmanState k = kalman_init(Eigen::Vector3d(0, 2, 0.2), p);
+  for (int i = 1; i <= 30; ++i) {
+    const double t = 0.1 * i;
+    kalman_predict(k, 0.1, p);
+    kalman_update(k, Eigen::Vector3d(0.8 * t, 2 - 0.5 * t, 0.2), p);
+  }
+  CHECK(k.x(1) == Approx(0.8).margin(0.01));
+  CHECK(k.x(3) == Approx(-0.5).margin(0.01));
+  CHECK(k.x(4) == Approx(0.2).margin(1e-6));
+  CHECK(k.P.isApprox(k.P.transpose()));
+}

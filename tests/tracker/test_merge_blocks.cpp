@@ -1,0 +1,57 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "tracker/preprocess.hpp"
+#include "tracker/segmentation.hpp"
+
+using namespace sidestep::tracker;
+
+namespace {
+std::vector<Block> blocks_of(const std::vector<double>& r, double increment) {
+  return find_blocks(r, make_beam_table(0.0, increment, r.size()));
+}
+}  // namespace
+
+TEST_CASE("merge_blocks: a gap below W is merged with compensated points, eq. (5)") {
+  // Beams 0.02 rad apart at 2 m; blocks 0-4 and 8-12. L = 2 * 2 * sin(0.04) = 0.160 m < W = 0.354.
+  // d_aver = 2 * 2 * sin(0.01) = 0.0400; N = round(0.160 / 0.040) = 4: 3 compensated points at
+  // the missing beams' angles 0.10, 0.12, 0.14 rad with R = 2 + i (2 - 2) / 4 = 2.
+  std::vector<double> r(13, 2.0);
+  r[5] = r[6] = r[7] = 0.0;
+  const auto merged = merge_blocks(blocks_of(r, 0.02), TrackerParams::Segmentation{});
+  REQUIRE(merged.size() == 1);
+  REQUIRE(merged[0].points.size() == 13);
+  CHECK(merged[0].first_beam == 0);
+  CHECK(merged[0].last_beam == 12);
+  int compensated = 0;
+  for (const auto& q : merged[0].points) compensated += q.compensated ? 1 : 0;
+  CHECK(compensated == 3);
+  CHECK(merged[0].points[5].compensated);
+  CHECK(merged[0].points[5].angle == Approx(0.10));
+  CHECK(merged[0].points[6].range == Approx(2.0));
+  CHECK(merged[0].points[7].angle == Approx(0.14));
+}
+
+TEST_CASE("merge_blocks: compensated ranges interpolate between R_p and R_q") {
+  // R_p = 2 at beam 3, R_q = 2.2 at beam 6 (0.02 rad apart). L = sqrt(4 + 4.84 - 8.8 cos 0.06) = 0.2363;
+  // d_aver over both blocks (3 spacings of 0.0400 and 3 of 0.0440) = 0.0420, N = round(5.63) = 6:
+  // points i = 1..5 at R = 2 + i * 0.2 / 6 = 2.0333, 2.0667, 2.1, 2.1333, 2.1667.
+  std::vector<double> r{2, 2, 2, 2, 0, 0, 2.2, 2.2, 2.2, 2.2};
+  const auto merged = merge_blocks(blocks_of(r, 0.02), TrackerParams::Segmentation{});
+  REQUIRE(merged.size() == 1);
+  REQUIRE(merged[0].points.size() == 13);
+  CHECK(merged[0].points[4].range == Approx(2.0 + 0.2 / 6));
+  CHECK(merged[0].points[8].range == Approx(2.0 + 1.0 / 6));
+  CHECK(merged[0].points[9].range == Approx(2.2));
+}
+
+TEST_CASE("merge_blocks: a gap of W or more is kept; tiny blocks are dropped") {
+  // 2 m, beams 0.02 rad apart, blocks 0-4 and 20-24: L = 4 sin(0.16) = 0.637 m >= W.
+  std::vector<double> r(25, 0.0);
+  for (int i : {0, 1, 2, 3, 4, 20, 21, 22, 23, 24}) r[static_cast<std::size_t>(i)] = 2.0;
+  r[12] = r[13] = 5.0;  // a 2-point block between them, 3 m behind: below min_block_points (3)
+  const auto merged = merge_blocks(blocks_of(r, 0.02), TrackerParams::Segmentation{});
+  REQUIRE(merged.size() == 2);
+  CHECK(merged[0].last_beam == 4);
+  CHECK(merged[1].first_beam == 20);
+}

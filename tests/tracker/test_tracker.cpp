@@ -1,0 +1,169 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "tests/tracker/synthetic_scan.hpp"
+#include "tracker/tracker.hpp"
+
+using namespace sidestep;
+using sidestep::testing::cast_scan;
+using sidestep::testing::Disc;
+using sidestep::testing::Wall;
+
+namespace {
+/// A 0.15 m disc walking along +y at 1 m/s from (3, -1.5), sensor static at the origin.
+Scan walker_scan(int k) { return cast_scan(Pose2{}, {Disc{3.0, -1.5 + 0.1 * k, 0.15}}, {}, 0.1 * k); }
+}  // namespace
+
+TEST_CASE("Tracker: a walking disc becomes one confirmed dynamic track with its velocity") {
+  tracker::Tracker trk;
+  tracker::TrackerOutput out;
+  for (int k = 0; k <= 30; ++k) out = trk.process(walker_scan(k));
+  REQUIRE(out.status == tracker::ScanStatus::processed);
+  // Centred median: the output describes scan 29 (stamp 2.9), one scan period late.
+  CHECK(out.stamp == Approx(2.9));
+  CHECK(out.latency_s == Approx(0.1));
+  REQUIRE(out.circles.size() == 1);
+  REQUIRE(out.tracks.size() == 1);
+  const auto& t = out.tracks[0];
+  CHECK(t.confirmed);
+  CHECK(t.dynamic);
+  CHECK(t.id == 0);
+  // The disc centre at 2.9 s is (3, 1.4); the chord-midpoint circle sits on the near side,
+  // less than one radius toward the lidar.
+  CHECK(t.center.y() == Approx(1.4).margin(0.1));
+  CHECK(t.center.x() == Approx(3.0).margin(0.16));
+  CHECK(t.velocity.x() == Approx(0.0).margin(0.15));
+  CHECK(t.velocity.y() == Approx(1.0).margin(0.15));
+  CHECK(t.hits == 30);
+}
+
+TEST_CASE("Tracker: a static disc and a wall; the wall is a line, the disc a static track") {
+  tracker::Tracker trk;
+  tracker::TrackerOutput out;
+  for (int k = 0; k <= 10; ++k)
+    out = trk.process(cast_scan(Pose2{}, {Disc{2.0, 0.5, 0.1}}, {Wall{4, -3, 4, 3}}, 0.1 * k));
+  REQUIRE(out.tracks.size() == 1);
+  CHECK(out.tracks[0].confirmed);
+  CHECK_FALSE(out.tracks[0].dynamic);
+  CHECK(out.segments.size() >= 1);
+  CHECK(out.tracks[0].center.isApprox(tracker::Vec2(2.0, 0.5), 0.1));
+}
+
+TEST_CASE("Tracker: sensor pose puts detections in the world frame") {
+  // Sensor at (10, 5) facing +y (theta = pi/2); a disc at world (10, 7): 2 m straight ahead.
+  tracker::Tracker trk;
+  const Pose2 pose{10.0, 5.0, M_PI / 2};
+  tracker::TrackerOutput out;
+  for (int k = 0; k < 3; ++k) out = trk.process(cast_scan(pose, {Disc{10.0, 7.0, 0.1}}, {}, 0.1 * k));
+  REQUIRE(out.circles.size() == 1);
+  CHECK(out.circles[0].center.x() == Approx(10.0).margin(0.02));
+  CHECK(out.circles[0].center.y() == Approx(7.0).margin(0.12));
+}
+
+TEST_CASE("Tracker: detections on the known background map are not tracked") {
+  tracker::BackgroundMap map;
+  map.origin = tracker::Vec2(1.5, 0.0);
+  map.resolution = 0.05;
+  map.width = 20;
+  map.height = 20;  // covers [1.5, 2.5] x [0, 1]
+  map.occupied.assign(400, 1);
+  tracker::Tracker trk(tracker::TrackerParams{}, map);
+  tracker::TrackerOutput out;
+  for (int k = 0; k <= 5; ++k)
+    out = trk.process(cast_scan(Pose2{}, {Disc{2.0, 0.5, 0.1}, Disc{2.0, -1.0, 0.1}}, {}, 0.1 * k));
+  REQUIRE(out.circles.size() == 2);
+  int background = 0;
+  for (const auto& c : out.circles) background += c.background ? 1 : 0;
+  CHECK(background == 1);
+  REQUIRE(out.tracks.size() == 1);  // only the disc off the map
+  CHECK(out.tracks[0].center.y() == Approx(-1.0).margin(0.1));
+}
+
+TEST_CASE("Tracker: every range invalid gives an empty processed output") {
+  tracker::Tracker trk;
+  Scan s = walker_scan(0);
+  std::fill(s.ranges.begin(), s.ranges.end(), std::numeric_limits<double>::quiet_NaN());
+  trk.process(s);
+  s.stamp = 0.1;
+  const auto out = trk.process(s);
+  CHECK(out.status == tracker::ScanStatus::processed);
+  CHECK(out.circles.empty());
+  CHECK(out.segments.empty());
+  CHECK(out.tracks.empty());
+}
+
+TEST_CASE("Tracker: a single-beam scan is processed without output") {
+  tracker::Tracker trk;
+  Scan s;
+  s.range_max = 10.0;
+  s.ranges = {2.0};
+  tracker::TrackerOutput out;
+  for (int k = 0; k < 3; ++k) {
+    s.stamp = 0.1 * k;
+    out = trk.process(s);
+  }
+  CHECK(out.status == tracker::ScanStatus::processed);
+  CHECK(out.circles.empty());  // one return is below min_block_points (3)
+  CHECK(out.tracks.empty());
+}
+
+TEST_CASE("Tracker: a beam count change restarts the median history, tracks survive") {
+  tracker::Tracker trk;
+  for (int k = 0; k <= 5; ++k) trk.process(walker_scan(k));
+  REQUIRE(trk.tracks().size() == 1);
+  // Same scene with half the beams at twice the increment.
+  Scan half = cast_scan(Pose2{}, {Disc{3.0, -1.5 + 0.6, 0.15}}, {}, 0.6, 376, -2.0943951, 2 * 0.0062831853);
+  const auto out = trk.process(half);
+  CHECK(out.status == tracker::ScanStatus::warming_up);  // the pending 751-beam scan was dropped
+  REQUIRE(trk.tracks().size() == 1);
+  half = cast_scan(Pose2{}, {Disc{3.0, -1.5 + 0.7, 0.15}}, {}, 0.7, 376, -2.0943951, 2 * 0.0062831853);
+  const auto next = trk.process(half);
+  CHECK(next.status == tracker::ScanStatus::processed);
+  CHECK(next.stamp == Approx(0.6));
+  REQUIRE(next.tracks.size() == 1);
+  CHECK(next.tracks[0].id == 0);  // same id: the track was kept and matched
+}
+
+TEST_CASE("Tracker: non-increasing stamps are rejected and change nothing") {
+  tracker::Tracker trk;
+  for (int k = 0; k <= 5; ++k) trk.process(walker_scan(k));
+  const auto tracks_before = trk.tracks();
+  Scan same = walker_scan(5);  // stamp 0.5 again
+  CHECK(trk.process(same).status == tracker::ScanStatus::rejected_stamp);
+  Scan older = walker_scan(3);
+  const auto out = trk.process(older);
+  CHECK(out.status == tracker::ScanStatus::rejected_stamp);
+  CHECK(out.tracks.empty());
+  REQUIRE(trk.tracks().size() == tracks_before.size());
+  CHECK(trk.tracks()[0].kf.x == tracks_before[0].kf.x);
+  // The next increasing stamp is processed normally.
+  CHECK(trk.process(walker_scan(6)).status == tracker::ScanStatus::processed);
+}
+
+TEST_CASE("Tracker: a NaN pose gives an empty output, never a crash") {
+  tracker::Tracker trk;
+  for (int k = 0; k <= 3; ++k) trk.process(walker_scan(k));
+  Scan s = walker_scan(4);
+  s.sensor_pose.theta = std::numeric_limits<double>::quiet_NaN();
+  const auto out = trk.process(s);
+  CHECK(out.status == tracker::ScanStatus::rejected_pose);
+  CHECK(out.tracks.empty());
+  CHECK(out.circles.empty());
+  s = walker_scan(4);
+  s.angle_increment = std::numeric_limits<double>::infinity();
+  CHECK(trk.process(s).status == tracker::ScanStatus::rejected_geometry);
+  CHECK(trk.process(walker_scan(4)).status == tracker::ScanStatus::processed);
+}
+
+TEST_CASE("Tracker: causal and off median modes report without latency") {
+  for (auto mode : {tracker::MedianMode::causal, tracker::MedianMode::off, tracker::MedianMode::spatial}) {
+    tracker::TrackerParams p;
+    p.preprocess.median_mode = mode;
+    tracker::Tracker trk(p);
+    const auto first = trk.process(walker_scan(0));
+    CHECK(first.status == tracker::ScanStatus::processed);
+    CHECK(first.latency_s == 0.0);
+    CHECK(first.circles.size() == 1);
+  }
+}
