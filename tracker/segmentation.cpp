@@ -67,7 +67,7 @@ std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerP
       continue;
     }
     Block& prev = merged.back();
-    const ScanPoint& pp = prev.points.back();
+    const ScanPoint pp = prev.points.back();  // a copy: push_back below reallocates
     const ScanPoint& pq = next.points.front();
     const double gap = (pq.p - pp.p).norm();
     if (gap >= p.robot_width) {
