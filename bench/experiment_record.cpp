@@ -19,8 +19,10 @@ Outcome outcome_from_text(const std::string& s, const std::string& file, long li
   throw InputError(describe_input_error(file, static_cast<int>(line), "outcome", "unknown outcome", s));
 }
 
-/// JSON has no NaN: nlohmann writes it as null, and null reads back as NaN.
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+/// JSON has no NaN: it is written as null, and null reads back as NaN.
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
 struct FieldReader {
   const json& j;
@@ -65,27 +67,28 @@ bool record_order(const TrialRecord& a, const TrialRecord& b) {
          std::tie(b.key.experiment, b.key.method, b.condition_index, b.key.condition, b.key.trial);
 }
 
-json record_to_json(const TrialRecord& r) {
+nlohmann::ordered_json record_to_json(const TrialRecord& r) {
   const TrialResult& t = r.result;
-  json j;
+  nlohmann::ordered_json j;
   j["experiment"] = r.key.experiment;
   j["method"] = r.key.method;
   j["condition"] = r.key.condition;
   j["condition_index"] = r.condition_index;
-  j["condition_value"] = r.condition_value ? json(*r.condition_value) : json(nullptr);
+  j["condition_value"] = r.condition_value ? nlohmann::ordered_json(*r.condition_value) : nlohmann::ordered_json(nullptr);
   j["trial"] = r.key.trial;
   j["seed"] = r.seed;
   j["outcome"] = to_string(t.outcome);
+  j["collision_with"] = t.collision_with;
   j["time_to_goal_s"] = number_or_null(t.time_to_goal_s);
   j["path_length_m"] = number_or_null(t.path_length_m);
   j["min_clearance_m"] = number_or_null(t.min_clearance_m);
-  j["smoothness"] = {{"mean_abs_jerk", number_or_null(t.mean_abs_jerk)},
+  j["smoothness"] = nlohmann::ordered_json{{"mean_abs_jerk", number_or_null(t.mean_abs_jerk)},
                      {"angular_velocity_variation", number_or_null(t.angular_velocity_variation)}};
   j["time_intimate_s"] = number_or_null(t.time_intimate_s);
   j["time_personal_s"] = number_or_null(t.time_personal_s);
   j["perception_us_median"] = number_or_null(t.perception_us_median);
   j["planning_us_median"] = number_or_null(t.planning_us_median);
-  j["mot"] = {{"gt_objects", t.mot.gt_objects},       {"misses", t.mot.misses},
+  j["mot"] = nlohmann::ordered_json{{"gt_objects", t.mot.gt_objects},       {"misses", t.mot.misses},
               {"false_positives", t.mot.false_positives}, {"id_switches", t.mot.id_switches},
               {"matches", t.mot.matches},             {"mota", number_or_null(t.mot.mota)},
               {"motp", number_or_null(t.mot.motp)},   {"velocity_rmse", number_or_null(t.mot.velocity_rmse)}};
@@ -115,6 +118,7 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   t.seed = r.seed;
   t.method = r.key.method;
   t.outcome = outcome_from_text(f.text(j, "outcome"), file, line);
+  if (j.contains("collision_with")) t.collision_with = f.text(j, "collision_with");
   t.time_to_goal_s = f.real(j, "time_to_goal_s");
   t.path_length_m = f.real(j, "path_length_m");
   t.min_clearance_m = f.real(j, "min_clearance_m");
@@ -145,7 +149,7 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
   const TrialResult &x = a.result, &y = b.result;
   const bool cond_same = a.condition_value.has_value() == b.condition_value.has_value() &&
                          (!a.condition_value || same_bits(*a.condition_value, *b.condition_value));
-  return a.key == b.key && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
+  return a.key == b.key && x.collision_with == y.collision_with && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
          x.outcome == y.outcome && same_bits(x.time_to_goal_s, y.time_to_goal_s) &&
          same_bits(x.path_length_m, y.path_length_m) && same_bits(x.min_clearance_m, y.min_clearance_m) &&
          same_bits(x.mean_abs_jerk, y.mean_abs_jerk) &&

@@ -37,7 +37,8 @@ struct TrialRecord {
 /// Orders by experiment, method, condition index, trial: the order of summaries and merges.
 bool record_order(const TrialRecord& a, const TrialRecord& b);
 
-nlohmann::json record_to_json(const TrialRecord& r);
+/// Fields in the documented order (bench/SHARDING.md lists them).
+nlohmann::ordered_json record_to_json(const TrialRecord& r);
 /// Throws InputError naming file, line and the missing/bad field.
 TrialRecord record_from_json(const nlohmann::json& j, const std::string& file, long line);
 /// One JSON object on one line, newline included.

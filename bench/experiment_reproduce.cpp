@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <thread>
 
 #include "bench/experiment_record.hpp"
 #include "bench/progress.hpp"
+#include "bench/render/figures.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
 
@@ -55,8 +57,27 @@ std::string git_revision() {
   return dirty.empty() ? rev : rev + " (with uncommitted changes)";
 }
 
-void write_reproduce_plots(const fs::path&, const std::vector<SummaryRow>&) {
-  // Hook: the rendering issue's plot API (bench/render/) did not exist when this was written.
+void write_reproduce_plots(const fs::path& out_dir, const std::vector<SummaryRow>& rows) {
+  // One figure per swept experiment: success rate against the swept value per method.
+  std::map<std::string, render::SuccessRateFigure> figures;
+  for (const SummaryRow& r : rows) {
+    if (r.is_overall() || !r.condition_value) continue;
+    render::SuccessRateFigure& fig = figures[r.experiment];
+    auto series = std::find_if(fig.series.begin(), fig.series.end(),
+                               [&](const render::SpeedSeries& s) { return s.method == r.method; });
+    if (series == fig.series.end()) {
+      fig.series.push_back(render::SpeedSeries{r.method, {}});
+      series = fig.series.end() - 1;
+    }
+    series->points.push_back(render::SpeedPoint{*r.condition_value, r.successes, r.trials, r.wilson.low, r.wilson.high});
+  }
+  for (auto& [name, fig] : figures) {
+    fig.title = name + ": success rate against obstacle speed (95 % Wilson intervals)";
+    for (auto& s : fig.series)
+      std::sort(s.points.begin(), s.points.end(),
+                [](const render::SpeedPoint& a, const render::SpeedPoint& b) { return a.speed < b.speed; });
+    render::write_svg(out_dir / (name + "_success_rate.svg"), render::success_rate_svg(fig));
+  }
 }
 
 std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::string& command_line,

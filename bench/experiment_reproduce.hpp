@@ -38,9 +38,9 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
                                       const std::vector<std::string>& known_methods,
                                       const TrialFunction& trial = {});
 
-/// Hook for the plots of the rendering issue (success rate vs speed with Wilson intervals):
-/// called with the reproduce output directory and its rows once all studies are done.
-/// Writes nothing until bench/render/ offers a plot API (see the report of issue 5).
+/// The plots of the rendering issue: OUT/<experiment>_success_rate.svg for each swept
+/// experiment (success rate against the swept speed per method, 95 % Wilson intervals),
+/// drawn by render::success_rate_svg from the summary rows.
 void write_reproduce_plots(const std::filesystem::path& out_dir, const std::vector<SummaryRow>& rows);
 
 }  // namespace sidestep::bench

@@ -9,6 +9,7 @@
 #include "bench/experiment_reproduce.hpp"
 #include "bench/progress.hpp"
 #include "bench/stack.hpp"
+#include "sim/input_error.hpp"
 
 namespace sidestep::cli {
 namespace {
@@ -37,6 +38,13 @@ std::string own_command_line(const std::string& fallback) {
   return fs::path(argv0).filename().string() + rest;
 }
 
+/// --jobs given explicitly must be >= 1 (absent means all cores).
+void require_positive_jobs(const CLI::Option& option, int jobs) {
+  if (option.count() > 0 && jobs < 1)
+    throw InputError(describe_input_error("<command line>", 0, "--jobs", "must be >= 1 (leave it out for all cores)",
+                                          std::to_string(jobs)));
+}
+
 void print_file(const fs::path& path) {
   std::ifstream in(path);
   std::cout << in.rdbuf();
@@ -57,7 +65,7 @@ void register_experiment(CLI::App& app, int& exit_code) {
   auto* trials = cmd->add_option("--trials", flags->trials, "trials per method per condition (default: the experiment block's)");
   auto* speeds = cmd->add_option("--speeds", flags->speeds, "sweep values: LIST (0.4,0.8) or A:B:STEP (0.4:1.2:0.1)");
   auto* methods = cmd->add_option("--methods", flags->methods, "comma-separated stacks (proposed,baseline,direct)");
-  cmd->add_option("--jobs", flags->args.jobs, "worker threads (default: all cores)");
+  auto* jobs = cmd->add_option("--jobs", flags->args.jobs, "worker threads (default: all cores)");
   auto* seed = cmd->add_option("--seed", flags->seed, "base seed of the per-trial seeds (default: the block's, 1)");
   cmd->add_option("--out", flags->out, "output directory (default: out/NAME, out/NAME-shard-K-of-N)");
   cmd->add_option("--shard", flags->args.shard, "run only shard K of N (1-based), e.g. 2/4");
@@ -66,8 +74,9 @@ void register_experiment(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", flags->junit, "write JUnit XML, one testcase per trial");
   cmd->add_option("--set", flags->args.sets, "scenario override KEY=VALUE for every condition (repeatable)");
   cmd->add_option("--stop-after", flags->args.stop_after, "start at most K new trials, then stop (kill drill)")->group("");
-  cmd->callback([flags, trials, speeds, methods, seed, gate, &exit_code] {
+  cmd->callback([flags, trials, speeds, methods, seed, gate, jobs, &exit_code] {
     bench::ExperimentArgs args = flags->args;
+    require_positive_jobs(*jobs, args.jobs);
     if (trials->count()) args.trials = flags->trials;
     if (speeds->count()) args.speeds = flags->speeds;
     if (methods->count()) args.methods = flags->methods;
@@ -113,10 +122,11 @@ void register_reproduce(CLI::App& app, int&) {
   CLI::App* cmd = app.add_subcommand(
       "reproduce", "run the paper's four simulation studies (3,800 trials; --quick: 380) and write summary.md");
   cmd->add_flag("--quick", args->quick, "10 % of the trials: 5+5+5+5 + 9 speeds x 20 x 2 methods = 380");
-  cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
+  auto* jobs = cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
   cmd->add_option("--out", *out, "output directory (default: results/, or out/quick with --quick)");
   cmd->add_flag("--resume", args->resume, "continue each study's trials.jsonl");
-  cmd->callback([args, out] {
+  cmd->callback([args, out, jobs] {
+    require_positive_jobs(*jobs, args->jobs);
     bench::ReproduceArgs a = *args;
     a.out = *out;
     const fs::path dir = !a.out.empty() ? a.out : (a.quick ? fs::path("out/quick") : fs::path("results"));

@@ -4,6 +4,7 @@
 
 #include <fstream>
 
+#include "bench/experiment_command.hpp"
 #include "bench/summary_stats.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
@@ -102,4 +103,23 @@ TEST_CASE("experiment_runner: a throwing trial stops the run and propagates") {
   };
   const std::vector<const sidestep::sim::Scenario*> sc(2, nullptr);
   CHECK_THROWS_AS(run_experiment(fake_spec(2), sc, dir, o), sidestep::InputError);
+}
+
+TEST_CASE("experiment_runner: 6 real trials with jobs 1 and jobs 2 give identical records") {
+  // Real run_trial: the `direct` stack on the head-on scenario, 2 speeds x 3 trials.
+  ExperimentArgs args;
+  args.target = "headon";
+  args.methods = "direct";
+  args.trials = 3;
+  args.speeds = "0.4,0.8";
+  const std::vector<std::string> known{"baseline", "direct", "proposed"};
+  args.jobs = 1;
+  args.out = scratch_dir("runner-real-1");
+  const auto one = run_prepared_experiment(prepare_experiment(args, known), args, "test");
+  args.jobs = 2;
+  args.out = scratch_dir("runner-real-2");
+  const auto two = run_prepared_experiment(prepare_experiment(args, known), args, "test");
+  REQUIRE(one.report.records.size() == 6);
+  require_same_records(one.report.records, two.report.records);
+  for (const auto& r : one.report.records) CHECK(r.result.sim_time_s > 0.0);
 }
