@@ -32,14 +32,13 @@ const ExperimentSpec* find_spec(const std::vector<ExperimentSpec>& specs, const 
   return nullptr;
 }
 
-/// The row the paper's overall figure is compared with: the overall row, or the only one.
-bool is_paper_row(const SummaryRow& row, const ExperimentSpec* spec, const std::vector<SummaryRow>& rows) {
+/// The row the paper's figure stands beside: with a sweep of several values the overall
+/// row (the paper's 91.12 % pools all speeds), without a sweep the only row; a sweep
+/// narrowed to one value (--speeds 0.8) has no comparable row.
+bool is_paper_row(const SummaryRow& row, const ExperimentSpec* spec) {
   if (!spec || row.method != spec->paper.method) return false;
-  if (row.is_overall()) return true;
-  long conditions = 0;
-  for (const auto& r : rows)
-    if (r.experiment == row.experiment && r.method == row.method && !r.is_overall()) ++conditions;
-  return conditions == 1;
+  if (spec->sweep) return row.is_overall() && spec->sweep->values.size() > 1;
+  return true;
 }
 
 const SummaryRow* overall_row(const std::vector<SummaryRow>& rows, const std::string& experiment,
@@ -110,8 +109,8 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
   for (const auto& r : rows) {
     if (r.experiment != name) continue;
     std::string paper = "";
-    if (is_paper_row(r, spec, rows))
-      paper = spec->paper.success_rate ? format_percent(*spec->paper.success_rate) : spec->paper.text;
+    if (is_paper_row(r, spec))
+      paper = spec->paper.success_rate ? format_percent(*spec->paper.success_rate) : "no rate (see above)";
     const std::string cond = r.condition.empty() ? "-" : (r.is_overall() ? "**all**" : r.condition);
     md << "| " << r.method << " | " << cond << " | " << r.trials << " | " << r.successes << " | "
        << format_percent(r.success_rate) << " [" << format_percent(r.wilson.low) << ", "
@@ -141,7 +140,7 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
          "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate\n";
   for (const auto& r : rows) {
     const ExperimentSpec* spec = find_spec(specs, r.experiment);
-    const std::string paper = is_paper_row(r, spec, rows) && spec->paper.success_rate
+    const std::string paper = is_paper_row(r, spec) && spec->paper.success_rate
                                   ? csv_number(*spec->paper.success_rate)
                                   : std::string();
     out << r.experiment << "," << r.method << "," << r.condition << ","
