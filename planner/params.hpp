@@ -73,11 +73,15 @@ struct TebParams {
   double weight_dynamic_obstacle_inflation = 0.1;  ///< [1] upstream 0.1
   double weight_viapoint = 1.0;     ///< [1] upstream 1
   double weight_adapt_factor = 2.0;  ///< [1] obstacle weights x this per outer loop, upstream 2
-  double convergence_rel_tol = 1e-3;  ///< [1] inner loop stops when the cost falls by less than this fraction
+  double convergence_rel_tol = 1e-2;  ///< [1] inner loop stops when the cost falls by less than this fraction
                                       ///< (g2o stops on a tiny step; deterministic, no wall clock)
   // --- homotopy classes ---
   bool enable_homotopy_class_planning = true;  ///< upstream true
   int max_number_classes = 5;        ///< [1] upstream 5 (anchors: some configs 4)
+  int alternative_outer_iterations = 2;  ///< [1] outer loops for candidates other than last cycle's choice;
+                                         ///< own choice: upstream optimizes every candidate fully but in
+                                         ///< parallel threads; sidestep runs one thread per trial, and the
+                                         ///< kept candidates go on converging over the next cycles
   double selection_cost_hysteresis = 0.9;  ///< [1] the kept band's cost is scaled by this when comparing;
                                            ///< CHANGED from 1.0 (= no hysteresis): issue 4 asks for hysteresis
   double selection_obst_cost_scale = 100.0;  ///< [1] obstacle terms scaled in the selection cost, upstream 100

@@ -12,6 +12,7 @@ namespace {
 
 constexpr int kBandwidth = 10;  // acceleration terms span pose j .. pose j+2
 constexpr int kStride = kBandwidth + 1;
+constexpr double kLambdaTau = 1e-3;  // g2o uses 1e-5; 1e-3 halves the rejected first steps here
 enum Category { kTime = 0, kObstacle = 1, kOther = 2 };
 
 /// teb penaltyBoundToInterval(var, a, b, eps) and its derivative d/dvar.
@@ -28,20 +29,15 @@ inline void penalty_interval(double var, double lo, double hi, double eps, doubl
   }
 }
 
-/// v, omega of one band segment with their partial derivatives.
-struct SegmentVelocity {
-  double v = 0.0, omega = 0.0;
-  double dv_dx1 = 0.0, dv_dy1 = 0.0, dv_dx2 = 0.0, dv_dy2 = 0.0, dv_ddt = 0.0;
-  double dw_dth1 = 0.0, dw_dth2 = 0.0, dw_ddt = 0.0;
-};
+using SegmentVelocity = TebSegmentVelocity;
 
-SegmentVelocity segment_velocity(const BandPose& a, const BandPose& b, double dt) {
+SegmentVelocity segment_velocity(const BandPose& a, const BandPose& b, double dt, double cos_a, double sin_a) {
   SegmentVelocity s;
   const double dx = b.x - a.x, dy = b.y - a.y;
-  const double dist = std::hypot(dx, dy);
+  const double dist = std::sqrt(dx * dx + dy * dy);
   // Direction sign: forward when the displacement projects positively on a's heading
   // (upstream uses a steep sigmoid of the same projection).
-  const double sign = (dx * std::cos(a.theta) + dy * std::sin(a.theta)) >= 0.0 ? 1.0 : -1.0;
+  const double sign = (dx * cos_a + dy * sin_a) >= 0.0 ? 1.0 : -1.0;
   s.v = sign * dist / dt;
   if (dist > 1e-9) {
     const double k = sign / (dist * dt);
@@ -185,11 +181,21 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
   const double sw_nh = std::sqrt(teb_.weight_kinematics_nh);
   const double sw_fd = std::sqrt(teb_.weight_kinematics_forward_drive);
 
-  std::vector<SegmentVelocity> seg(static_cast<std::size_t>(n - 1));
+  std::vector<SegmentVelocity>& seg = seg_scratch_;
+  std::vector<double>& cosines = cos_scratch_;
+  std::vector<double>& sines = sin_scratch_;
+  seg.resize(static_cast<std::size_t>(n - 1));
+  cosines.resize(static_cast<std::size_t>(n));
+  sines.resize(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    cosines[static_cast<std::size_t>(i)] = std::cos(band.poses[static_cast<std::size_t>(i)].theta);
+    sines[static_cast<std::size_t>(i)] = std::sin(band.poses[static_cast<std::size_t>(i)].theta);
+  }
   for (int j = 0; j + 1 < n; ++j)
-    seg[static_cast<std::size_t>(j)] = segment_velocity(band.poses[static_cast<std::size_t>(j)],
-                                                        band.poses[static_cast<std::size_t>(j + 1)],
-                                                        band.dts[static_cast<std::size_t>(j)]);
+    seg[static_cast<std::size_t>(j)] =
+        segment_velocity(band.poses[static_cast<std::size_t>(j)], band.poses[static_cast<std::size_t>(j + 1)],
+                         band.dts[static_cast<std::size_t>(j)], cosines[static_cast<std::size_t>(j)],
+                         sines[static_cast<std::size_t>(j)]);
   for (int j = 0; j + 1 < n; ++j) {
     const SegmentVelocity& s = seg[static_cast<std::size_t>(j)];
     const double dt = band.dts[static_cast<std::size_t>(j)];
@@ -222,7 +228,8 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
       const BandPose& a = band.poses[static_cast<std::size_t>(j)];
       const BandPose& b = band.poses[static_cast<std::size_t>(j + 1)];
       const double dx = b.x - a.x, dy = b.y - a.y;
-      const double c1 = std::cos(a.theta), s1 = std::sin(a.theta), c2 = std::cos(b.theta), s2 = std::sin(b.theta);
+      const double c1 = cosines[static_cast<std::size_t>(j)], s1 = sines[static_cast<std::size_t>(j)];
+      const double c2 = cosines[static_cast<std::size_t>(j + 1)], s2 = sines[static_cast<std::size_t>(j + 1)];
       const double cs = c1 + c2, ss = s1 + s2;
       const int idx[6] = {pose_var(j, 0), pose_var(j, 1), pose_var(j, 2),
                           pose_var(j + 1, 0), pose_var(j + 1, 1), pose_var(j + 1, 2)};
@@ -332,33 +339,36 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
 
 namespace {
 
-/// In-place banded Cholesky H = R^T R (upper band storage) and solve H x = rhs.
+/// In-place banded Cholesky H = R^T R (upper band storage, row i holds H(i, i..i+BW)),
+/// right-looking so every inner loop runs over contiguous memory, then solves H x = rhs.
 bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
+  double* a = H.data();
   for (int i = 0; i < n; ++i) {
-    for (int k = 0; k <= kBandwidth && i + k < n; ++k) {
-      const int j = i + k;
-      double s = H[static_cast<std::size_t>(i * kStride + k)];
-      for (int m = std::max(0, j - kBandwidth); m < i; ++m)
-        s -= H[static_cast<std::size_t>(m * kStride + (i - m))] * H[static_cast<std::size_t>(m * kStride + (j - m))];
-      if (k == 0) {
-        if (!(s > 0.0)) return false;
-        H[static_cast<std::size_t>(i * kStride)] = std::sqrt(s);
-      } else {
-        H[static_cast<std::size_t>(i * kStride + k)] = s / H[static_cast<std::size_t>(i * kStride)];
-      }
+    double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
+    if (!(row[0] > 0.0)) return false;
+    const double d = std::sqrt(row[0]);
+    row[0] = d;
+    const int w = std::min(kBandwidth, n - 1 - i);
+    for (int k = 1; k <= w; ++k) row[k] /= d;
+    for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
+      double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
+      const double rk = row[k];
+      for (int l = k; l <= w; ++l) target[l] -= rk * row[l];
     }
   }
+  double* y = x.data();
   for (int i = 0; i < n; ++i) {  // R^T y = rhs
-    double s = x[static_cast<std::size_t>(i)];
-    for (int m = std::max(0, i - kBandwidth); m < i; ++m)
-      s -= H[static_cast<std::size_t>(m * kStride + (i - m))] * x[static_cast<std::size_t>(m)];
-    x[static_cast<std::size_t>(i)] = s / H[static_cast<std::size_t>(i * kStride)];
+    const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
+    y[i] /= row[0];
+    const int w = std::min(kBandwidth, n - 1 - i);
+    for (int k = 1; k <= w; ++k) y[i + k] -= row[k] * y[i];
   }
   for (int i = n - 1; i >= 0; --i) {  // R x = y
-    double s = x[static_cast<std::size_t>(i)];
-    for (int j = i + 1; j <= std::min(n - 1, i + kBandwidth); ++j)
-      s -= H[static_cast<std::size_t>(i * kStride + (j - i))] * x[static_cast<std::size_t>(j)];
-    x[static_cast<std::size_t>(i)] = s / H[static_cast<std::size_t>(i * kStride)];
+    const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
+    const int w = std::min(kBandwidth, n - 1 - i);
+    double sum = y[i];
+    for (int k = 1; k <= w; ++k) sum -= row[k] * y[i + k];
+    y[i] = sum / row[0];
   }
   return true;
 }
@@ -379,16 +389,17 @@ void apply_step(Band& band, const std::vector<double>& dx) {
 
 }  // namespace
 
-TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem) {
+TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, int outer_iterations) {
+  const int n_outer = outer_iterations < 0 ? teb_.no_outer_iterations : outer_iterations;
   TebOptimizeStats stats;
   double multiplier = 1.0;
   Band trial;
   std::vector<double> step;
-  for (int outer = 0; outer < teb_.no_outer_iterations; ++outer) {
+  double lambda = -1.0, nu = 2.0;  // damping carries over the outer loops
+  for (int outer = 0; outer < n_outer; ++outer) {
     auto_resize(band, teb_);
     build_links(band, problem);
     const int n_vars = 4 * static_cast<int>(band.size()) - 7;
-    double lambda = -1.0, nu = 2.0;
     for (int inner = 0; inner < teb_.no_inner_iterations; ++inner) {
       hessian_.assign(static_cast<std::size_t>(n_vars * kStride), 0.0);
       gradient_.assign(static_cast<std::size_t>(n_vars), 0.0);
@@ -403,12 +414,13 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem) {
       if (lambda < 0.0) {  // g2o: lambda0 = tau * max diag(H), tau = 1e-5
         double max_diag = 0.0;
         for (int i = 0; i < n_vars; ++i) max_diag = std::max(max_diag, hessian_[static_cast<std::size_t>(i * kStride)]);
-        lambda = 1e-5 * std::max(max_diag, 1e-9);
+        lambda = kLambdaTau * std::max(max_diag, 1e-9);
       }
       bool accepted = false;
       double new_cost = cost;
       for (int attempt = 0; attempt < 5 && !accepted; ++attempt) {
-        std::vector<double> H = hessian_;
+        damped_ = hessian_;
+        std::vector<double>& H = damped_;
         for (int i = 0; i < n_vars; ++i) H[static_cast<std::size_t>(i * kStride)] += lambda;
         step.assign(gradient_.begin(), gradient_.end());
         for (double& s : step) s = -s;

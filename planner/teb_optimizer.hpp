@@ -15,6 +15,13 @@
 
 namespace sidestep::planner {
 
+/// Internal: v, omega of one band segment with their partial derivatives.
+struct TebSegmentVelocity {
+  double v = 0.0, omega = 0.0;
+  double dv_dx1 = 0.0, dv_dy1 = 0.0, dv_dx2 = 0.0, dv_dy2 = 0.0, dv_ddt = 0.0;
+  double dw_dth1 = 0.0, dw_dth2 = 0.0, dw_ddt = 0.0;
+};
+
 /// What the band is optimized against in one cycle.
 struct TebProblem {
   const ObstacleSet* obstacles = nullptr;
@@ -41,8 +48,8 @@ class TebOptimizer {
  public:
   TebOptimizer(const TebParams& teb, const RobotLimits& robot) : teb_(teb), robot_(robot) {}
 
-  /// Runs the outer/inner loops on `band` in place.
-  TebOptimizeStats optimize(Band& band, const TebProblem& problem);
+  /// Runs the outer/inner loops on `band` in place; outer_iterations < 0: no_outer_iterations.
+  TebOptimizeStats optimize(Band& band, const TebProblem& problem, int outer_iterations = -1);
   /// Cost of `band` with base weights (multiplier 1), obstacles re-associated.
   TebCost evaluate_cost(const Band& band, const TebProblem& problem);
 
@@ -66,6 +73,9 @@ class TebOptimizer {
   std::vector<ViaLink> vias_;
   std::vector<double> hessian_;  ///< band storage, N x (kBandwidth + 1)
   std::vector<double> gradient_;
+  mutable std::vector<TebSegmentVelocity> seg_scratch_;  ///< per-call scratch (no allocation per call)
+  mutable std::vector<double> cos_scratch_, sin_scratch_;
+  std::vector<double> damped_;   ///< scratch: hessian_ + lambda I, factorised in place
 };
 
 }  // namespace sidestep::planner

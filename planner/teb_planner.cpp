@@ -311,8 +311,13 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
   }
 
   // Optimize every candidate, then drop duplicates that converged into one class.
-  for (Candidate& c : candidates_) {
-    const TebOptimizeStats st = optimizer_.optimize(c.band, problem);
+  const bool have_choice = selected_ >= 0;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    Candidate& c = candidates_[i];
+    // Full budget for last cycle's choice (or for all when there is none yet).
+    const bool full = !have_choice || static_cast<int>(i) == selected_;
+    const TebOptimizeStats st =
+        optimizer_.optimize(c.band, problem, full ? teb.no_outer_iterations : teb.alternative_outer_iterations);
     stats_.iterations += st.iterations;
     stats_.solves += st.solves;
     ++stats_.candidates;

@@ -6,7 +6,8 @@
 ///  3. seed new candidates passing left and right of the nearest obstacles near the path,
 ///     keep one band per topology class (winding angle around each such obstacle), at
 ///     most max_number_classes;
-///  4. optimize every candidate (TebOptimizer), pick the cheapest, the kept choice's cost
+///  4. optimize every candidate (TebOptimizer: the kept choice with no_outer_iterations, the
+///     others with alternative_outer_iterations), pick the cheapest, the kept choice's cost
 ///     scaled by selection_cost_hysteresis;
 ///  5. check the first feasibility_check_no_poses poses (and the midpoints between them)
 ///     against the obstacles (dynamic ones predicted at t_i); when the best band fails,

@@ -1,0 +1,237 @@
+// Planner speed: one control cycle of the proposed stack's TEB (tracked circles and
+// segments in, with and without alternatives), of the paper's baseline (rolling costmap
+// from a 751-beam scan + CostmapToPolygonsDBSMCCH + the same TEB), and the A* global
+// planner on a 30 m x 30 m map at 0.05 m.
+// Each case first drives its own stack closed-loop through a corridor scene (robot 0.7 m/s
+// toward 3 people walking at it, 5 static boxes, 2 walls = 10 obstacles) and records
+// the inputs of every cycle; the timed loop replays those cycles with a fresh stack, so
+// warm starts are realistic and only perception + planning is timed.
+// Run: build/sidestep_bench --benchmark_filter='BM_(Teb|Baseline|Global|Costmap)' \
+//        --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "planner/costmap_to_polygons.hpp"
+#include "planner/global_planner.hpp"
+#include "planner/rolling_costmap.hpp"
+#include "planner/teb_planner.hpp"
+
+namespace {
+
+using namespace sidestep::planner;
+
+struct Person { Vec2 position; Vec2 velocity; double radius; };
+
+/// Corridor x in [0, 14], walls at y = +-1.5; static boxes; people walking toward -x.
+struct Scene {
+  std::vector<SegmentObstacle> walls{{{0.0, 1.5}, {14.0, 1.5}}, {{0.0, -1.5}, {14.0, -1.5}}};
+  std::vector<CircleObstacle> boxes;
+  std::vector<Person> people;
+  OccupancyGrid known_map;  ///< the walls only (what the global planner knows)
+  Vec2 start{0.5, 0.0}, goal{13.5, 0.0};
+
+  Scene() {
+    const double bx[5][3] = {{3.0, 0.9, 0.2}, {4.5, -0.8, 0.25}, {6.5, 1.0, 0.2}, {8.0, -0.9, 0.3}, {9.5, 0.7, 0.2}};
+    for (const auto& b : bx) boxes.push_back({{b[0], b[1]}, {0, 0}, b[2], b[2], false, -1});
+    people = {{{5.0, 0.1}, {-0.8, 0.0}, 0.3}, {{7.5, -0.4}, {-0.5, 0.05}, 0.3}, {{9.0, 0.5}, {-0.6, -0.05}, 0.3}};
+    known_map.origin = {-1.0, -3.0};
+    known_map.resolution = 0.05;
+    known_map.width = 320;
+    known_map.height = 120;
+    known_map.occupied.assign(static_cast<std::size_t>(known_map.width) * known_map.height, 0);
+    for (int ix = 0; ix < known_map.width; ++ix)
+      for (double y : {1.5, -1.5}) {
+        const int iy = static_cast<int>(std::floor((y - known_map.origin.y()) / 0.05));
+        known_map.occupied[static_cast<std::size_t>(iy) * known_map.width + ix] = 1;
+      }
+  }
+
+  /// The proposed stack's perception, idealised: tracked circles (radius + 0.1 m margin)
+  /// with velocities and the walls as segments.
+  ObstacleSet tracked() const {
+    ObstacleSet o;
+    o.segments = walls;
+    o.circles = boxes;
+    std::int64_t id = 0;
+    for (const Person& p : people) o.circles.push_back({p.position, p.velocity, p.radius + 0.1, p.radius, true, id++});
+    return o;
+  }
+
+  /// 751 beams over 270 deg at 0.36 deg, 20 m range; returns hit points and no-return ends.
+  void scan(const RobotState& s, std::vector<Vec2>& hits, std::vector<Vec2>& misses) const {
+    hits.clear();
+    misses.clear();
+    for (int i = 0; i < 751; ++i) {
+      const double a = s.theta + (-135.0 + 0.36 * i) * std::numbers::pi / 180.0;
+      const Vec2 d(std::cos(a), std::sin(a));
+      double best = 20.0;
+      bool hit = false;
+      for (const SegmentObstacle& w : walls) {
+        const Vec2 e = w.last_point - w.first_point, q = w.first_point - s.position;
+        const double den = d.x() * e.y() - d.y() * e.x();
+        if (std::abs(den) < 1e-12) continue;
+        const double t = (q.x() * e.y() - q.y() * e.x()) / den, u = (q.x() * d.y() - q.y() * d.x()) / den;
+        if (t > 0.0 && u >= 0.0 && u <= 1.0 && t < best) { best = t; hit = true; }
+      }
+      auto circle = [&](const Vec2& c, double r) {
+        const Vec2 w = s.position - c;
+        const double b = w.dot(d), disc = b * b - (w.squaredNorm() - r * r);
+        if (disc < 0.0) return;
+        const double t = -b - std::sqrt(disc);
+        if (t > 0.0 && t < best) { best = t; hit = true; }
+      };
+      for (const CircleObstacle& c : boxes) circle(c.center, c.true_radius);
+      for (const Person& p : people) circle(p.position, p.radius);
+      (hit ? hits : misses).push_back(s.position + best * d);
+    }
+  }
+
+  void step(double dt) {
+    for (Person& p : people) p.position += p.velocity * dt;
+  }
+};
+
+enum class Stack { proposed, baseline, conversion_only };
+
+struct Case {
+  const char* name;
+  Stack stack;
+  bool alternatives;
+};
+
+const Case kCases[] = {
+    {"BM_TebCycle", Stack::proposed, true},
+    {"BM_TebCycleSingleBand", Stack::proposed, false},
+    {"BM_BaselineCycle", Stack::baseline, true},
+    {"BM_BaselineCycleSingleBand", Stack::baseline, false},
+    {"BM_CostmapConversion", Stack::conversion_only, true},
+};
+
+struct Frame {
+  RobotState state;
+  ObstacleSet tracked;
+  std::vector<Vec2> hits, misses;
+};
+
+/// One stack instance: perception (for the baseline) and the TEB.
+struct StackInstance {
+  PlannerParams params;
+  RollingCostmap costmap;
+  TebPlanner teb;
+  StackInstance(const PlannerParams& p, const OccupancyGrid* map) : params(p), costmap(p.costmap, map), teb(p) {}
+
+  LocalPlan cycle(const Case& c, const Frame& f, const std::vector<Vec2>& path, int& obstacles) {
+    if (c.stack == Stack::proposed) {
+      obstacles = static_cast<int>(f.tracked.circles.size() + f.tracked.segments.size());
+      return teb.plan(f.state, path, f.tracked);
+    }
+    costmap.update(f.state.position, f.hits, f.misses);
+    ObstacleSet polys;
+    polys.polygons = costmap_to_polygons(costmap, params.converter);
+    obstacles = static_cast<int>(polys.polygons.size());
+    if (c.stack == Stack::conversion_only) return {};
+    return teb.plan(f.state, path, polys);
+  }
+};
+
+PlannerParams params_for(const Case& c) {
+  PlannerParams p;
+  p.teb.enable_homotopy_class_planning = c.alternatives;
+  return p;
+}
+
+/// Drives the case's own stack for `cycles` control periods and records the inputs.
+std::vector<Frame> record(const Case& c, int cycles) {
+  Scene scene;
+  const Case driver = c.stack == Stack::conversion_only ? Case{"", Stack::baseline, true} : c;
+  StackInstance stack(params_for(driver), &scene.known_map);
+  const std::vector<Vec2> path{scene.start, scene.goal};
+  RobotState s;
+  s.position = scene.start;
+  std::vector<Frame> frames;
+  for (int k = 0; k < cycles; ++k) {
+    Frame f;
+    f.state = s;
+    f.tracked = scene.tracked();
+    scene.scan(s, f.hits, f.misses);
+    int n = 0;
+    const LocalPlan plan = stack.cycle(driver, f, path, n);
+    frames.push_back(std::move(f));
+    const double dt = 0.1;
+    s.position += Vec2(std::cos(s.theta), std::sin(s.theta)) * (plan.command.v * dt);
+    s.theta += plan.command.omega * dt;
+    s.v = plan.command.v;
+    s.omega = plan.command.omega;
+    scene.step(dt);
+  }
+  return frames;
+}
+
+void run_case(benchmark::State& state, const Case& c) {
+  const std::vector<Frame> frames = record(c, 60);
+  Scene scene;
+  const std::vector<Vec2> path{scene.start, scene.goal};
+  std::optional<StackInstance> stack;
+  std::size_t k = frames.size();
+  double poses = 0.0, candidates = 0.0, iterations = 0.0, obstacles = 0.0;
+  long cycles = 0;
+  for (auto _ : state) {
+    if (k == frames.size()) {
+      state.PauseTiming();
+      stack.emplace(params_for(c), &scene.known_map);
+      k = 0;
+      state.ResumeTiming();
+    }
+    int n = 0;
+    const LocalPlan plan = stack->cycle(c, frames[k++], path, n);
+    benchmark::DoNotOptimize(plan.command);
+    const TebPlanStats& st = stack->teb.last_stats();
+    poses += st.band_poses;
+    candidates += st.candidates;
+    iterations += st.iterations;
+    obstacles += n;
+    ++cycles;
+  }
+  const double denom = static_cast<double>(std::max(cycles, 1L));
+  state.counters["band_poses"] = poses / denom;
+  state.counters["candidates"] = candidates / denom;
+  state.counters["lm_iterations"] = iterations / denom;
+  state.counters["obstacles"] = obstacles / denom;
+}
+
+/// A* across a 30 m x 30 m map at 0.05 m (600 x 600 cells) with 6 staggered walls.
+void BM_GlobalPlan30m(benchmark::State& state) {
+  OccupancyGrid g;
+  g.resolution = 0.05;
+  g.width = g.height = 600;
+  g.occupied.assign(600 * 600, 0);
+  for (int w = 0; w < 6; ++w) {
+    const int ix = 80 + 80 * w;
+    const bool low = w % 2 == 0;
+    for (int iy = low ? 0 : 120; iy < (low ? 480 : 600); ++iy) g.occupied[static_cast<std::size_t>(iy) * 600 + ix] = 1;
+  }
+  GlobalPlanner planner(g);
+  double length = 0.0;
+  for (auto _ : state) {
+    const GlobalPlanResult r = planner.plan({1.0, 1.0}, {29.0, 29.0});
+    benchmark::DoNotOptimize(r.length);
+    length = r.length;
+  }
+  state.counters["path_m"] = length;
+}
+
+const bool kRegistered = [] {
+  for (const Case& c : kCases)
+    benchmark::RegisterBenchmark(c.name, [c](benchmark::State& s) { run_case(s, c); })
+        ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("BM_GlobalPlan30m", BM_GlobalPlan30m)->Unit(benchmark::kMillisecond);
+  return true;
+}();
+
+}  // namespace
