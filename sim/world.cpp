@@ -107,6 +107,7 @@ World::World(const Scenario& scenario, std::mt19937_64& rng) : scenario_(scenari
   world_->SetContactListener(contacts_.get());
 
   grid_ = rasterize_known_map(scenario_.map);
+  prepare_lidar();
 }
 
 World::~World() = default;

@@ -117,6 +117,7 @@ class World {
   void build_agents();
   void drive_agents_to(double t_next);
   void drive_robot();
+  void prepare_lidar();
 
   const Scenario& scenario_;
   std::mt19937_64& rng_;
@@ -131,6 +132,9 @@ class World {
   std::vector<BoxShape> spawned_boxes_;
   std::vector<RouteSpec> obstacle_routes_;
   KnownMapGrid grid_;
+  std::vector<Vec2> beam_directions_;  // unit vectors of the beams in the sensor frame
+  Vec2 reach_min_ = Vec2::Zero();      // box holding every shape that can ever be hit
+  Vec2 reach_max_ = Vec2::Zero();
   Pose2 start_;
   CollisionInfo collision_;
   double dt_ = 0.01;
