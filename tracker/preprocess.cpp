@@ -115,6 +115,9 @@ std::vector<Block> find_blocks(const std::vector<double>& ranges, const BeamTabl
     }
     Block b;
     b.first_beam = i;
+    std::size_t end = i;
+    while (end < n && ranges[end] > 0.0) ++end;
+    b.points.reserve(end - i);
     while (i < n && ranges[i] > 0.0) {
       const double r = ranges[i];
       b.points.push_back(ScanPoint{Vec2(r * beams.cos[i], r * beams.sin[i]), r,

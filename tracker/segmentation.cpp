@@ -18,29 +18,36 @@ double amplification_factor(double r_i, double r_next, const TrackerParams::Segm
   return p.k_near * mean / p.t_d;
 }
 
-std::vector<Block> segment(const std::vector<Block>& blocks, double angle_increment,
+std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
                            const TrackerParams::Segmentation& p) {
   std::vector<Block> out;
   out.reserve(blocks.size() * 2);
   const double cos_da = std::cos(angle_increment);
-  for (const Block& b : blocks) {
-    Block cur;
-    cur.first_beam = b.first_beam;
-    for (std::size_t i = 0; i < b.points.size(); ++i) {
-      cur.points.push_back(b.points[i]);
-      if (i + 1 == b.points.size()) break;
+  std::vector<std::size_t> cuts;  // split after these point indices
+  for (Block& b : blocks) {
+    cuts.clear();
+    for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
       const double ri = b.points[i].range;
       const double rn = b.points[i + 1].range;
-      const double d = std::sqrt(std::max(0.0, ri * ri + rn * rn - 2.0 * ri * rn * cos_da));
-      if (d > amplification_factor(ri, rn, p) * p.robot_width) {
-        cur.last_beam = b.first_beam + i;
-        out.push_back(std::move(cur));
-        cur = Block{};
-        cur.first_beam = b.first_beam + i + 1;
-      }
+      const double d2 = ri * ri + rn * rn - 2.0 * ri * rn * cos_da;  // eq. (3), squared
+      const double threshold = amplification_factor(ri, rn, p) * p.robot_width;
+      if (d2 > threshold * threshold) cuts.push_back(i);
     }
-    cur.last_beam = b.last_beam;
-    out.push_back(std::move(cur));
+    if (cuts.empty()) {
+      out.push_back(std::move(b));
+      continue;
+    }
+    std::size_t lo = 0;
+    cuts.push_back(b.points.size() - 1);
+    for (std::size_t c : cuts) {
+      Block part;
+      part.first_beam = b.first_beam + lo;
+      part.last_beam = b.first_beam + c;
+      part.points.assign(b.points.begin() + static_cast<std::ptrdiff_t>(lo),
+                         b.points.begin() + static_cast<std::ptrdiff_t>(c) + 1);
+      out.push_back(std::move(part));
+      lo = c + 1;
+    }
   }
   return out;
 }
@@ -57,13 +64,13 @@ void add_spacing(const Block& b, double& sum, int& count) {
 
 }  // namespace
 
-std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p) {
+std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::Segmentation& p) {
   std::vector<Block> merged;
   merged.reserve(blocks.size());
-  for (const Block& next : blocks) {
+  for (Block& next : blocks) {
     if (next.points.empty()) continue;
     if (merged.empty()) {
-      merged.push_back(next);
+      merged.push_back(std::move(next));
       continue;
     }
     Block& prev = merged.back();
@@ -71,7 +78,7 @@ std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerP
     const ScanPoint& pq = next.points.front();
     const double gap = (pq.p - pp.p).norm();
     if (gap >= p.robot_width) {
-      merged.push_back(next);
+      merged.push_back(std::move(next));
       continue;
     }
     double sum = 0.0;

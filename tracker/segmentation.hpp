@@ -17,7 +17,7 @@ double beam_gap(double r_i, double r_next, double d_alpha);
 double amplification_factor(double r_i, double r_next, const TrackerParams::Segmentation& p);
 
 /// Eq. (3)-(4): splits each block between i and i+1 where beam_gap > k W.
-std::vector<Block> segment(const std::vector<Block>& blocks, double angle_increment,
+std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
                            const TrackerParams::Segmentation& p);
 
 /// Eq. (5) and Fig. 2(c): merges angularly adjacent blocks whose end-to-start gap L is
@@ -25,6 +25,6 @@ std::vector<Block> segment(const std::vector<Block>& blocks, double angle_increm
 /// spacing of adjacent points in both blocks; point i (1..N-1) gets R_i = R_p + i (R_q - R_p) / N
 /// at the angle interpolated the same way. Blocks left with fewer than min_block_points
 /// points are dropped afterwards.
-std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p);
+std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::Segmentation& p);
 
 }  // namespace sidestep::tracker

@@ -35,9 +35,9 @@ struct Rigid {
 
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
                             const TrackerParams& p, const BackgroundMap* background) {
-  const std::vector<Block> blocks = find_blocks(filtered_ranges, beams);
-  const std::vector<Block> segmented = segment(blocks, scan.angle_increment, p.segmentation);
-  const std::vector<Block> merged = merge_blocks(segmented, p.segmentation);
+  std::vector<Block> blocks = find_blocks(filtered_ranges, beams);
+  std::vector<Block> segmented = segment(std::move(blocks), scan.angle_increment, p.segmentation);
+  const std::vector<Block> merged = merge_blocks(std::move(segmented), p.segmentation);
   const Classification classes = split_and_classify(merged, p.classification);
 
   Detections out;
@@ -136,8 +136,8 @@ TrackerOutput Tracker::process(const Scan& scan) {
   last_stamp_ = scan.stamp;
 
   FilteredRow row;
-  row.geometry = scan;
-  row.geometry.ranges.clear();
+  row.geometry = Scan{scan.stamp, scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max, {},
+                      scan.sensor_pose};
   row.ranges = range_filter(scan);
   if (!history_.empty() && history_.back().ranges.size() != row.ranges.size()) history_.clear();
   history_.push_back(std::move(row));

@@ -1,0 +1,195 @@
+// Tracker benchmarks: the whole pipeline on one 751-beam scan (BM_TrackerScan), one case per
+// stage, and the replay throughput. Table-driven; every case reports the median of 5
+// repetitions. Run: build/sidestep_bench --benchmark_filter=Tracker
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "bench/replay.hpp"
+#include "tests/tracker/synthetic_scan.hpp"
+#include "tracker/association.hpp"
+#include "tracker/classify.hpp"
+#include "tracker/kalman.hpp"
+#include "tracker/preprocess.hpp"
+#include "tracker/segmentation.hpp"
+#include "tracker/tracker.hpp"
+
+namespace {
+
+using namespace sidestep;
+using sidestep::testing::Disc;
+using sidestep::testing::Wall;
+
+/// 10 obstacles: 3 walking people (two 0.06 m legs each, swinging), 4 static discs, 3 walls;
+/// 751 beams over 270 deg at 10 Hz; sensor static at the origin. `frames` scans of motion.
+std::vector<Scan> benchmark_scene(int frames) {
+  std::vector<Scan> scans;
+  for (int k = 0; k < frames; ++k) {
+    const double t = 0.1 * k;
+    std::vector<Disc> discs{{2.0, 2.0, 0.15}, {3.5, -1.0, 0.2}, {-1.5, 2.5, 0.1}, {4.0, 3.0, 0.25}};
+    const double walk[3][4] = {{1.5, -3.0, 0.0, 1.0}, {5.0, 2.0, -0.8, -0.3}, {3.0, 0.5, 0.2, 0.9}};
+    for (const auto& w : walk) {
+      const double x = w[0] + w[2] * t, y = w[1] + w[3] * t;
+      const double swing = 0.15 * std::sin(2 * M_PI * t / 1.2);
+      const double n = std::hypot(w[2], w[3]);
+      const double ux = w[2] / n, uy = w[3] / n;  // walking direction; legs 0.2 m apart across it
+      discs.push_back({x + swing * ux - 0.1 * uy, y + swing * uy + 0.1 * ux, 0.06});
+      discs.push_back({x - swing * ux + 0.1 * uy, y - swing * uy - 0.1 * ux, 0.06});
+    }
+    const std::vector<Wall> walls{{6, -6, 6, 6}, {-6, 4, 6, 4}, {-6, -5, 6, -5}};
+    scans.push_back(testing::cast_scan(Pose2{}, discs, walls, t, 751, -2.35619449, 4.71238898 / 750));
+  }
+  return scans;
+}
+
+/// Shared inputs for the per-stage cases: one scan's intermediate results.
+struct StageInputs {
+  std::vector<Scan> scans = benchmark_scene(100);
+  tracker::TrackerParams params;
+  std::vector<double> r0, r1, r2, filtered;
+  tracker::BeamTable beams;
+  std::vector<tracker::Block> blocks, segmented, merged;
+  tracker::Classification classes;
+  std::vector<tracker::Circle> circles;
+  std::vector<tracker::Track> tracks;
+
+  StageInputs() {
+    r0 = tracker::range_filter(scans[10]);
+    r1 = tracker::range_filter(scans[11]);
+    r2 = tracker::range_filter(scans[12]);
+    filtered = tracker::median_filter(&r0, r1, &r2);
+    beams = tracker::make_beam_table(scans[11].angle_min, scans[11].angle_increment, scans[11].size());
+    blocks = tracker::find_blocks(filtered, beams);
+    segmented = tracker::segment(blocks, scans[11].angle_increment, params.segmentation);
+    merged = tracker::merge_blocks(segmented, params.segmentation);
+    classes = tracker::split_and_classify(merged, params.classification);
+    for (const auto& b : classes.circle_blocks) circles.push_back(tracker::circle_from_block(b, params.classification));
+    tracker::Tracker warm(params);
+    for (int k = 0; k <= 11; ++k) warm.process(scans[static_cast<std::size_t>(k)]);
+    tracks = warm.tracks();
+  }
+};
+
+StageInputs& inputs() {
+  static StageInputs in;  // benchmark fixture, built once outside the timed loops (not in the library)
+  return in;
+}
+
+void BM_TrackerScan(benchmark::State& state) {
+  std::vector<Scan> scans = benchmark_scene(100);
+  tracker::Tracker trk;
+  double stamp = 0.0;
+  std::size_t k = 0;
+  for (int i = 0; i < 3; ++i, ++k) trk.process(scans[k]);  // fill the median history
+  std::size_t circles = 0, tracks = 0;
+  for (auto _ : state) {
+    Scan& s = scans[k % scans.size()];
+    stamp += 0.1;
+    s.stamp = stamp;  // stamps keep increasing when the 10 s scene loops
+    const tracker::TrackerOutput out = trk.process(s);
+    circles += out.circles.size();
+    tracks += out.tracks.size();
+    benchmark::DoNotOptimize(out);
+    ++k;
+  }
+  state.counters["circles"] = static_cast<double>(circles) / static_cast<double>(state.iterations());
+  state.counters["tracks"] = static_cast<double>(tracks) / static_cast<double>(state.iterations());
+}
+
+struct StageCase {
+  const char* name;
+  std::function<void(StageInputs&)> run;
+};
+
+const std::vector<StageCase>& stage_cases() {
+  static const std::vector<StageCase> cases{
+      {"range_filter", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::range_filter(in.scans[11])); }},
+      {"median_filter", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::median_filter(&in.r0, in.r1, &in.r2)); }},
+      {"find_blocks", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::find_blocks(in.filtered, in.beams)); }},
+      {"segment_incl_copy", [](StageInputs& in) {
+         benchmark::DoNotOptimize(tracker::segment(in.blocks, in.scans[11].angle_increment, in.params.segmentation));
+       }},
+      {"merge_blocks_incl_copy", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::merge_blocks(in.segmented, in.params.segmentation)); }},
+      {"split_and_classify", [](StageInputs& in) {
+         benchmark::DoNotOptimize(tracker::split_and_classify(in.merged, in.params.classification));
+       }},
+      {"circle_chord_midpoint", [](StageInputs& in) {
+         for (const auto& b : in.classes.circle_blocks) benchmark::DoNotOptimize(tracker::circle_chord_midpoint(b, in.params.classification));
+       }},
+      {"circle_least_squares", [](StageInputs& in) {
+         for (const auto& b : in.classes.circle_blocks) benchmark::DoNotOptimize(tracker::circle_least_squares(b, in.params.classification));
+       }},
+      {"detect_obstacles", [](StageInputs& in) {
+         benchmark::DoNotOptimize(tracker::detect_obstacles(in.filtered, in.scans[11], in.beams, in.params, nullptr));
+       }},
+      {"coarse_fine_association", [](StageInputs& in) {
+         const auto c = tracker::coarse_association(in.tracks, in.circles, 1.2, in.params.association);
+         benchmark::DoNotOptimize(tracker::fine_association(c, static_cast<int>(in.tracks.size()), static_cast<int>(in.circles.size())));
+       }},
+      {"kalman_predict_update_all_tracks", [](StageInputs& in) {
+         std::vector<tracker::Track> t = in.tracks;
+         for (auto& tr : t) {
+           tracker::kalman_predict(tr.kf, 0.1, in.params.kalman);
+           tracker::kalman_update(tr.kf, Eigen::Vector3d(tr.kf.x(0), tr.kf.x(2), tr.kf.x(4)), in.params.kalman);
+         }
+         benchmark::DoNotOptimize(t);
+       }},
+      {"update_tracks", [](StageInputs& in) {
+         std::vector<tracker::Track> t = in.tracks;
+         std::int64_t next_id = 1000;
+         tracker::update_tracks(t, in.circles, 1.2, in.params, next_id);
+         benchmark::DoNotOptimize(t);
+       }},
+  };
+  return cases;
+}
+
+void BM_TrackerReplay(benchmark::State& state) {
+  // The annotated real sequence when ../shared is present, else 300 synthetic scans.
+  namespace fs = std::filesystem;
+  const fs::path seq = fs::path(SIDESTEP_SOURCE_DIR) / ".." / "shared" / "data" / "real" / "leg-tracker" /
+                       "general_tracking_moving_1";
+  bench::ReplayLog log;
+  if (fs::is_directory(seq)) {
+    bench::LegTrackerInputs in;
+    in.input = seq;
+    in.odom = seq / "odom.csv";
+    in.gt = seq / "gt_people.csv";
+    log = bench::read_leg_tracker(in);
+    state.SetLabel("general_tracking_moving_1");
+  } else {
+    for (const Scan& s : benchmark_scene(300)) log.frames.push_back(bench::ReplayFrame{s, 0, false, {}, false});
+    state.SetLabel("synthetic (../shared absent)");
+  }
+  bench::ReplayOptions opt;
+  for (auto _ : state) benchmark::DoNotOptimize(bench::run_replay(log, opt, nullptr));
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(log.frames.size()));
+  state.counters["scans_per_s"] =
+      benchmark::Counter(static_cast<double>(log.frames.size()), benchmark::Counter::kIsIterationInvariantRate);
+}
+
+int register_tracker_benchmarks() {
+  const auto median_of_5 = [](benchmark::internal::Benchmark* b) {
+    b->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
+  };
+  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScan", BM_TrackerScan));
+  for (const StageCase& c : stage_cases())
+    median_of_5(benchmark::RegisterBenchmark((std::string("BM_TrackerStage/") + c.name).c_str(),
+                                             [&c](benchmark::State& st) {
+                                               StageInputs& in = inputs();
+                                               for (auto _ : st) c.run(in);
+                                             }));
+  benchmark::RegisterBenchmark("BM_TrackerReplay", BM_TrackerReplay)
+      ->Repetitions(3)
+      ->ReportAggregatesOnly(true)
+      ->Unit(benchmark::kMillisecond);
+  return 0;
+}
+
+const int tracker_benchmarks_registered = register_tracker_benchmarks();
+
+}  // namespace
