@@ -134,11 +134,12 @@ void run_case(benchmark::State& state, const Case& c) {
   options.width = c.width;
   options.height = c.height;
   sidestep::render::FrameRenderer renderer(options);
+  sidestep::render::PngEncoder png;
   const auto file = std::filesystem::temp_directory_path() / "sidestep_bm_render.png";
   for (auto _ : state) {
     renderer.render(scene.snapshot);
     if (c.write_png) {
-      sidestep::render::write_png(file, renderer.width(), renderer.height(), renderer.rgba());
+      png.write(file, renderer.width(), renderer.height(), renderer.rgba());
     }
     benchmark::DoNotOptimize(renderer.rgba().data());
   }

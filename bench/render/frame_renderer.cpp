@@ -364,7 +364,7 @@ std::optional<std::pair<int, int>> FrameRenderer::world_to_pixel(const Vec2& p) 
 
 void FrameRenderer::render(const bench::FrameSnapshot& s) {
   auto* ctx = static_cast<OSMesaContext>(context_);
-  if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, options_.width,
+  if (OSMesaGetCurrentContext() != ctx && !OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, options_.width,
                          options_.height)) {
     throw std::runtime_error("FrameRenderer: OSMesaMakeCurrent failed");
   }

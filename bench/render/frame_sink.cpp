@@ -9,7 +9,7 @@
 namespace sidestep::render {
 
 FrameSink::FrameSink(FrameSinkOptions options, std::ostream* log)
-    : options_(std::move(options)), log_(log) {
+    : options_(std::move(options)), log_(log), png_(options_.png) {
   if (options_.every < 1) {
     throw InputError(describe_input_error("", 0, "--every", "must be a whole number >= 1",
                                           std::to_string(options_.every)));
@@ -63,8 +63,8 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
   renderer_->render(snapshot);
   ++stats_.frames_rendered;
   if (!options_.frames_dir.empty()) {
-    write_png(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
-              renderer_->rgba(), options_.png);
+    png_.write(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
+               renderer_->rgba());
     ++stats_.pngs_written;
   }
   if (want_video_) {

@@ -61,6 +61,7 @@ class FrameSink {
   bool want_video_ = false;
   bool finished_ = false;
   std::unique_ptr<FrameRenderer> renderer_;
+  PngEncoder png_;
   std::unique_ptr<VideoPipe> video_;
   FrameSinkStats stats_;
 };

@@ -3,6 +3,7 @@
 #include <png.h>
 #include <zlib.h>
 
+#include <array>
 #include <csetjmp>
 #include <cstdio>
 #include <memory>
@@ -32,10 +33,52 @@ void on_png_warning(png_structp, png_const_charp) {}
   throw std::runtime_error(file.string() + ": " + what);
 }
 
+/// The image as palette indices, or false when it has more than 256 colours (ignoring
+/// alpha). Consecutive equal pixels, the common case, skip the hash lookup.
+bool to_indexed(const std::vector<std::uint8_t>& rgba, std::vector<std::uint8_t>& indices,
+                std::vector<png_color>& palette) {
+  constexpr std::size_t kSlots = 1024;  // open addressing, load <= 1/4
+  std::array<std::uint32_t, kSlots> keys{};
+  std::array<std::uint8_t, kSlots> values{};
+  std::array<bool, kSlots> used{};
+  const std::size_t n = rgba.size() / 4;
+  indices.resize(n);
+  palette.clear();
+  std::uint32_t last_key = 0;
+  std::uint8_t last_index = 0;
+  bool have_last = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::uint8_t* p = rgba.data() + 4 * i;
+    const std::uint32_t key = (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
+    if (!have_last || key != last_key) {
+      std::size_t slot = (key * 2654435761u) >> 22;  // top 10 bits: 0..1023
+      while (used[slot] && keys[slot] != key) slot = (slot + 1) % kSlots;
+      if (!used[slot]) {
+        if (palette.size() == 256) return false;
+        used[slot] = true;
+        keys[slot] = key;
+        values[slot] = static_cast<std::uint8_t>(palette.size());
+        palette.push_back(png_color{p[0], p[1], p[2]});
+      }
+      last_key = key;
+      last_index = values[slot];
+      have_last = true;
+    }
+    indices[i] = last_index;
+  }
+  return true;
+}
+
 }  // namespace
 
 void write_png(const std::filesystem::path& file, int width, int height,
                const std::vector<std::uint8_t>& rgba, const PngOptions& options) {
+  PngEncoder(options).write(file, width, height, rgba);
+}
+
+void PngEncoder::write(const std::filesystem::path& file, int width, int height,
+                       const std::vector<std::uint8_t>& rgba) {
+  const PngOptions& options = options_;
   if (width <= 0 || height <= 0 ||
       rgba.size() != static_cast<std::size_t>(width) * height * 4) {
     fail(file, "write_png: buffer does not match " + std::to_string(width) + "x" +
@@ -51,10 +94,14 @@ void write_png(const std::filesystem::path& file, int width, int height,
     png_destroy_write_struct(&png, &info);
     fail(file, "libpng: out of memory");
   }
+  std::vector<std::uint8_t>& indices = indices_;
+  std::vector<png_color> palette;
+  const bool indexed = options.indexed && to_indexed(rgba, indices, palette);
   std::vector<png_bytep> rows(static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
     rows[static_cast<std::size_t>(y)] =
-        const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4);
+        indexed ? indices.data() + static_cast<std::size_t>(y) * width
+                : const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4);
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
@@ -65,13 +112,14 @@ void write_png(const std::filesystem::path& file, int width, int height,
   }
   png_init_io(png, out.get());
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
+               indexed ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  if (indexed) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
   png_set_compression_level(png, options.compression_level);
   if (options.rle_strategy) png_set_compression_strategy(png, Z_RLE);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
-  png_set_filler(png, 0, PNG_FILLER_AFTER);  // input rows carry a 4th byte to drop
+  if (!indexed) png_set_filler(png, 0, PNG_FILLER_AFTER);  // input rows carry a 4th byte to drop
   png_write_image(png, rows.data());
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);

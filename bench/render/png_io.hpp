@@ -6,18 +6,35 @@
 
 namespace sidestep::render {
 
-/// How a frame is compressed. Frames favour speed: zlib level 1 with the RLE strategy
-/// and no row filter keeps an 800x600 frame to a few milliseconds.
+/// How a frame is compressed. Frames favour speed: a rendered frame has a few dozen flat
+/// colours, so it is written as an 8-bit indexed PNG (a third of the bytes to deflate) at
+/// zlib level 1 (Z_BEST_SPEED).
 struct PngOptions {
   int compression_level = 1;  ///< zlib level 0..9 (1 = Z_BEST_SPEED)
-  bool rle_strategy = true;   ///< zlib Z_RLE: fast and good on flat synthetic images
+  bool rle_strategy = false;  ///< zlib Z_RLE instead of the default strategy
+  bool indexed = true;        ///< palette PNG when the image has <= 256 colours, else RGB
 };
 
-/// Writes `rgba` (width*height*4 bytes, rows top to bottom) as an 8-bit RGB PNG (the
-/// alpha channel, always opaque here, is dropped). Throws std::runtime_error naming the
+/// Writes `rgba` (width*height*4 bytes, rows top to bottom) as an 8-bit indexed or RGB
+/// PNG (the alpha channel, always opaque in rendered frames, is dropped). Throws std::runtime_error naming the
 /// file on any failure; a partial file is removed.
 void write_png(const std::filesystem::path& file, int width, int height,
                const std::vector<std::uint8_t>& rgba, const PngOptions& options = {});
+
+/// write_png with scratch buffers kept between calls: a frame sink writes hundreds of
+/// frames of one size, and reusing the index buffer saves an allocation (and its page
+/// faults) per frame.
+class PngEncoder {
+ public:
+  explicit PngEncoder(PngOptions options = {}) : options_(options) {}
+  /// As write_png.
+  void write(const std::filesystem::path& file, int width, int height,
+             const std::vector<std::uint8_t>& rgba);
+
+ private:
+  PngOptions options_;
+  std::vector<std::uint8_t> indices_;
+};
 
 /// A decoded image, RGBA 8-bit, rows top to bottom.
 struct DecodedImage {

@@ -42,11 +42,34 @@ TEST_CASE("png_io reads back every compression level") {
   for (int level : {0, 1, 9}) {
     for (bool rle : {false, true}) {
       const auto file = dir / ("l" + std::to_string(level) + (rle ? "r" : "") + ".png");
-      write_png(file, 2, 2, rgba, PngOptions{level, rle});
+      write_png(file, 2, 2, rgba, PngOptions{level, rle, level != 9});
       const DecodedImage img = read_png(file);
       CHECK(img.rgba == rgba);
     }
   }
+}
+
+TEST_CASE("png_io falls back to RGB beyond 256 colours") {
+  // 20 x 20 = 400 pixels, all different: no palette fits, the RGB path must round-trip.
+  std::vector<std::uint8_t> rgba;
+  for (int i = 0; i < 400; ++i) {
+    rgba.insert(rgba.end(), {static_cast<std::uint8_t>(i % 256), static_cast<std::uint8_t>(i / 256),
+                             static_cast<std::uint8_t>(7 * i % 256), 255});
+  }
+  const auto dir = temp_dir("many");
+  write_png(dir / "many.png", 20, 20, rgba);
+  CHECK(read_png(dir / "many.png").rgba == rgba);
+  // A rendered frame (a few dozen colours) is indexed: 1 byte per pixel before deflate,
+  // so it is smaller than the same frame forced to RGB.
+  RenderOptions o = testing::small_view_options();
+  FrameRenderer r(o);
+  const bench::MapView map = testing::wall_map();
+  r.render(testing::wall_and_robot_scene(map));
+  write_png(dir / "indexed.png", 100, 100, r.rgba());
+  write_png(dir / "rgb.png", 100, 100, r.rgba(), PngOptions{1, false, false});
+  CHECK(std::filesystem::file_size(dir / "indexed.png") <
+        std::filesystem::file_size(dir / "rgb.png"));
+  CHECK(read_png(dir / "indexed.png").rgba == read_png(dir / "rgb.png").rgba);
 }
 
 TEST_CASE("png_io reports bad input naming the file") {
@@ -58,7 +81,7 @@ TEST_CASE("png_io reports bad input naming the file") {
   // Truncated: a valid PNG cut in half.
   const std::vector<std::uint8_t> rgba(64 * 64 * 4, 128);
   const auto good = dir / "good.png";
-  write_png(good, 64, 64, rgba, PngOptions{0, false});
+  write_png(good, 64, 64, rgba, PngOptions{0, false, false});
   const auto size = std::filesystem::file_size(good);
   std::filesystem::resize_file(good, size / 2);
   CHECK_THROWS_AS(read_png(good), std::runtime_error);
