@@ -1,13 +1,17 @@
 // `sidestep run SCENARIO.yaml [--method NAME] [--seed N] [--set key=value]... [--record FILE.jsonl]
-//                [--timing]`: one trial, one JSON line on stdout. The wall time goes to stderr
+//                [--timing] [--frames DIR [--every N] [--size WxH] [--video FILE.mp4]]`:
+//   one trial, one JSON line on stdout. The wall time goes to stderr
 // (and into the JSON only with --timing), so the same seed prints the same line.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "bench/cli/commands.hpp"
+#include "bench/frame_recorder.hpp"
 #include "bench/record.hpp"
 #include "bench/trial.hpp"
 #include "sim/input_error.hpp"
@@ -26,6 +30,10 @@ struct RunOptions {
   std::vector<std::string> sets;
   std::string record;
   bool timing = false;
+  std::string frames;             ///< --frames DIR: PNG frames (off by default: no rendering at all)
+  int every = 1;                  ///< --every N: every N-th control tick
+  std::string size = "800x600";   ///< --size WxH
+  std::string video;              ///< --video FILE.mp4 through ffmpeg, when installed
 };
 
 void add_run_options(CLI::App& cmd, RunOptions& o) {
@@ -37,6 +45,10 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
       ->allow_extra_args(false);
   cmd.add_option("--record", o.record, "write every control tick (pose, scan, ground truth) as JSON Lines");
   cmd.add_flag("--timing", o.timing, "include wall_time_s and the *_us_median timings in the JSON line");
+  CLI::Option* frames = cmd.add_option("--frames", o.frames, "render PNG frames (OSMesa, off-screen) into DIR");
+  cmd.add_option("--every", o.every, "with --frames: render every N-th control tick")->capture_default_str()->needs(frames);
+  cmd.add_option("--size", o.size, "with --frames: frame size WxH in pixels")->capture_default_str()->needs(frames);
+  cmd.add_option("--video", o.video, "with --frames: also encode FILE.mp4 with ffmpeg (if installed)")->needs(frames);
 }
 
 int run_one(const RunOptions& o) {
@@ -57,7 +69,22 @@ int run_one(const RunOptions& o) {
     recorder.emplace(o.record, o.scenario, o.method, o.seed);
     request.observer = recorder->observer();
   }
+  std::shared_ptr<render::FrameSink> frames;
+  if (!o.frames.empty()) {
+    render::FrameSinkOptions fo;
+    fo.frames_dir = o.frames;
+    fo.every = o.every;
+    std::tie(fo.render.width, fo.render.height) = render::parse_frame_size(o.size);
+    fo.video_file = o.video;
+    fo.video_fps = scenario.lidar.rate_hz / std::max(o.every, 1);  // real time at the control rate
+    frames = std::make_shared<render::FrameSink>(fo, &std::cerr);
+    request.observer = bench::combine_observers({request.observer, bench::frame_observer(frames)});
+  }
   const bench::TrialResult result = bench::run_trial(request);
+  if (frames) {
+    frames->finish();
+    std::cerr << "frames: " << frames->stats().pngs_written << " PNG frames in " << o.frames << "\n";
+  }
   std::cout << bench::trial_result_json(result, o.scenario, o.timing).dump() << std::endl;
   std::cerr << "wall_time_s=" << result.wall_time_s << "\n";
   return 0;
