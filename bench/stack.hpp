@@ -29,6 +29,9 @@ class Perception {
   virtual ~Perception() = default;
   /// One scan (with its sensor pose) in, the obstacles for the planner out.
   virtual planner::ObstacleSet perceive(const Scan& scan) = 0;
+  /// True when perceive() hands out tracked dynamic circles (id >= 0) worth scoring with
+  /// CLEAR MOT against ground truth.
+  virtual bool tracks_obstacles() const { return false; }
 };
 
 class LocalPlanner {

@@ -25,6 +25,7 @@ class TrackerPerception final : public Perception {
  public:
   TrackerPerception(const tracker::TrackerParams& params, const planner::OccupancyGrid* known_map);
   planner::ObstacleSet perceive(const Scan& scan) override;
+  bool tracks_obstacles() const override { return true; }
 
  private:
   tracker::Tracker tracker_;

@@ -11,6 +11,8 @@
 #include <optional>
 #include <random>
 
+#include "bench/global_path.hpp"
+#include "bench/trial_mot.hpp"
 #include "sim/input_error.hpp"
 #include "sim/world.hpp"
 
@@ -28,18 +30,6 @@ const char* to_string(Outcome o) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// PLACEHOLDER global planner: a straight segment from the robot to the goal, sampled
-/// every 0.1 m. To be replaced by the planner module's A* on the known grid.
-std::vector<Vec2> straight_line_global_path(const Pose2& robot, const Vec2& goal) {
-  const Vec2 start(robot.x, robot.y);
-  const double length = (goal - start).norm();
-  const int n = std::max(1, static_cast<int>(std::ceil(length / 0.1)));
-  std::vector<Vec2> path;
-  path.reserve(static_cast<std::size_t>(n) + 1);
-  for (int i = 0; i <= n; ++i) path.push_back(start + (static_cast<double>(i) / n) * (goal - start));
-  return path;
-}
 
 planner::OccupancyGrid to_planner_grid(const sim::KnownMapGrid& g) {
   planner::OccupancyGrid out;
@@ -154,6 +144,9 @@ TrialResult run_trial(const TrialRequest& request) {
   ctx.max_acc_omega = scenario.robot.max_acc_omega;
   ctx.control_period = world.control_period();
   Stack stack = registry.make(request.method, ctx);
+  GlobalPathProvider global_planner(grid);
+  const bool score_tracks = stack.perception && stack.perception->tracks_obstacles();
+  TrialMotScorer mot;
 
   TrialResult result;
   result.seed = request.seed;
@@ -210,7 +203,7 @@ TrialResult run_trial(const TrialRequest& request) {
     state.theta = estimate.theta;
     state.v = truth.v;
     state.omega = truth.omega;
-    const std::vector<Vec2> global_path = straight_line_global_path(estimate, goals[goal_index]);
+    const std::vector<Vec2>& global_path = global_planner.path(control_tick, state.position, goals[goal_index]);
     const Clock::time_point t1 = Clock::now();
     const planner::LocalPlan plan = stack.local_planner->plan(state, global_path, obstacles);
     planning_us.push_back(micros_since(t1));
@@ -219,6 +212,7 @@ TrialResult run_trial(const TrialRequest& request) {
     const std::vector<sim::AgentTruth> agents = world.agents();
     motion.add_command(plan.command);
     motion.add_people(position, scenario.robot.radius, agents, period);
+    if (score_tracks) mot.add_frame(scan, agents, obstacles);
 
     if (observing) {
       trail.push_back(position);
@@ -247,6 +241,7 @@ TrialResult run_trial(const TrialRequest& request) {
   }
 
   result.sim_time_s = world.time_s();
+  if (score_tracks) result.mot = mot.result();
   result.mean_abs_jerk = motion.mean_abs_jerk(period);
   result.angular_velocity_variation = motion.angular_variation();
   result.time_intimate_s = motion.intimate_s;
