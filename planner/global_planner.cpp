@@ -8,6 +8,11 @@
 
 namespace sidestep::planner {
 
+namespace {
+constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
+constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+}  // namespace
+
 const char* to_string(GlobalPlanStatus s) {
   switch (s) {
     case GlobalPlanStatus::ok: return "ok";
@@ -105,11 +110,6 @@ GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
     const double dx = std::abs(ix - gx), dy = std::abs(iy - gy);
     return res * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
-  auto clearance_cost = [&](int idx) {
-    const double d = dist_[static_cast<std::size_t>(idx)] - params_.inflation_radius;
-    if (params_.cost_decay_dist <= 0.0 || d >= params_.cost_decay_dist) return 0.0;
-    return params_.clearance_cost_weight * (1.0 - std::max(d, 0.0) / params_.cost_decay_dist);
-  };
   using Entry = std::tuple<double, double, int>;  // f, h (tie-break), idx: a total order
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
   stamp_[s_idx] = generation_;
@@ -117,8 +117,6 @@ GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
   g_[s_idx] = 0.0;
   parent_[s_idx] = -1;
   open.emplace(heuristic(sx, sy), heuristic(sx, sy), s_idx);
-  static constexpr int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-  static constexpr int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
   bool found = false;
   while (!open.empty()) {
     const auto [f, h, idx] = open.top();
@@ -131,16 +129,11 @@ GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
       break;
     }
     const int ix = idx % w, iy = idx / w;
-    const bool here_inflated = inflated(ix, iy);
     for (int k = 0; k < 8; ++k) {
+      if (!edge_allowed(ix, iy, k)) continue;
+      const int j = (iy + kDy[k]) * w + ix + kDx[k];
       const int jx = ix + kDx[k], jy = iy + kDy[k];
-      if (map_.is_occupied(jx, jy)) continue;
-      const int j = jy * w + jx;
-      // Inflated cells are forbidden, except to leave them (start near a wall).
-      if (inflated(jx, jy) && !(here_inflated && dist_[j] >= dist_[idx])) continue;
-      if (k >= 4 && (map_.is_occupied(ix + kDx[k], iy) || map_.is_occupied(ix, iy + kDy[k]))) continue;
-      const double step = (k >= 4 ? std::sqrt(2.0) : 1.0) * res;
-      const double g_new = g_[idx] + step * (1.0 + clearance_cost(j));
+      const double g_new = g_[idx] + step_cost(j, k);
       if (stamp_[j] != generation_) {
         stamp_[j] = generation_;
         closed_[j] = 0;
@@ -160,12 +153,94 @@ GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
   std::vector<Vec2> raw;
   for (int idx = g_idx; idx != -1; idx = parent_[idx]) raw.push_back(center_of(idx));
   std::reverse(raw.begin(), raw.end());
+  return finish(raw, start, goal, out.expanded);
+}
+
+bool GlobalPlanner::edge_allowed(int ix, int iy, int k) const {
+  const int jx = ix + kDx[k], jy = iy + kDy[k];
+  if (map_.is_occupied(jx, jy)) return false;
+  // Inflated cells are forbidden, except to leave them (start near a wall).
+  if (inflated(jx, jy) && !(inflated(ix, iy) && obstacle_distance(jx, jy) >= obstacle_distance(ix, iy))) return false;
+  if (k >= 4 && (map_.is_occupied(ix + kDx[k], iy) || map_.is_occupied(ix, iy + kDy[k]))) return false;
+  return true;
+}
+
+double GlobalPlanner::step_cost(int j, int k) const {
+  double clearance = 0.0;
+  const double d = dist_[static_cast<std::size_t>(j)] - params_.inflation_radius;
+  if (params_.cost_decay_dist > 0.0 && d < params_.cost_decay_dist)
+    clearance = params_.clearance_cost_weight * (1.0 - std::max(d, 0.0) / params_.cost_decay_dist);
+  return (k >= 4 ? std::sqrt(2.0) : 1.0) * map_.resolution * (1.0 + clearance);
+}
+
+GlobalPlanResult GlobalPlanner::finish(const std::vector<Vec2>& raw_cells, const Vec2& start, const Vec2& goal,
+                                       int expanded) const {
+  GlobalPlanResult out;
+  out.expanded = expanded;
+  std::vector<Vec2> raw = raw_cells;
   raw.front() = start;
   raw.back() = goal;
+  if (raw.size() == 1) raw.push_back(goal);
   out.path = resample_and_smooth(prune(raw));
   for (std::size_t i = 1; i < out.path.size(); ++i) out.length += (out.path[i] - out.path[i - 1]).norm();
   out.status = GlobalPlanStatus::ok;
   return out;
+}
+
+GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Vec2& goal) {
+  GlobalPlanResult out;
+  int sx, sy, gx, gy;
+  if (!cell_of(start, sx, sy) || map_.is_occupied(sx, sy)) {
+    out.status = GlobalPlanStatus::start_blocked;
+    return out;
+  }
+  if (!cell_of(goal, gx, gy) || inflated(gx, gy)) {
+    out.status = GlobalPlanStatus::goal_blocked;
+    return out;
+  }
+  const int w = map_.width;
+  const int g_idx = gy * w + gx;
+  if (field_goal_ != g_idx) {
+    // Dijkstra from the goal over reversed edges: cost(i) = min_k step(i -> j) + cost(j).
+    const std::size_t n = static_cast<std::size_t>(w) * map_.height;
+    field_cost_.assign(n, std::numeric_limits<double>::infinity());
+    field_next_.assign(n, -1);
+    std::vector<unsigned char> done(n, 0);
+    using Entry = std::pair<double, int>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+    field_cost_[static_cast<std::size_t>(g_idx)] = 0.0;
+    open.emplace(0.0, g_idx);
+    field_expanded_ = 0;
+    while (!open.empty()) {
+      const auto [c, j] = open.top();
+      open.pop();
+      if (done[static_cast<std::size_t>(j)]) continue;
+      done[static_cast<std::size_t>(j)] = 1;
+      ++field_expanded_;
+      const int jx = j % w, jy = j / w;
+      for (int k = 0; k < 8; ++k) {
+        // predecessor i = j - d_k moves into j with direction k
+        const int ix = jx - kDx[k], iy = jy - kDy[k];
+        if (!map_.in_bounds(ix, iy) || map_.is_occupied(ix, iy) || !edge_allowed(ix, iy, k)) continue;
+        const int i = iy * w + ix;
+        const double ci = c + step_cost(j, k);
+        if (ci < field_cost_[static_cast<std::size_t>(i)]) {
+          field_cost_[static_cast<std::size_t>(i)] = ci;
+          field_next_[static_cast<std::size_t>(i)] = j;
+          open.emplace(ci, i);
+        }
+      }
+    }
+    field_goal_ = g_idx;
+  }
+  const int s_idx = sy * w + sx;
+  if (!std::isfinite(field_cost_[static_cast<std::size_t>(s_idx)])) {
+    out.status = GlobalPlanStatus::no_path;
+    return out;
+  }
+  std::vector<Vec2> raw;
+  for (int idx = s_idx; idx != -1; idx = field_next_[static_cast<std::size_t>(idx)]) raw.push_back(center_of(idx));
+  return finish(raw, start, goal, field_expanded_);
 }
 
 std::vector<Vec2> GlobalPlanner::prune(const std::vector<Vec2>& raw) const {
@@ -175,8 +250,23 @@ std::vector<Vec2> GlobalPlanner::prune(const std::vector<Vec2>& raw) const {
   std::vector<Vec2> out{raw.front()};
   std::size_t i = 0;
   while (i + 1 < raw.size()) {
-    std::size_t best = i + 1;
-    for (std::size_t j = i + 2; j < raw.size() && segment_clear(raw[i], raw[j], min_dist); ++j) best = j;
+    // Galloping then bisection for the farthest visible point (visibility along a grid
+    // path is treated as monotone; a missed shortcut only leaves an extra waypoint).
+    std::size_t best = i + 1, bad = raw.size();
+    for (std::size_t step = 1; best + step < raw.size(); step *= 2) {
+      if (!segment_clear(raw[i], raw[best + step], min_dist)) {
+        bad = best + step;
+        break;
+      }
+      best += step;
+    }
+    if (bad == raw.size() && best + 1 < raw.size()) {
+      if (segment_clear(raw[i], raw.back(), min_dist)) best = raw.size() - 1; else bad = raw.size() - 1;
+    }
+    while (bad < raw.size() && bad - best > 1) {
+      const std::size_t mid = best + (bad - best) / 2;
+      if (segment_clear(raw[i], raw[mid], min_dist)) best = mid; else bad = mid;
+    }
     out.push_back(raw[best]);
     i = best;
   }

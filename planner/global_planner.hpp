@@ -29,7 +29,12 @@ struct GlobalPlanResult {
 class GlobalPlanner {
  public:
   explicit GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams& params = {});
+  /// A* from start to goal (8-connected, octile heuristic), then prune, resample, smooth.
   GlobalPlanResult plan(const Vec2& start, const Vec2& goal);
+  /// Same costs and result quality for 1 Hz replanning toward one goal: the first call for
+  /// a goal cell runs Dijkstra from the goal over the map (a navfn-style cost-to-go field,
+  /// cached); later calls only walk the field from the start (microseconds).
+  GlobalPlanResult plan_with_goal_field(const Vec2& start, const Vec2& goal);
 
   /// [m] distance from cell (ix, iy) to the nearest occupied cell (capped).
   double obstacle_distance(int ix, int iy) const;
@@ -42,6 +47,9 @@ class GlobalPlanner {
   bool segment_clear(const Vec2& a, const Vec2& b, double min_dist) const;
   std::vector<Vec2> prune(const std::vector<Vec2>& raw) const;
   std::vector<Vec2> resample_and_smooth(const std::vector<Vec2>& pruned) const;
+  bool edge_allowed(int from_ix, int from_iy, int k) const;
+  double step_cost(int to_idx, int k) const;
+  GlobalPlanResult finish(const std::vector<Vec2>& raw_cells, const Vec2& start, const Vec2& goal, int expanded) const;
 
   OccupancyGrid map_;
   GlobalPlannerParams params_;
@@ -52,6 +60,10 @@ class GlobalPlanner {
   std::vector<unsigned> stamp_;  ///< A* generation per cell, avoids clearing g_ each call
   std::vector<unsigned char> closed_;
   unsigned generation_ = 0;
+  int field_goal_ = -1;                ///< goal cell of the cached cost-to-go field
+  std::vector<double> field_cost_;     ///< [m-equivalent] cost to the goal, +inf unreachable
+  std::vector<int> field_next_;        ///< next cell toward the goal
+  int field_expanded_ = 0;
 };
 
 }  // namespace sidestep::planner

@@ -5,6 +5,24 @@
 
 namespace sidestep::planner {
 
+void scan_end_points(const Vec2& origin, double heading, double angle_min, double angle_increment,
+                     const std::vector<double>& ranges, double range_min, double range_max,
+                     std::vector<Vec2>& hits, std::vector<Vec2>& no_return_ends) {
+  hits.clear();
+  no_return_ends.clear();
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const double r = ranges[i];
+    if (std::isnan(r) || r < range_min) continue;
+    const double a = heading + angle_min + static_cast<double>(i) * angle_increment;
+    const Vec2 dir(std::cos(a), std::sin(a));
+    if (std::isinf(r) || r > range_max) {
+      if (r > 0.0) no_return_ends.push_back(origin + dir * range_max);
+      continue;
+    }
+    hits.push_back(origin + dir * r);
+  }
+}
+
 RollingCostmap::RollingCostmap(const CostmapParams& params, const OccupancyGrid* static_map)
     : params_(params), static_map_(params.use_static_map ? static_map : nullptr) {
   nx_ = std::max(1, static_cast<int>(std::lround(params_.width / params_.resolution)));

@@ -15,6 +15,14 @@
 
 namespace sidestep::planner {
 
+/// Beam end points in world coordinates from a LaserScan-like range array (ROS layout:
+/// beam i at heading + angle_min + i * angle_increment). Returns: hits for finite ranges
+/// in [range_min, range_max]; no_return ends at range_max for +inf or > range_max;
+/// NaN and < range_min are dropped (costmap_2d's laser projection).
+void scan_end_points(const Vec2& origin, double heading, double angle_min, double angle_increment,
+                     const std::vector<double>& ranges, double range_min, double range_max,
+                     std::vector<Vec2>& hits, std::vector<Vec2>& no_return_ends);
+
 class RollingCostmap {
  public:
   /// static_map may be null (no static layer); it must outlive the costmap.

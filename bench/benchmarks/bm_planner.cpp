@@ -205,8 +205,9 @@ void run_case(benchmark::State& state, const Case& c) {
   state.counters["obstacles"] = obstacles / denom;
 }
 
-/// A* across a 30 m x 30 m map at 0.05 m (600 x 600 cells) with 6 staggered walls.
-void BM_GlobalPlan30m(benchmark::State& state) {
+/// A* (or the cached goal field) across a 30 m x 30 m map at 0.05 m (600 x 600 cells)
+/// with 6 staggered walls; the field case replans from a start that moves every call.
+void global_plan_case(benchmark::State& state, bool field) {
   OccupancyGrid g;
   g.resolution = 0.05;
   g.width = g.height = 600;
@@ -217,9 +218,12 @@ void BM_GlobalPlan30m(benchmark::State& state) {
     for (int iy = low ? 0 : 120; iy < (low ? 480 : 600); ++iy) g.occupied[static_cast<std::size_t>(iy) * 600 + ix] = 1;
   }
   GlobalPlanner planner(g);
+  if (field) planner.plan_with_goal_field({1.0, 1.0}, {29.0, 29.0});  // build the field once, untimed
   double length = 0.0;
+  int k = 0;
   for (auto _ : state) {
-    const GlobalPlanResult r = planner.plan({1.0, 1.0}, {29.0, 29.0});
+    const Vec2 start(1.0 + 0.01 * (k++ % 100), 1.0);
+    const GlobalPlanResult r = field ? planner.plan_with_goal_field(start, {29.0, 29.0}) : planner.plan(start, {29.0, 29.0});
     benchmark::DoNotOptimize(r.length);
     length = r.length;
   }
@@ -230,7 +234,10 @@ const bool kRegistered = [] {
   for (const Case& c : kCases)
     benchmark::RegisterBenchmark(c.name, [c](benchmark::State& s) { run_case(s, c); })
         ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("BM_GlobalPlan30m", BM_GlobalPlan30m)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_GlobalPlan30m", [](benchmark::State& s) { global_plan_case(s, false); })
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_GlobalPlanGoalField30m", [](benchmark::State& s) { global_plan_case(s, true); })
+      ->Unit(benchmark::kMillisecond);
   return true;
 }();
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "planner/costmap_to_polygons.hpp"
 #include "planner/rolling_costmap.hpp"
@@ -138,4 +139,23 @@ TEST_CASE("costmap_to_polygons on a costmap returns one polygon per blob") {
     REQUIRE_FALSE(poly.vertices.empty());
     for (const Vec2& v : poly.vertices) CHECK(std::abs(std::abs(v.y()) - 1.0) < 0.05);
   }
+}
+
+TEST_CASE("rolling_costmap scan_end_points converts ranges like costmap_2d's projection") {
+  // Sensor at (1, 2) heading pi/2; beams at -pi/2, 0, +pi/2 relative: ranges 1 (hit at
+  // (2, 2)), +inf (no return, end at range_max 5 -> (1, 7)), NaN (dropped), 0.01 < range_min
+  // (dropped), 6 > range_max (no return, end (-4, 2)).
+  std::vector<Vec2> hits, ends;
+  const double h = M_PI / 2;
+  scan_end_points({1.0, 2.0}, h, -M_PI / 2, M_PI / 2,
+                  {1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()}, 0.05, 5.0,
+                  hits, ends);
+  REQUIRE(hits.size() == 1);
+  CHECK(hits[0].isApprox(Vec2(2.0, 2.0)));
+  REQUIRE(ends.size() == 1);
+  CHECK(ends[0].isApprox(Vec2(1.0, 7.0)));
+  scan_end_points({1.0, 2.0}, h, 0.0, M_PI / 2, {0.01, 6.0}, 0.05, 5.0, hits, ends);
+  CHECK(hits.empty());
+  REQUIRE(ends.size() == 1);
+  CHECK(ends[0].isApprox(Vec2(-4.0, 2.0)));
 }

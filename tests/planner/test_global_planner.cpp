@@ -102,3 +102,26 @@ TEST_CASE("global_planner rejects blocked start and goal") {
   // A start inside the inflation (0.1 m from the wall) is allowed: the robot may be there.
   CHECK(planner.plan({4.85, 1.0}, {8.0, 1.0}).status == GlobalPlanStatus::ok);
 }
+
+TEST_CASE("global_planner goal field replans like A*") {
+  // Same map as the wall test: the cached Dijkstra field from the goal gives a path of
+  // the same cost class (length within 2 % of A*'s, same side of the wall); a second
+  // start reuses the field; a walled-off goal gives no_path.
+  OccupancyGrid g = box_map();
+  wall_x(g, 5.0, 0.0, 4.0);
+  GlobalPlanner planner(g);
+  const GlobalPlanResult a = planner.plan({2.0, 1.0}, {8.0, 1.0});
+  const GlobalPlanResult f = planner.plan_with_goal_field({2.0, 1.0}, {8.0, 1.0});
+  REQUIRE(f.status == GlobalPlanStatus::ok);
+  CHECK(f.length == Approx(a.length).epsilon(0.02));
+  double max_y = 0.0;
+  for (const Vec2& q : f.path) max_y = std::max(max_y, q.y());
+  CHECK(max_y > 4.0);
+  const GlobalPlanResult f2 = planner.plan_with_goal_field({3.0, 2.0}, {8.0, 1.0});
+  REQUIRE(f2.status == GlobalPlanStatus::ok);
+  CHECK(f2.path.front().isApprox(Vec2(3.0, 2.0)));
+  OccupancyGrid h = box_map();
+  wall_x(h, 5.0, 0.0, 6.0);
+  GlobalPlanner closed(h);
+  CHECK(closed.plan_with_goal_field({2.0, 1.0}, {8.0, 1.0}).status == GlobalPlanStatus::no_path);
+}

@@ -226,3 +226,48 @@ TEST_CASE("teb_planner recovers by stopping when boxed in") {
   CHECK(plan.status == PlanStatus::recovering);
   CHECK(plan.command.v == 0.0);
 }
+
+TEST_CASE("teb_planner alternatives find cheaper collision-free bands than a single band") {
+  // 40 random layouts (std::mt19937_64 seed 2024): 1-3 circles r in [0.2, 0.4] near the
+  // straight line (0,0) -> (3,0), x in [1.0, 2.2], y in [-0.3, 0.3]. One cold cycle each,
+  // single band vs alternatives. In a cold cycle every candidate gets the full budget and
+  // the single band is one of them, so the chosen cost can only be lower or equal; the
+  // statistic is how often it is clearly lower (> 5 %) and how often the chosen band is
+  // collision-free over its whole horizon (footprint clearance >= 0).
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> ux(1.0, 2.2), uy(-0.3, 0.3), ur(0.2, 0.4);
+  std::uniform_int_distribution<int> un(1, 3);
+  PlannerParams single_p;
+  single_p.teb.enable_homotopy_class_planning = false;
+  int cheaper = 0, worse = 0, free_single = 0, free_alt = 0;
+  const int layouts = 40;
+  for (int k = 0; k < layouts; ++k) {
+    ObstacleSet obs;
+    const int n = un(rng);
+    for (int i = 0; i < n; ++i) {
+      const double x = ux(rng), y = uy(rng), r = ur(rng);
+      obs.circles.push_back({{x, y}, {0, 0}, r, r, false, i});
+    }
+    const std::vector<Vec2> path{{0, 0}, {3, 0}};
+    TebPlanner single(single_p), alt;
+    const LocalPlan a = single.plan({}, path, obs);
+    const LocalPlan b = alt.plan({}, path, obs);
+    auto band_clearance = [&](const LocalPlan& p) {
+      double c = 1e9;
+      for (const TimedPose& q : p.trajectory) c = std::min(c, min_clearance(q.position, 0.177, obs, 0.0, false));
+      return c;
+    };
+    free_single += (a.status == PlanStatus::ok && band_clearance(a) >= 0.0) ? 1 : 0;
+    free_alt += (b.status == PlanStatus::ok && band_clearance(b) >= 0.0) ? 1 : 0;
+    const double ca = single.last_stats().selected_cost, cb = alt.last_stats().selected_cost;
+    if (a.status == PlanStatus::ok && b.status == PlanStatus::ok) {
+      if (cb < 0.95 * ca) ++cheaper;
+      if (cb > ca * (1.0 + 1e-9)) ++worse;
+    }
+  }
+  WARN("alternatives vs single band over " << layouts << " layouts: cheaper by >5% in " << cheaper
+                                           << ", collision-free " << free_alt << " vs " << free_single);
+  CHECK(worse == 0);
+  CHECK(cheaper >= 1);
+  CHECK(free_alt >= free_single);
+}
