@@ -42,8 +42,11 @@ struct TebParams {
   int max_samples = 60;            ///< [1] max_samples; CHANGED from 500: bounds per-cycle cost (a 3 m band
                                    ///< at 0.7 m/s has ~15 poses; 60 only binds while waiting)
   double max_global_plan_lookahead_dist = 3.0;  ///< [m] upstream cfg 1.0, common configs 3.0 (issue 4)
-  double global_plan_viapoint_sep = 0.5;  ///< [m] via-points on the global path; CHANGED from -1 (off):
-                                          ///< issue 4 asks the band to follow the global path
+  double global_plan_viapoint_sep = -1.0;  ///< [m] via-points on the global path every this (EdgeViaPoint);
+                                          ///< upstream -1 = off, kept: the band follows the global path via
+                                          ///< its local goal at the lookahead and its initialisation along the
+                                          ///< path. Tried 0.5: in the head-on test at 0.8 m/s the via-points held
+                                          ///< the band on the obstacle's line and the robot backed off and touched it
   double force_reinit_new_goal_dist = 1.0;  ///< [m] force_reinit_new_goal_dist, upstream 1.0
   // --- obstacles ---
   double min_obstacle_dist = 0.25;  ///< [m] footprint-to-obstacle clearance; CHANGED from 0.5 (meant for the

@@ -271,3 +271,26 @@ TEST_CASE("teb_planner alternatives find cheaper collision-free bands than a sin
   CHECK(cheaper >= 1);
   CHECK(free_alt >= free_single);
 }
+
+TEST_CASE("teb_planner alternatives pass a head-on obstacle that a single band runs into") {
+  // Closed loop, robot from rest at the origin to (10, 0) at up to 0.7 m/s; a person
+  // (r 0.3 + 0.1 m margin) starts at (9, 0) exactly on the line, walking at -v along x.
+  // With alternatives a left and a right band exist from the first cycle and the robot
+  // sidesteps: footprint clearance to the margin circle stays >= 0 (aims at 0.25 + eps).
+  // A single band is symmetric about the line and cannot pick a side in time: the person
+  // runs into it (clearance < 0) at every tested speed.
+  for (double speed : {0.4, 0.8, 1.2}) {
+    ObstacleSet obs;
+    obs.circles.push_back({{9.0, 0.0}, {-speed, 0.0}, 0.4, 0.3, true, 1});
+    TebPlanner alt;
+    PlannerParams single_p;
+    single_p.teb.enable_homotopy_class_planning = false;
+    TebPlanner single(single_p);
+    const LoopResult a = drive(alt, {}, {10.0, 0.0}, obs, 300);
+    const LoopResult b = drive(single, {}, {10.0, 0.0}, obs, 300);
+    INFO("speed " << speed << ": alternatives clearance " << a.min_clearance << ", single " << b.min_clearance);
+    CHECK(a.reached);
+    CHECK(a.min_clearance >= 0.0);
+    CHECK(b.min_clearance < 0.0);
+  }
+}
