@@ -42,7 +42,7 @@ AgentPose evaluate_agent(const World::Agent& a, double t) {
   out.direction = rp.direction;
   if (a.route.points.size() == 1 && a.person != nullptr)
     out.direction = Vec2(std::cos(a.person->heading), std::sin(a.person->heading));
-  const bool moving = t > a.start_time && !rp.finished && a.route.points.size() > 1;
+  const bool moving = t >= a.start_time && !rp.finished && a.route.points.size() > 1;
   out.velocity = moving ? Vec2(a.route.speed * rp.direction) : Vec2(Vec2::Zero());
   if (a.person != nullptr && a.person->model == PersonModel::legs) {
     const LegPositions legs = leg_positions(out.center, out.direction, walked, a.route.speed, a.person->step_time,
