@@ -67,6 +67,10 @@ bool GlobalPlanner::inflated(int ix, int iy) const {
 }
 
 bool GlobalPlanner::cell_of(const Vec2& p, int& ix, int& iy) const {
+  ix = iy = -1;
+  if (!std::isfinite(p.x()) || !std::isfinite(p.y())) return false;
+  const double fx = (p.x() - map_.origin.x()) / map_.resolution, fy = (p.y() - map_.origin.y()) / map_.resolution;
+  if (fx < 0.0 || fy < 0.0 || fx >= map_.width || fy >= map_.height) return false;
   ix = static_cast<int>(std::floor((p.x() - map_.origin.x()) / map_.resolution));
   iy = static_cast<int>(std::floor((p.y() - map_.origin.y()) / map_.resolution));
   return map_.in_bounds(ix, iy);

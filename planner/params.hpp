@@ -81,7 +81,7 @@ struct TebParams {
   // --- homotopy classes ---
   bool enable_homotopy_class_planning = true;  ///< upstream true
   int max_number_classes = 5;        ///< [1] upstream 5 (anchors: some configs 4)
-  int alternative_outer_iterations = 2;  ///< [1] outer loops for candidates other than last cycle's choice;
+  int alternative_outer_iterations = 1;  ///< [1] outer loops for candidates other than last cycle's choice;
                                          ///< own choice: upstream optimizes every candidate fully but in
                                          ///< parallel threads; sidestep runs one thread per trial, and the
                                          ///< kept candidates go on converging over the next cycles

@@ -50,6 +50,8 @@ std::vector<Vec2> RollingCostmap::lethal_cell_centers() const {
 }
 
 bool RollingCostmap::world_to_cell(const Vec2& p, int& ix, int& iy) const {
+  const double fx = (p.x() - origin_.x()) / params_.resolution, fy = (p.y() - origin_.y()) / params_.resolution;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
   ix = static_cast<int>(std::floor((p.x() - origin_.x()) / params_.resolution));
   iy = static_cast<int>(std::floor((p.y() - origin_.y()) / params_.resolution));
   return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_;
@@ -123,6 +125,7 @@ void RollingCostmap::raytrace_clear(const Vec2& from, const Vec2& to, double max
 
 void RollingCostmap::update(const Vec2& sensor_origin, const std::vector<Vec2>& hit_points,
                             const std::vector<Vec2>& no_return_ray_ends) {
+  if (!std::isfinite(sensor_origin.x()) || !std::isfinite(sensor_origin.y())) return;  // keep the last map
   recenter(sensor_origin);
   // Clear first, then mark (costmap_2d ObstacleLayer::updateBounds order).
   for (const Vec2& hit : hit_points) {

@@ -222,10 +222,47 @@ VelocityCommand TebPlanner::command_from(const Band& band) const {
   return cmd;
 }
 
+namespace {
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+/// Copy of the set without obstacles holding NaN/inf (never fed to the optimizer).
+bool sanitize(const ObstacleSet& in, ObstacleSet& out) {
+  bool bad = false;
+  for (const CircleObstacle& c : in.circles) bad |= !finite(c.center) || !finite(c.velocity) || !std::isfinite(c.radius);
+  for (const SegmentObstacle& g : in.segments) bad |= !finite(g.first_point) || !finite(g.last_point);
+  for (const PolygonObstacle& p : in.polygons)
+    for (const Vec2& v : p.vertices) bad |= !finite(v);
+  if (!bad) return false;
+  out = {};
+  for (const CircleObstacle& c : in.circles)
+    if (finite(c.center) && finite(c.velocity) && std::isfinite(c.radius)) out.circles.push_back(c);
+  for (const SegmentObstacle& g : in.segments)
+    if (finite(g.first_point) && finite(g.last_point)) out.segments.push_back(g);
+  for (const PolygonObstacle& p : in.polygons) {
+    bool ok = true;
+    for (const Vec2& v : p.vertices) ok &= finite(v);
+    if (ok) out.polygons.push_back(p);
+  }
+  return true;
+}
+}  // namespace
+
 LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& global_path,
-                           const ObstacleSet& obstacles) {
+                           const ObstacleSet& raw_obstacles) {
   stats_ = {};
   LocalPlan out;
+  if (!finite(state.position) || !std::isfinite(state.theta) || !std::isfinite(state.v) ||
+      !std::isfinite(state.omega)) {
+    reset();  // cannot plan from a broken state: stop
+    out.status = PlanStatus::recovering;
+    return out;
+  }
+  ObstacleSet cleaned;
+  const ObstacleSet& obstacles = sanitize(raw_obstacles, cleaned) ? cleaned : raw_obstacles;
+  std::vector<Vec2> finite_path;
+  for (const Vec2& p : global_path)
+    if (finite(p)) finite_path.push_back(p);
+  if (finite_path.size() != global_path.size()) return plan(state, finite_path, obstacles);
   out.trajectory.push_back({state.position, state.theta, 0.0});
   if (global_path.empty()) {
     out.status = PlanStatus::no_global_path;

@@ -6,7 +6,7 @@
 // toward 3 people walking at it, 5 static boxes, 2 walls = 10 obstacles) and records
 // the inputs of every cycle; the timed loop replays those cycles with a fresh stack, so
 // warm starts are realistic and only perception + planning is timed.
-// Run: build/sidestep_bench --benchmark_filter='BM_(Teb|Baseline|Global|Costmap)' \
+// Run: build/sidestep_bench --benchmark_filter='BM_(Teb|Baseline|Global|Costmap)'
 //        --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "planner/distance.hpp"
@@ -293,4 +294,24 @@ TEST_CASE("teb_planner alternatives pass a head-on obstacle that a single band r
     CHECK(a.min_clearance >= 0.0);
     CHECK(b.min_clearance < 0.0);
   }
+}
+
+TEST_CASE("teb_planner ignores non-finite obstacles and stops on a broken state") {
+  // A NaN circle is dropped (the plan equals the plan without it); a NaN state gives a
+  // zero command with status recovering, never a crash.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ObstacleSet with_nan;
+  with_nan.circles.push_back({{nan, 0.0}, {0, 0}, 0.3, 0.3, false, 1});
+  with_nan.polygons.push_back({{{1.0, nan}, {2.0, 0.0}}});
+  const std::vector<Vec2> path{{0, 0}, {3, 0}};
+  TebPlanner a, b;
+  const LocalPlan pa = a.plan({}, path, with_nan);
+  const LocalPlan pb = b.plan({}, path, {});
+  CHECK(pa.command.v == pb.command.v);
+  CHECK(pa.command.omega == pb.command.omega);
+  RobotState broken;
+  broken.theta = nan;
+  const LocalPlan pc = a.plan(broken, path, {});
+  CHECK(pc.status == PlanStatus::recovering);
+  CHECK(pc.command.v == 0.0);
 }
