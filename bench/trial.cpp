@@ -88,18 +88,18 @@ double micros_since(Clock::time_point t0) {
 /// Comfort and smoothness metrics accumulated once per control tick.
 struct MotionMetrics {
   std::vector<double> v_cmd, omega_cmd;
-  double intimate_s = 0.0, personal_s = 0.0;
+  long intimate_ticks = 0, personal_ticks = 0;  // counted, so the seconds are exact multiples
 
   void add_command(const planner::VelocityCommand& c) {
     v_cmd.push_back(c.v);
     omega_cmd.push_back(c.omega);
   }
-  void add_people(const Vec2& robot, double robot_radius, const std::vector<sim::AgentTruth>& agents, double period) {
+  void add_people(const Vec2& robot, double robot_radius, const std::vector<sim::AgentTruth>& agents) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const auto& a : agents)
       if (a.kind == sim::AgentKind::person) nearest = std::min(nearest, (a.position - robot).norm() - a.radius - robot_radius);
-    if (nearest < 0.45) intimate_s += period;
-    if (nearest < 1.2) personal_s += period;
+    if (nearest < 0.45) ++intimate_ticks;
+    if (nearest < 1.2) ++personal_ticks;
   }
   /// mean |v_k - 2 v_{k-1} + v_{k-2}| / T^2 over the commands [m/s^3].
   double mean_abs_jerk(double period) const {
@@ -211,7 +211,7 @@ TrialResult run_trial(const TrialRequest& request) {
 
     const std::vector<sim::AgentTruth> agents = world.agents();
     motion.add_command(plan.command);
-    motion.add_people(position, scenario.robot.radius, agents, period);
+    motion.add_people(position, scenario.robot.radius, agents);
     if (score_tracks) mot.add_frame(scan, agents, obstacles);
 
     if (observing) {
@@ -244,8 +244,8 @@ TrialResult run_trial(const TrialRequest& request) {
   if (score_tracks) result.mot = mot.result();
   result.mean_abs_jerk = motion.mean_abs_jerk(period);
   result.angular_velocity_variation = motion.angular_variation();
-  result.time_intimate_s = motion.intimate_s;
-  result.time_personal_s = motion.personal_s;
+  result.time_intimate_s = static_cast<double>(motion.intimate_ticks) * period;
+  result.time_personal_s = static_cast<double>(motion.personal_ticks) * period;
   result.perception_us_median = median_us(std::move(perception_us));
   result.planning_us_median = median_us(std::move(planning_us));
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();

@@ -38,7 +38,9 @@ struct RunOptions {
 
 void add_run_options(CLI::App& cmd, RunOptions& o) {
   cmd.add_option("scenario", o.scenario, "scenario YAML file (scenarios/*.yaml)")->required();
-  cmd.add_option("--method", o.method, "navigation stack: direct (more once registered)")->capture_default_str();
+  std::string names;
+  for (const auto& n : bench::builtin_stacks().names()) names += (names.empty() ? "" : ", ") + n;
+  cmd.add_option("--method", o.method, "navigation stack: " + names)->capture_default_str();
   cmd.add_option("--seed", o.seed, "seed of the trial's one std::mt19937_64")->capture_default_str();
   cmd.add_option("--set", o.sets, "override a scenario key, e.g. --set obstacles.0.speed=1.2 (repeatable)")
       ->take_all()
@@ -62,7 +64,7 @@ int run_one(const RunOptions& o) {
   if (!registry.contains(o.method)) {
     std::string known;
     for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError(describe_input_error("", 0, "--method", "unknown method; known: " + known, o.method));
+    throw InputError(describe_input_error("command line", 0, "--method", "unknown method; known: " + known, o.method));
   }
   std::optional<bench::TrialRecorder> recorder;
   if (!o.record.empty()) {
