@@ -2,6 +2,7 @@
 
 #include <GL/osmesa.h>
 #include <GL/gl.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cmath>
@@ -327,6 +328,12 @@ FrameRenderer::FrameRenderer(const RenderOptions& options) : options_(options) {
                              std::to_string(options_.height));
   }
   buffer_.assign(static_cast<std::size_t>(options_.width) * options_.height * 4, 0);
+  // llvmpipe allocates and frees its per-frame scene (a few MB) every frame; with glibc's
+  // default thresholds each frame's memory goes back to the kernel and page-faults in
+  // again, which cost a third of the frame time. Keep it in the heap instead. Process-wide,
+  // but only set once something renders; it changes no computed value.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (!ctx) throw std::runtime_error("FrameRenderer: OSMesaCreateContextExt failed");
   if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, options_.width,

@@ -43,7 +43,19 @@ FrameSink::FrameSink(FrameSinkOptions options, std::ostream* log)
   }
 }
 
-FrameSink::~FrameSink() { finish(); }
+FrameSink::~FrameSink() {
+  try {
+    finish();
+  } catch (const std::exception& e) {
+    if (log_) *log_ << "sidestep: " << e.what() << "\n";
+  }
+}
+
+FrameSinkStats FrameSink::stats() const {
+  FrameSinkStats s = stats_;
+  if (writer_) s.pngs_written = writer_->written();
+  return s;
+}
 
 std::filesystem::path FrameSink::frame_path(std::int64_t tick) const {
   char name[40];
@@ -59,13 +71,21 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
   if (!renderer_) {
     renderer_ = std::make_unique<FrameRenderer>(options_.render);
     stats_.renderer_created = true;
+    if (options_.background_png && !options_.frames_dir.empty()) {
+      writer_ = std::make_unique<AsyncPngWriter>(options_.png);
+    }
   }
   renderer_->render(snapshot);
   ++stats_.frames_rendered;
   if (!options_.frames_dir.empty()) {
-    png_.write(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
-               renderer_->rgba());
-    ++stats_.pngs_written;
+    if (writer_) {
+      writer_->submit(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
+                      renderer_->rgba());
+    } else {
+      png_.write(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
+                 renderer_->rgba());
+      ++stats_.pngs_written;
+    }
   }
   if (want_video_) {
     if (!video_) {
@@ -83,6 +103,7 @@ void FrameSink::finish() {
     video_->finish();
     if (log_) *log_ << "sidestep: " << video_->status() << "\n";
   }
+  if (writer_) writer_->drain();
 }
 
 std::pair<int, int> parse_frame_size(const std::string& text, const std::string& option) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <utility>
 
+#include "bench/render/async_png_writer.hpp"
 #include "bench/render/frame_renderer.hpp"
 #include "bench/render/png_io.hpp"
 #include "bench/render/video_pipe.hpp"
@@ -22,6 +23,7 @@ struct FrameSinkOptions {
   int every = 1;                     ///< render every N-th snapshot, starting with the first
   RenderOptions render;              ///< frame size and what to draw
   PngOptions png;                    ///< compression (fast by default)
+  bool background_png = true;        ///< encode PNGs on a worker thread (files only)
   std::filesystem::path video_file;  ///< e.g. run.mp4; empty: no video
   double video_fps = 10.0;           ///< [1/s] playback rate; 10 / every is real time at 10 Hz
 };
@@ -30,7 +32,7 @@ struct FrameSinkOptions {
 struct FrameSinkStats {
   long snapshots_seen = 0;     ///< every snapshot passed to consume()
   long frames_rendered = 0;    ///< snapshots that were due and got drawn
-  long pngs_written = 0;
+  long pngs_written = 0;       ///< files completed (with background_png: so far)
   long video_frames = 0;
   bool renderer_created = false;  ///< whether the OSMesa context exists
 };
@@ -47,10 +49,12 @@ class FrameSink {
 
   /// Counts the snapshot; renders and writes it if it is due.
   void consume(const bench::FrameSnapshot& snapshot);
-  /// Closes the video (waits for ffmpeg) and reports the video's fate on `log`. Idempotent.
+  /// Waits for the queued PNGs, closes the video (waits for ffmpeg) and reports the
+  /// video's fate on `log`. Idempotent. Throws std::runtime_error naming the file if a PNG
+  /// could not be written (consume() throws it too, once it is known).
   void finish();
 
-  const FrameSinkStats& stats() const { return stats_; }
+  FrameSinkStats stats() const;
   const FrameSinkOptions& options() const { return options_; }
   /// The PNG path for `tick` (DIR/frame_000123.png).
   std::filesystem::path frame_path(std::int64_t tick) const;
@@ -61,7 +65,8 @@ class FrameSink {
   bool want_video_ = false;
   bool finished_ = false;
   std::unique_ptr<FrameRenderer> renderer_;
-  PngEncoder png_;
+  PngEncoder png_;                          // background_png == false
+  std::unique_ptr<AsyncPngWriter> writer_;  // background_png == true, made with the renderer
   std::unique_ptr<VideoPipe> video_;
   FrameSinkStats stats_;
 };

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <csetjmp>
+#include <cstring>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -44,11 +45,19 @@ bool to_indexed(const std::vector<std::uint8_t>& rgba, std::vector<std::uint8_t>
   const std::size_t n = rgba.size() / 4;
   indices.resize(n);
   palette.clear();
-  std::uint32_t last_key = 0;
+  std::uint32_t last_key = 0, last_word = 0;
   std::uint8_t last_index = 0;
   bool have_last = false;
+  const std::uint8_t* data = rgba.data();
   for (std::size_t i = 0; i < n; ++i) {
-    const std::uint8_t* p = rgba.data() + 4 * i;
+    std::uint32_t word;
+    std::memcpy(&word, data + 4 * i, 4);
+    if (have_last && word == last_word) {  // same RGBA as the previous pixel
+      indices[i] = last_index;
+      continue;
+    }
+    last_word = word;
+    const std::uint8_t* p = data + 4 * i;
     const std::uint32_t key = (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
     if (!have_last || key != last_key) {
       std::size_t slot = (key * 2654435761u) >> 22;  // top 10 bits: 0..1023

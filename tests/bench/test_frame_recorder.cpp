@@ -96,6 +96,7 @@ TEST_CASE("frame_recorder a trial without an observer never touches the renderer
   auto sink4 = std::make_shared<render::FrameSink>(small_sink(dir4, 4));
   req.observer = bench::frame_observer(sink4);
   bench::run_trial(req);
+  sink4->finish();
   CHECK(sink4->stats().frames_rendered == 3);
   for (const char* f : {"frame_000000.png", "frame_000004.png", "frame_000008.png"}) {
     CHECK(fs::exists(dir4 / f));

@@ -67,6 +67,7 @@ TEST_CASE("frame_sink creates nothing before a frame is due") {
   CHECK(count_files(dir) == 0);
   const bench::MapView map = testing::wall_map();
   sink.consume(testing::wall_and_robot_scene(map));
+  sink.finish();  // PNGs are encoded in the background: wait for them
   CHECK(sink.stats().renderer_created);
   CHECK(count_files(dir) == 1);
 }
@@ -83,6 +84,7 @@ TEST_CASE("frame_sink renders every N-th snapshot into frame_TICK.png") {
     s.tick = k;
     sink.consume(s);
   }
+  sink.finish();
   CHECK(sink.stats().snapshots_seen == 7);
   CHECK(sink.stats().frames_rendered == 3);
   CHECK(sink.stats().pngs_written == 3);
@@ -94,6 +96,43 @@ TEST_CASE("frame_sink renders every N-th snapshot into frame_TICK.png") {
   // Decoded robot centre (pixel 70, 79; see scene_fixtures.hpp) keeps the robot colour.
   const std::size_t i = (79 * 100 + 70) * 4;
   CHECK(Rgba{img.rgba[i], img.rgba[i + 1], img.rgba[i + 2], img.rgba[i + 3]} == colors::robot);
+}
+
+TEST_CASE("frame_sink writes the same files with and without the background writer") {
+  const bench::MapView map = testing::wall_map();
+  bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
+  std::vector<std::vector<std::uint8_t>> decoded[2];
+  for (int background = 0; background < 2; ++background) {
+    const auto dir = fresh_dir(background ? "bg" : "fg");
+    FrameSinkOptions o = small_options(dir);
+    o.background_png = background == 1;
+    FrameSink sink(o);
+    for (int k = 0; k < 5; ++k) {
+      s.tick = k;
+      s.robot_pose.x = 2.0 + k;  // a different frame each time
+      sink.consume(s);
+    }
+    sink.finish();
+    CHECK(sink.stats().pngs_written == 5);
+    for (int k = 0; k < 5; ++k) decoded[background].push_back(read_png(sink.frame_path(k)).rgba);
+  }
+  CHECK(decoded[0] == decoded[1]);
+  CHECK(decoded[0][0] != decoded[0][1]);
+}
+
+TEST_CASE("frame_sink reports a PNG that cannot be written, naming the file") {
+  const auto dir = fresh_dir("unwritable");
+  FrameSink sink(small_options(dir));
+  fs::remove_all(dir);  // the directory disappears under the running sink
+  std::ofstream(dir) << "now a file";
+  const bench::MapView map = testing::wall_map();
+  // The background writer fails; the error surfaces at the latest in finish().
+  CHECK_THROWS_WITH(([&] {
+                      for (int k = 0; k < 5; ++k) sink.consume(testing::wall_and_robot_scene(map));
+                      sink.finish();
+                    }()),
+                    Catch::Contains("frame_000000.png"));
+  fs::remove(dir);
 }
 
 TEST_CASE("frame_sink rejects bad options naming the option") {
