@@ -1,7 +1,8 @@
 #pragma once
 /// TebPlanner: the compact TEB local planner with alternatives in distinct topologies
 /// (teb_local_planner's HomotopyClassPlanner, simplified). One plan() per control cycle:
-///  1. cut the global path to max_global_plan_lookahead_dist, place via-points on it;
+///  1. cut the global path to max_global_plan_lookahead_dist (its end is the band's fixed goal),
+///     via-points on it when global_plan_viapoint_sep > 0 (off by default, as upstream);
 ///  2. warm-start the kept candidate bands (prune passed poses, new start and goal);
 ///  3. seed new candidates passing left and right of the nearest obstacles near the path,
 ///     keep one band per topology class (winding angle around each such obstacle), at

@@ -315,3 +315,16 @@ TEST_CASE("teb_planner ignores non-finite obstacles and stops on a broken state"
   CHECK(pc.status == PlanStatus::recovering);
   CHECK(pc.command.v == 0.0);
 }
+
+TEST_CASE("teb_planner is deterministic: same inputs, same bits") {
+  // Two planners driven through the same head-on encounter give bit-identical results.
+  ObstacleSet obs;
+  obs.circles.push_back({{6.0, 0.1}, {-0.8, 0.0}, 0.4, 0.3, true, 1});
+  obs.circles.push_back({{3.0, -0.6}, {0.0, 0.0}, 0.3, 0.3, false, 2});
+  TebPlanner a, b;
+  const LoopResult ra = drive(a, {}, {8.0, 0.0}, obs, 120);
+  const LoopResult rb = drive(b, {}, {8.0, 0.0}, obs, 120);
+  CHECK(ra.cycles == rb.cycles);
+  CHECK(ra.min_clearance == rb.min_clearance);
+  CHECK(ra.max_acc == rb.max_acc);
+}
