@@ -115,7 +115,7 @@ Axes equal_axes(double left, double top, double width, double height, Range x, R
   return Axes{left, top, width, height, Range{cx - hx, cx + hx}, Range{cy - hy, cy + hy}};
 }
 
-constexpr double kPanelW = 460, kPanelH = 380;
+constexpr double kPanelW = 460, kPanelH = 400;
 
 void draw_trajectory_panel(SvgDocument& doc, const TrajectoryPanel& p, double ox, double oy) {
   Range x, y;
@@ -135,7 +135,7 @@ void draw_trajectory_panel(SvgDocument& doc, const TrajectoryPanel& p, double ox
     x.add(g.x());
     y.add(g.y());
   }
-  const Axes a = equal_axes(ox + 60, oy + 30, kPanelW - 80, kPanelH - 80, x.padded(0.05),
+  const Axes a = equal_axes(ox + 60, oy + 30, kPanelW - 80, kPanelH - 100, x.padded(0.05),
                             y.padded(0.05));
   doc.text(ox + kPanelW / 2, oy + 18, p.title, 13, "middle");
   draw_axes(doc, a, "x [m]", "y [m]");
@@ -162,7 +162,7 @@ void draw_trajectory_panel(SvgDocument& doc, const TrajectoryPanel& p, double ox
     doc.end_group();
   }
   // Legend: one entry per series label kind, in order.
-  double ly = oy + kPanelH - 28;
+  double ly = oy + kPanelH - 12;
   double lx = ox + 60;
   for (const auto& s : p.series) {
     const char* color = s.is_robot ? kRobotColor : kObstacleColor;
