@@ -110,3 +110,22 @@ TEST_CASE("lidar beam hits a walking person's leg") {
     for (int k = 0; k < 10; ++k) world.step_control_period();
   }
 }
+
+TEST_CASE("lidar sees a moving box obstacle and the robot clearance to it") {
+  auto lines = testing::base_scenario_lines();
+  lines[3] = "    - [[9, -5], [9, 5]]";
+  lines.push_back("obstacles:");
+  // A 0.4 x 0.6 box centred on (2, 0), driving away along +x (long side across the beam):
+  // its near face is at x = 2 - 0.2 = 1.8 at t = 0.
+  lines.push_back("  - {shape: box, size: [0.4, 0.6], path: [[2.0, 0.0], [6.0, 0.0]], speed: 1.0}");
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  CHECK(world.scan().ranges[375] == Approx(1.8).margin(1e-4));
+  CHECK(world.clearance() == Approx(1.8 - 0.177).margin(1e-4));
+  for (int i = 0; i < 10; ++i) world.step_control_period();  // 1 s at 1 m/s: face at 2.8
+  CHECK(world.scan().ranges[375] == Approx(2.8).margin(1e-3));
+  const auto a = world.agents();
+  REQUIRE(a[0].polygon.size() == 4);
+  CHECK(a[0].kind == sim::AgentKind::box);
+}

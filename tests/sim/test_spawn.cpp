@@ -56,3 +56,23 @@ TEST_CASE("spawn that cannot fit is an InputError naming the region") {
     CHECK_THAT(std::string(e.what()), Catch::Contains("middle"));
   }
 }
+
+TEST_CASE("spawn obstacles are in the world but not in the known map grid") {
+  const sim::Scenario s = sim::load_scenario(std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios/zshape3.yaml");
+  std::mt19937_64 rng(2);
+  sim::World world(s, rng);
+  const sim::KnownMapGrid& g = world.known_grid();
+  std::vector<sim::Vec2> centres;
+  for (const auto& c : world.spawned_circles()) centres.push_back(c.center);
+  for (const auto& b : world.spawned_boxes()) centres.push_back(b.center);
+  REQUIRE(centres.size() == 3);
+  for (const auto& c : centres) {
+    const int ix = static_cast<int>(std::floor((c.x() - g.origin.x()) / g.resolution));
+    const int iy = static_cast<int>(std::floor((c.y() - g.origin.y()) / g.resolution));
+    CHECK(g.occupied[static_cast<std::size_t>(iy) * g.width + ix] == 0);  // unknown to the map
+  }
+  // ...but real for the robot: its clearance counts them as well as the walls, so it is at
+  // most the known-map-only clearance.
+  const sim::RobotTruth r = world.robot();
+  CHECK(world.clearance() <= sim::distance_to_map({r.pose.x, r.pose.y}, s.map) - s.robot.radius + 1e-9);
+}
