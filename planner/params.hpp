@@ -24,8 +24,8 @@ struct GlobalPlannerParams {
   double inflation_radius = 0.177;  ///< [m] obstacles grown by the robot radius (costmap_2d inscribed radius)
   double clearance_cost_weight = 2.0;  ///< [1] extra cost per cell for cells within cost_decay_dist of a wall;
                                        ///< like costmap_2d's inflation cost; 0 = pure shortest path
-  double cost_decay_dist = 0.3;     ///< [m] beyond the inflated obstacle; CHANGED from inflation_radius 0.55
-                                    ///< (costmap_2d) because the Z-map corridors are narrow
+  double cost_decay_dist = 0.3;     ///< [m] beyond the inflated obstacle; costmap_2d's inflation_radius is 0.55,
+                                    ///< CHANGED to 0.3 so doorways and narrow corridors stay cheap to cross
   double shortcut_clearance = 0.15;  ///< [m] pruning: a shortcut between waypoints must keep this much beyond
                                      ///< inflation_radius (own choice; keeps pruned corners off the walls)
   int smoothing_iterations = 10;     ///< [1] fixed passes of Laplacian smoothing after pruning (own choice)
@@ -49,10 +49,10 @@ struct TebParams {
                                           ///< the band on the obstacle's line and the robot backed off and touched it
   double force_reinit_new_goal_dist = 1.0;  ///< [m] force_reinit_new_goal_dist, upstream 1.0
   // --- obstacles ---
-  double min_obstacle_dist = 0.25;  ///< [m] footprint-to-obstacle clearance; CHANGED from 0.5 (meant for the
-                                    ///< default "point" footprint): circular footprint, value of the
-                                    ///< teb_local_planner_tutorials diff-drive config; tracked circles already
-                                    ///< carry radius_enlargement
+  double min_obstacle_dist = 0.25;  ///< [m] footprint-to-obstacle clearance; CHANGED from 0.5, which upstream
+                                    ///< pairs with its default "point" footprint (0.5 from the centre); here
+                                    ///< the circular 0.177 m footprint is used, 0.177 + 0.25 ~ 0.43 m from the
+                                    ///< centre; tracked circles already carry their own margin
   double inflation_dist = 0.6;      ///< [m] inflation_dist, upstream 0.6
   double dynamic_obstacle_inflation_dist = 0.6;  ///< [m] upstream 0.6
   bool include_dynamic_obstacles = true;  ///< predict circles at c + v t_i; upstream default false (experimental),
@@ -76,11 +76,11 @@ struct TebParams {
   double weight_dynamic_obstacle_inflation = 0.1;  ///< [1] upstream 0.1
   double weight_viapoint = 1.0;     ///< [1] upstream 1
   double weight_adapt_factor = 2.0;  ///< [1] obstacle weights x this per outer loop, upstream 2
-  double convergence_rel_tol = 1e-2;  ///< [1] inner loop stops when the cost falls by less than this fraction
-                                      ///< (g2o stops on a tiny step; deterministic, no wall clock)
+  double convergence_rel_tol = 1e-2;  ///< [1] inner loop stops early when the cost falls by less than this
+                                      ///< fraction; own (g2o runs every iteration); deterministic, no clock
   // --- homotopy classes ---
   bool enable_homotopy_class_planning = true;  ///< upstream true
-  int max_number_classes = 5;        ///< [1] upstream 5 (anchors: some configs 4)
+  int max_number_classes = 5;        ///< [1] upstream 5
   int alternative_outer_iterations = 1;  ///< [1] outer loops for candidates other than last cycle's choice;
                                          ///< own choice: upstream optimizes every candidate fully but in
                                          ///< parallel threads; sidestep runs one thread per trial, and the
@@ -110,16 +110,19 @@ struct CostmapParams {
   double raytrace_range = 3.0;   ///< [m] raytrace_range: clearing ray length, upstream 3.0
   bool inf_is_valid = false;     ///< ObstacleLayer inf_is_valid, upstream false: beams without a return do
                                  ///< not clear (no_return_ray_ends ignored); true clears them to raytrace_range
-  bool use_static_map = true;    ///< static_layer: known-map cells in the window stay lethal (ROS local
-                                 ///< costmaps commonly include it; the converter then sees the walls)
+  bool use_static_map = true;    ///< StaticLayer in the local costmap: known-map cells in the window stay
+                                 ///< lethal, so the converter (and TEB) see the known walls, as in a ROS local
+                                 ///< costmap with a static layer; false = obstacle layer only (scan only)
 };
 
 /// costmap_converter::CostmapToPolygonsDBSMCCH.
 struct ConverterParams {
   double cluster_max_distance = 0.4;  ///< [m] DBSCAN eps, upstream 0.4
-  int cluster_min_pts = 2;            ///< [1] DBSCAN min points (incl. itself), upstream 2
+  int cluster_min_pts = 2;            ///< [1] DBSCAN: core point with >= this many neighbours (itself not
+                                      ///< counted, as upstream regionQuery), upstream 2
   int cluster_max_pts = 30;           ///< [1] clusters are capped at this size, upstream 30
-  double convex_hull_min_pt_separation = 0.1;  ///< [m] hull vertices closer than this are merged, upstream 0.1
+  double convex_hull_min_pt_separation = 0.1;  ///< [m] Douglas-Peucker epsilon of the hull simplification
+                                               ///< (upstream simplifyPolygon), upstream 0.1
 };
 
 /// The planner module's parameters.
