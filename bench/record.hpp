@@ -6,7 +6,8 @@
 ///    "scan":{"stamp","angle_min","angle_increment","range_min","range_max",
 ///            "sensor_pose":{"x","y","theta"},"ranges":[...]},
 ///    "agents":[{"id","kind","x","y","vx","vy","radius"}]}
-/// In "ranges" a no-return (+inf) is written as -1 and an invalid reading (NaN) as 0, the
+/// "robot" is ground truth; "scan.sensor_pose" is the pose the stack was given (ground truth
+/// unless robot.pose_noise_* is set). In "ranges" a no-return (+inf) is written as -1 and an invalid reading (NaN) as 0, the
 /// convention of the leg-tracker CSV data.
 #include <cstdint>
 #include <filesystem>

@@ -9,6 +9,7 @@
 
 #include "sim/geometry.hpp"
 #include "sim/input_error.hpp"
+#include "sim/motion.hpp"
 
 namespace sidestep::sim {
 
@@ -352,6 +353,9 @@ void check_start_and_goals(const Source& src, const YAML::Node& root, const Scen
     if ((start - o.route.points.front()).norm() < s.robot.radius + r)
       src.fail(start_node, "robot.start", "start overlaps moving obstacle " + std::to_string(i));
   }
+  for (std::size_t i = 0; i < s.people.size(); ++i)
+    if ((start - s.people[i].route.points.front()).norm() < s.robot.radius + person_extent(s.people[i]))
+      src.fail(start_node, "robot.start", "start overlaps person " + std::to_string(i));
   const YAML::Node pts = root["goals"]["points"];
   for (std::size_t i = 0; i < s.goals.points.size(); ++i) {
     const Vec2& g = s.goals.points[i];

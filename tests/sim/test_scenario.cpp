@@ -150,3 +150,18 @@ TEST_CASE("scenario shipped files all load") {
   CHECK(loaded >= 5);
   CHECK_THROWS_AS(sim::load_scenario(dir / "no_such_file.yaml"), InputError);
 }
+
+TEST_CASE("scenario start on a moving obstacle or person is an error naming robot.start") {
+  auto lines = testing::base_scenario_lines();
+  lines.push_back("people:");
+  lines.push_back("  - {model: legs, route: [[0.1, 0.1]], speed: 0}");
+  const std::string e = error_of(lines);
+  CHECK_THAT(e, Catch::Contains("test.yaml:6:"));
+  CHECK_THAT(e, Catch::Contains("robot.start"));
+  CHECK_THAT(e, Catch::Contains("person 0"));
+  lines.pop_back();
+  lines.pop_back();
+  lines.push_back("obstacles:");
+  lines.push_back("  - {shape: cylinder, radius: 0.3, path: [[0.2, 0.0], [-3, 0]]}");
+  CHECK_THAT(error_of(lines), Catch::Contains("moving obstacle 0"));
+}
