@@ -10,9 +10,11 @@ RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s
   RoutePoint out;
   out.position = points.front();
   if (points.size() < 2) return out;
-  std::vector<Vec2> path = points;
-  if (at_end == PathEnd::loop) path.push_back(points.front());
-  const double total = polyline_length(path);
+  // Segment k runs from point k to point k+1; a loop adds the closing segment back to 0.
+  const std::size_t segments = points.size() - 1 + (at_end == PathEnd::loop ? 1 : 0);
+  auto seg_end = [&](std::size_t k) -> const Vec2& { return points[(k + 1) % points.size()]; };
+  double total = 0.0;
+  for (std::size_t k = 0; k < segments; ++k) total += (seg_end(k) - points[k]).norm();
   if (total <= 0.0) return out;
   if (at_end == PathEnd::loop) {
     s = std::fmod(std::max(0.0, s), total);
@@ -21,18 +23,17 @@ RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s
     s = total;
   }
   s = std::max(0.0, s);
-  for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    const Vec2 seg = path[i + 1] - path[i];
+  for (std::size_t k = 0; k < segments; ++k) {
+    const Vec2 seg = seg_end(k) - points[k];
     const double len = seg.norm();
     if (len <= 0.0) continue;
     out.direction = seg / len;
-    if (s <= len || i + 2 == path.size()) {
-      out.position = path[i] + (std::min(s, len) / len) * seg;
+    if (s <= len || k + 1 == segments) {
+      out.position = points[k] + (std::min(s, len) / len) * seg;
       return out;
     }
     s -= len;
   }
-  out.position = path.back();
   return out;
 }
 
