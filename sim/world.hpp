@@ -50,7 +50,10 @@ struct AgentTruth {
   std::vector<Vec2> polygon;           ///< box: corners, CCW
 };
 
-/// What the robot touched first.
+/// What the robot touched first: the first Box2D contact of the robot's disc. Discs (legs,
+/// cylinders, circles) touch at a zero gap; walls and boxes carry Box2D 2.4's collision skin
+/// b2_polygonRadius = 0.01 m, so their contact begins at a gap of up to 1 cm (the lidar and
+/// clearance() use the exact geometry).
 struct CollisionInfo {
   bool happened = false;
   std::string with;     ///< "wall 2", "box 0", "circle 1", "spawned 3", "obstacle 0", "person 1"
@@ -61,7 +64,7 @@ class World {
  public:
   /// Builds the world; every random draw (start jitter, offsets, spawned obstacles, sensor
   /// and pose noise) comes from `rng`, which must outlive the world. Throws InputError if
-  /// the spawn regions cannot hold their obstacles.
+  /// the spawn regions cannot hold their obstacles. `scenario` and `rng` must outlive the world.
   World(const Scenario& scenario, std::mt19937_64& rng);
   ~World();
   World(const World&) = delete;
