@@ -139,19 +139,60 @@ Vec2 beam_end(const Scan& scan, std::size_t i, double r) {
   return Vec2(s.x + r * std::cos(a), s.y + r * std::sin(a));
 }
 
+/// Indices of the points to keep so that dropping the others moves the outline by at most
+/// `tolerance` (Douglas-Peucker). Keeps the first and last point.
+std::vector<std::size_t> simplify_outline(const std::vector<Vec2>& pts, double tolerance) {
+  std::vector<std::size_t> keep;
+  if (pts.size() <= 2) {
+    for (std::size_t i = 0; i < pts.size(); ++i) keep.push_back(i);
+    return keep;
+  }
+  std::vector<bool> kept(pts.size(), false);
+  kept.front() = kept.back() = true;
+  std::vector<std::pair<std::size_t, std::size_t>> spans = {{0, pts.size() - 1}};
+  while (!spans.empty()) {
+    const auto [a, b] = spans.back();
+    spans.pop_back();
+    const Vec2 d = pts[b] - pts[a];
+    const double len = d.norm();
+    double worst = -1.0;
+    std::size_t worst_i = a;
+    for (std::size_t i = a + 1; i < b; ++i) {
+      const Vec2 w = pts[i] - pts[a];
+      const double dist = len > 0.0 ? std::abs(d.x() * w.y() - d.y() * w.x()) / len : w.norm();
+      if (dist > worst) {
+        worst = dist;
+        worst_i = i;
+      }
+    }
+    if (worst > tolerance) {
+      kept[worst_i] = true;
+      spans.push_back({a, worst_i});
+      spans.push_back({worst_i, b});
+    }
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (kept[i]) keep.push_back(i);
+  return keep;
+}
+
 void draw_scan(const Painter& p, const Scan& scan, const RenderOptions& o) {
   const Vec2 origin(scan.sensor_pose.x, scan.sensor_pose.y);
   if (o.draw_scan_area && scan.size() >= 2) {
-    // Beams with no return (+inf) reach range_max; invalid ones (NaN) are left out.
-    set_color(colors::scan_area);
-    glBegin(GL_TRIANGLE_FAN);
-    vertex(origin);
+    // Beams with no return (+inf) reach range_max; invalid ones (NaN) are left out. The
+    // outline is simplified to half a pixel: 751 thin triangles cost llvmpipe twice as
+    // much as the rest of the frame, a few dozen look the same.
+    std::vector<Vec2> outline;
+    outline.reserve(scan.size());
     for (std::size_t i = 0; i < scan.size(); ++i) {
       const double r = scan.ranges[i];
       if (std::isnan(r)) continue;
-      const double reach = finite_range(scan, r) ? r : scan.range_max;
-      vertex(beam_end(scan, i, reach));
+      outline.push_back(beam_end(scan, i, finite_range(scan, r) ? r : scan.range_max));
     }
+    set_color(colors::scan_area);
+    glBegin(GL_TRIANGLE_FAN);
+    vertex(origin);
+    for (std::size_t i : simplify_outline(outline, 0.5 * p.m_per_px)) vertex(outline[i]);
     glEnd();
   }
   if (o.draw_scan_beams) {

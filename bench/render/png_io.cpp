@@ -125,7 +125,7 @@ void PngEncoder::write(const std::filesystem::path& file, int width, int height,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (indexed) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
   png_set_compression_level(png, options.compression_level);
-  if (options.rle_strategy) png_set_compression_strategy(png, Z_RLE);
+  if (options.rle_strategy && indexed) png_set_compression_strategy(png, Z_RLE);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
   png_write_info(png, info);
   if (!indexed) png_set_filler(png, 0, PNG_FILLER_AFTER);  // input rows carry a 4th byte to drop
