@@ -15,14 +15,6 @@
 
 namespace sidestep::render {
 
-Rgba lerp(const Rgba& a, const Rgba& b, double s) {
-  const double t = std::clamp(s, 0.0, 1.0);
-  auto mix = [t](std::uint8_t x, std::uint8_t y) {
-    return static_cast<std::uint8_t>(std::lround(x + (static_cast<double>(y) - x) * t));
-  };
-  return Rgba{mix(a.r, b.r), mix(a.g, b.g), mix(a.b, b.b), mix(a.a, b.a)};
-}
-
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -206,7 +198,6 @@ void draw_scan(const Painter& p, const Scan& scan, const RenderOptions& o) {
     }
     glEnd();
   }
-  (void)p;
 }
 
 void draw_scan_hits(const Scan& scan) {

@@ -157,6 +157,15 @@ TEST_CASE("frame_renderer draws a realistic snapshot with every layer") {
   const auto last = r.world_to_pixel(Vec2(7.05, 3.2));
   REQUIRE(last);
   CHECK(r.pixel(last->first, last->second) == colors::band_late);
+  // Inside the lidar's fan (ranges 2 m, beams from -1 to +1 rad around heading 1.57):
+  // 1.5 m out at +0.5 rad -> (7.05 - 0.72, 2.05 + 1.32) = (6.33, 3.37), nothing else there.
+  const auto fan = r.world_to_pixel(Vec2(6.33, 3.37));
+  REQUIRE(fan);
+  CHECK(r.pixel(fan->first, fan->second) == colors::scan_area);
+  // Outside it: 1.5 m behind the robot.
+  const auto behind = r.world_to_pixel(Vec2(7.05, 0.55));
+  REQUIRE(behind);
+  CHECK(r.pixel(behind->first, behind->second) == colors::background);
   // Left leg centre (1.85, 2.0).
   const auto leg = r.world_to_pixel(Vec2(1.85, 2.0));
   REQUIRE(leg);
@@ -196,6 +205,18 @@ TEST_CASE("digit_font has every digit and the punctuation of labels") {
   CHECK(glyph_cell(one, 1, 0));
   CHECK(glyph_cell(one, 2, 4));
   CHECK(text_width_cells("12") == 7);  // 4 + 3
+}
+
+}  // namespace sidestep::render
+
+namespace sidestep::render {
+
+TEST_CASE("colors lerp blends channel by channel and clamps") {
+  // 0 -> 255 at 0.5: 127.5 rounds half away from zero to 128.
+  const Rgba mid = lerp(Rgba{0, 0, 0, 255}, Rgba{255, 100, 10, 255}, 0.5);
+  CHECK(mid == Rgba{128, 50, 5, 255});
+  CHECK(lerp(colors::band_early, colors::band_late, -1.0) == colors::band_early);
+  CHECK(lerp(colors::band_early, colors::band_late, 2.0) == colors::band_late);
 }
 
 }  // namespace sidestep::render
