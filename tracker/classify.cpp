@@ -132,6 +132,33 @@ Circle circle_least_squares(const Block& block, const TrackerParams::Classificat
   return c;
 }
 
+std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const TrackerParams::Classification& p) {
+  if (!(p.circle_merge_distance > 0.0)) return circles;
+  bool merged_any = true;
+  while (merged_any) {
+    merged_any = false;
+    for (std::size_t i = 0; i < circles.size() && !merged_any; ++i) {
+      for (std::size_t j = i + 1; j < circles.size(); ++j) {
+        Circle& a = circles[i];
+        const Circle& b = circles[j];
+        if (a.background != b.background || (a.center - b.center).norm() >= p.circle_merge_distance) continue;
+        const double wa = std::max(1, a.num_points), wb = std::max(1, b.num_points);
+        const Vec2 c = (wa * a.center + wb * b.center) / (wa + wb);
+        const double r = std::max((a.center - c).norm() + a.true_radius, (b.center - c).norm() + b.true_radius);
+        a.convex = a.num_points >= b.num_points ? a.convex : b.convex;
+        a.center = c;
+        a.true_radius = r;
+        a.radius = r + p.safety_margin;
+        a.num_points += b.num_points;
+        circles.erase(circles.begin() + static_cast<std::ptrdiff_t>(j));
+        merged_any = true;
+        break;
+      }
+    }
+  }
+  return circles;
+}
+
 Circle circle_from_block(const Block& block, const TrackerParams::Classification& p) {
   return p.circle_variant == CircleVariant::least_squares ? circle_least_squares(block, p)
                                                           : circle_chord_midpoint(block, p);

@@ -36,6 +36,12 @@ Circle circle_chord_midpoint(const Block& block, const TrackerParams::Classifica
 /// max_fit_radius, or a centre nearer the lidar than the nearest return.
 Circle circle_least_squares(const Block& block, const TrackerParams::Classification& p);
 
+/// Ours (not in the paper): greedily merges circles (any frame) whose centres are closer than
+/// circle_merge_distance, in order. The merged centre is the point-count-weighted mean; its
+/// true_radius encloses both circles; convex is the larger one's. A background circle never
+/// merges with a non-background one (a person next to a wall stays a person).
+std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const TrackerParams::Classification& p);
+
 /// Dispatches on p.circle_variant.
 Circle circle_from_block(const Block& block, const TrackerParams::Classification& p);
 

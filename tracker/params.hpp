@@ -67,6 +67,10 @@ struct TrackerParams {
     /// [m] ours: a least-squares fit larger than this is ill-posed (nearly straight arc);
     /// fall back to the chord midpoint (obstacle_detector max_circle_radius = 0.6)
     double max_fit_radius = 0.6;
+    /// [m] ours: circles whose centres are closer than this are one obstacle (a person whose
+    /// legs are more than W apart gives two blocks); 0 turns merging off. obstacle_detector
+    /// also merges overlapping circles.
+    double circle_merge_distance = 0.45;
   } classification;
 
   struct Background {
@@ -88,9 +92,9 @@ struct TrackerParams {
   } association;
 
   struct Kalman {
-    double accel_std = 2.0;         ///< [m/s^2] ours: std of w for x and y, eq. (7)/(12) (walking people turn and stop)
+    double accel_std = 1.0;         ///< [m/s^2] ours: std of w for x and y, eq. (7)/(12) (walking people: smooth, they turn and stop)
     double radius_rate_std = 0.2;   ///< [m/s^2] ours: std of w for r (legs swing in and out of the block)
-    double position_std = 0.08;     ///< [m] ours: std of v for x, y, eq. (10)/(12) (circle centre noise of leg blocks)
+    double position_std = 0.15;     ///< [m] ours: std of v for x, y, eq. (10)/(12) (circle centre jumps as legs swing and the median eats them)
     double radius_std = 0.05;       ///< [m] ours: std of v for r
     double initial_speed_std = 1.0; ///< [m/s] ours: std of the first velocity (walking speed)
     double initial_radius_rate_std = 0.1;  ///< [m/s] ours

@@ -56,6 +56,7 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
     }
     out.circles.push_back(c);
   }
+  out.circles = merge_close_circles(std::move(out.circles), p.classification);
   return out;
 }
 

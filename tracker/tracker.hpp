@@ -1,7 +1,7 @@
 #pragma once
 /// The paper's Section III as one stateful object that only sequences the stage functions:
 /// range_filter -> median_filter -> find_blocks -> segment -> merge_blocks ->
-/// split_and_classify -> circle_from_block -> (to world) -> is_background ->
+/// split_and_classify -> circle_from_block -> (to world) -> is_background -> merge_close_circles ->
 /// kalman_predict -> coarse_association -> fine_association -> kalman_update / track
 /// management.
 #include <cstdint>

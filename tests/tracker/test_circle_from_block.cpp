@@ -77,3 +77,28 @@ TEST_CASE("circle_from_block: least squares falls back to the chord midpoint whe
   const Block concave = arc(1.7, 0, 0.3, -M_PI / 6, M_PI / 6, 7);
   CHECK(circle_least_squares(concave, p).center.isApprox(circle_chord_midpoint(concave, p).center));
 }
+
+TEST_CASE("circle_from_block: merge_close_circles joins a person's two leg circles") {
+  TrackerParams::Classification p;  // circle_merge_distance 0.45, safety margin 0.25
+  Circle a, b, far, wall;
+  a.center = Vec2(2.0, 0.0);
+  a.true_radius = 0.06;
+  a.num_points = 3;
+  b.center = Vec2(2.0, 0.4);  // 0.4 < 0.45: same person
+  b.true_radius = 0.06;
+  b.num_points = 1;
+  far.center = Vec2(4.0, 0.0);
+  wall = b;
+  wall.background = true;  // never merged with a non-background circle
+  const auto out = merge_close_circles({a, b, far, wall}, p);
+  REQUIRE(out.size() == 3);
+  // Weighted centre (3 * 0 + 1 * 0.4) / 4 = 0.1; radius max(0.1 + 0.06, 0.3 + 0.06) = 0.36.
+  CHECK(out[0].center.isApprox(Vec2(2.0, 0.1)));
+  CHECK(out[0].true_radius == Approx(0.36));
+  CHECK(out[0].radius == Approx(0.61));
+  CHECK(out[0].num_points == 4);
+  CHECK(out[1].center.isApprox(Vec2(4.0, 0.0)));
+  CHECK(out[2].background);
+  p.circle_merge_distance = 0.0;  // off
+  CHECK(merge_close_circles({a, b}, p).size() == 2);
+}

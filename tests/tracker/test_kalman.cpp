@@ -25,7 +25,8 @@ TEST_CASE("kalman: F, G, H of eq. (8), (9), (11)") {
 }
 
 TEST_CASE("kalman: predict over the actual sampling period, eq. (15) and (18)") {
-  TrackerParams::Kalman p;  // accel_std 2 -> q = 4
+  TrackerParams::Kalman p;
+  p.accel_std = 2.0;  // q = 4
   KalmanState k;
   k.x << 1, 2, 0, -1, 0.3, 0;
   k.P.setIdentity();
@@ -47,7 +48,8 @@ TEST_CASE("kalman: predict over the actual sampling period, eq. (15) and (18)") 
 }
 
 TEST_CASE("kalman: update, eq. (14), (16), (19)") {
-  TrackerParams::Kalman p;  // position_std 0.08 -> R = 0.0064
+  TrackerParams::Kalman p;
+  p.position_std = 0.08;  // R = 0.0064
   KalmanState k;
   k.x.setZero();
   k.P.setIdentity();
