@@ -15,8 +15,17 @@ std::vector<planner::Vec2> straight_path(const planner::Vec2& start, const plann
   return path;
 }
 
-GlobalPathProvider::GlobalPathProvider(const planner::OccupancyGrid& known_map, const GlobalPathParams& params)
-    : planner_(known_map), params_(params) {}
+namespace {
+planner::GlobalPlannerParams inflated_by(double robot_radius) {
+  planner::GlobalPlannerParams p;
+  p.inflation_radius = robot_radius;
+  return p;
+}
+}  // namespace
+
+GlobalPathProvider::GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
+                                       const GlobalPathParams& params)
+    : planner_(known_map, inflated_by(robot_radius)), params_(params) {}
 
 const std::vector<planner::Vec2>& GlobalPathProvider::path(std::int64_t control_tick, const planner::Vec2& position,
                                                            const planner::Vec2& goal) {
@@ -26,7 +35,9 @@ const std::vector<planner::Vec2>& GlobalPathProvider::path(std::int64_t control_
   if (new_goal) have_path_ = false;
   goal_ = goal;
   last_plan_tick_ = control_tick;
-  planner::GlobalPlanResult r = planner_.plan(position, goal);
+  // The goal's cost-to-go field is computed once per goal; each replan walks it (same
+  // costs and path quality as A*, planner/global_planner.hpp).
+  planner::GlobalPlanResult r = planner_.plan_with_goal_field(position, goal);
   if (r.status == planner::GlobalPlanStatus::ok) {
     path_ = std::move(r.path);
     have_path_ = true;

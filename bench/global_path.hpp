@@ -18,7 +18,9 @@ struct GlobalPathParams {
 
 class GlobalPathProvider {
  public:
-  GlobalPathProvider(const planner::OccupancyGrid& known_map, const GlobalPathParams& params = {});
+  /// The known map is inflated by `robot_radius` [m] (costmap_2d inscribed radius).
+  GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
+                     const GlobalPathParams& params = {});
 
   /// The path from `position` to `goal` for this control tick. When A* fails (the robot
   /// is pushed into the inflated zone, the goal is blocked), the last good path for the

@@ -144,7 +144,7 @@ TrialResult run_trial(const TrialRequest& request) {
   ctx.max_acc_omega = scenario.robot.max_acc_omega;
   ctx.control_period = world.control_period();
   Stack stack = registry.make(request.method, ctx);
-  GlobalPathProvider global_planner(grid);
+  GlobalPathProvider global_planner(grid, scenario.robot.radius);
   const bool score_tracks = stack.perception && stack.perception->tracks_obstacles();
   TrialMotScorer mot;
 
