@@ -44,7 +44,10 @@ void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::
       k = i;
     }
   }
-  if (d_max <= p.split_ratio * (b - a).norm()) {
+  const double tolerance = p.split_criterion == SplitCriterion::relative_chord
+                               ? p.split_ratio * (b - a).norm()
+                               : p.max_split_distance + p.distance_proportion * pts[k].range;
+  if (d_max <= tolerance) {
     out.segments.push_back(Segment{a, b});
     return;
   }

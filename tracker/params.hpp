@@ -30,6 +30,15 @@ enum class CircleRule {
   point_count_or_chord,  ///< ours: also blocks whose chord |S| < max_circle_chord (a person at 2 m has > T_N points)
 };
 
+/// When Algorithm 1 stops splitting a block and keeps it as one line.
+enum class SplitCriterion {
+  relative_chord,  ///< the paper: a line when D_max < split_ratio |S|. With a long chord this
+                   ///< tolerates a lot: an L-shaped corner with arms 0.5 m and 6.5 m has
+                   ///< D_max = 0.50 m < 0.2 * 6.52 m, so it becomes one line cutting the corner
+  absolute,        ///< obstacle_detector: a line when D_max < max_split_distance +
+                   ///< distance_proportion * range of the farthest point (0.2 m + r * 0.00628)
+};
+
 /// Coarse association gates (Section III-B-1a).
 enum class GateVariant {
   paper,        ///< thresholds 5 and 3 and T_max = 5 only (read as metres)
@@ -55,6 +64,10 @@ struct TrackerParams {
   struct Classification {
     int t_n = 10;                ///< [points] T_N, Algorithm 1
     double split_ratio = 0.2;    ///< [-] D_max < split_ratio |S| is a line, Algorithm 1
+    /// which split test Algorithm 1 uses; see SplitCriterion and the README
+    SplitCriterion split_criterion = SplitCriterion::relative_chord;
+    double max_split_distance = 0.2;      ///< [m] obstacle_detector max_split_distance (absolute)
+    double distance_proportion = 0.00628;  ///< [m/m] obstacle_detector distance_proportion (absolute)
     double t_io = 1.0;           ///< [-] T_io, Algorithm 2. ours: convex when inside > outside
     /// [m] safety margin added to the radius. Paper: "a margin value defined as a safe
     /// distance", no value; obstacle_detector radius_enlargement = 0.25

@@ -67,29 +67,38 @@ void add_spacing(const Block& b, double& sum, int& count) {
 std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::Segmentation& p) {
   std::vector<Block> merged;
   merged.reserve(blocks.size());
+  // Running sum and count of adjacent-point spacings of merged.back(), so a long wall made of
+  // many merges stays O(points) (compensated spacings count as the gap L over N of them).
+  double back_sum = 0.0;
+  int back_count = 0;
   for (Block& next : blocks) {
     if (next.points.empty()) continue;
+    double next_sum = 0.0;
+    int next_count = 0;
+    add_spacing(next, next_sum, next_count);
     if (merged.empty()) {
       merged.push_back(std::move(next));
+      back_sum = next_sum;
+      back_count = next_count;
       continue;
     }
     Block& prev = merged.back();
-    const ScanPoint pp = prev.points.back();  // a copy: push_back below reallocates
-    const ScanPoint& pq = next.points.front();
+    const ScanPoint pp = prev.points.back();
+    const ScanPoint pq = next.points.front();
     const double gap = (pq.p - pp.p).norm();
     if (gap >= p.robot_width) {
       merged.push_back(std::move(next));
+      back_sum = next_sum;
+      back_count = next_count;
       continue;
     }
-    double sum = 0.0;
-    int count = 0;
-    add_spacing(prev, sum, count);
-    add_spacing(next, sum, count);
-    const double d_aver = count > 0 ? sum / count : 0.0;
-    // N = L / d_aver rounded, at least 1 (nothing compensated), at most what fits the beams apart
-    // several times over (guards a near-zero d_aver).
+    const int count = back_count + next_count;
+    const double d_aver = count > 0 ? (back_sum + next_sum) / count : 0.0;
+    // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
+    // near-zero d_aver).
     int n = d_aver > 0.0 ? static_cast<int>(std::lround(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
+    prev.points.reserve(prev.points.size() + static_cast<std::size_t>(n - 1) + next.points.size());
     for (int i = 1; i < n; ++i) {
       const double f = static_cast<double>(i) / n;
       const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
@@ -98,6 +107,8 @@ std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::
     }
     prev.points.insert(prev.points.end(), next.points.begin(), next.points.end());
     prev.last_beam = next.last_beam;
+    back_sum += next_sum + gap;
+    back_count += next_count + n;
   }
   const auto too_small = [&](const Block& b) {
     return static_cast<int>(b.points.size()) < p.min_block_points;

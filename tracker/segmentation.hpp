@@ -22,7 +22,7 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
 
 /// Eq. (5) and Fig. 2(c): merges angularly adjacent blocks whose end-to-start gap L is
 /// below W. N = round(L / d_aver): N - 1 points are compensated between p and q, where d_aver is the mean
-/// spacing of adjacent points in both blocks; point i (1..N-1) gets R_i = R_p + i (R_q - R_p) / N
+/// spacing of adjacent points in both blocks (earlier compensated gaps included); point i (1..N-1) gets R_i = R_p + i (R_q - R_p) / N
 /// at the angle interpolated the same way. Blocks left with fewer than min_block_points
 /// points are dropped afterwards.
 std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::Segmentation& p);
