@@ -81,13 +81,31 @@ planner::LocalPlan TebLocalPlanner::plan(const planner::RobotState& state, const
   return teb_.plan(state, global_path, obstacles);
 }
 
-Stack make_proposed_stack(const StackContext& ctx) {
+tracker::TrackerParams experiment_tracker_params() {
+  tracker::TrackerParams p;
+  // Algorithm 1's printed test (a line when D_max < 0.2 |S|) keeps L-shaped wall corners
+  // as one line cutting through free space; in the Z map those phantom walls pin the robot
+  // against real ones (zshape3, 20 trials: 26 % success with 17 wall collisions printed,
+  // 55 % with none using obstacle_detector's absolute test). See README "Variants".
+  p.classification.split_criterion = tracker::SplitCriterion::absolute;
+  return p;
+}
+
+namespace {
+
+Stack make_tracker_teb_stack(const StackContext& ctx, const tracker::TrackerParams& tracker_params) {
   planner::PlannerParams params;
   params.teb.control_period = ctx.control_period;
   Stack s;
-  s.perception = std::make_unique<TrackerPerception>(tracker::TrackerParams{}, ctx.known_map);
+  s.perception = std::make_unique<TrackerPerception>(tracker_params, ctx.known_map);
   s.local_planner = std::make_unique<TebLocalPlanner>(params, ctx);
   return s;
 }
+
+}  // namespace
+
+Stack make_proposed_stack(const StackContext& ctx) { return make_tracker_teb_stack(ctx, experiment_tracker_params()); }
+
+Stack make_proposed_paper_stack(const StackContext& ctx) { return make_tracker_teb_stack(ctx, tracker::TrackerParams{}); }
 
 }  // namespace sidestep::bench

@@ -45,7 +45,15 @@ class TebLocalPlanner final : public LocalPlanner {
 /// The robot limits the planner enforces, from the stack context.
 planner::RobotLimits robot_limits(const StackContext& ctx);
 
-/// The factory registered as "proposed".
+/// The tracker configuration the experiments use: TrackerParams' paper defaults with the
+/// variants the README's "Variants" table names (measured there against the printed forms).
+tracker::TrackerParams experiment_tracker_params();
+
+/// The factory registered as "proposed": tracker (experiment_tracker_params) + TEB.
 Stack make_proposed_stack(const StackContext& ctx);
+
+/// The factory registered as "proposed-paper": every tracker stage in its printed form
+/// (TrackerParams{} untouched) + TEB.
+Stack make_proposed_paper_stack(const StackContext& ctx);
 
 }  // namespace sidestep::bench
