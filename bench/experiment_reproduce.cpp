@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include "bench/experiment_record.hpp"
+#include "bench/paper_figures.hpp"
 #include "bench/progress.hpp"
 #include "bench/render/figures.hpp"
 #include "bench/summary_writer.hpp"
@@ -86,6 +88,7 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   const fs::path out = !args.out.empty() ? args.out : (args.quick ? fs::path("out/quick") : fs::path("results"));
   const auto started = std::chrono::steady_clock::now();
   std::vector<ExperimentSpec> specs;
+  std::optional<PreparedExperiment> headon;  // for Figs. 7-8
   std::vector<TrialRecord> records;
   long planned = 0;
   for (const std::string& study : reproduce_studies()) {
@@ -104,6 +107,7 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
         run_prepared_experiment(prepared, ea, command_line + "  [study " + study + "]", trial, &progress);
     planned += outcome.report.planned;
     specs.push_back(prepared.spec);
+    if (study == "headon") headon = prepared;
     records.insert(records.end(), outcome.report.records.begin(), outcome.report.records.end());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -127,6 +131,7 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   const std::vector<SummaryRow> rows =
       write_summaries(out, std::string("sidestep reproduce") + (args.quick ? " --quick" : ""), header, specs, records);
   write_reproduce_plots(out, rows);
+  if (headon) write_paper_trial_figures(out, *headon);
   return rows;
 }
 
