@@ -14,12 +14,13 @@ struct InputError : std::runtime_error {
 /// "FILE:LINE: key 'KEY': MESSAGE (value 'VALUE')", leaving out the parts that are empty/0.
 inline std::string describe_input_error(const std::string& file, int line, const std::string& key,
                                         const std::string& message, const std::string& value = {}) {
+  // Appends only (no operator+ temporaries): GCC 12 warns falsely (-Wrestrict) otherwise.
   std::string s = file.empty() ? std::string("<input>") : file;
-  if (line > 0) s += ":" + std::to_string(line);
-  s += ": ";
-  if (!key.empty()) s += "key '" + key + "': ";
-  s += message;
-  if (!value.empty()) s += " (value '" + value + "')";
+  if (line > 0) s.append(":").append(std::to_string(line));
+  s.append(": ");
+  if (!key.empty()) s.append("key '").append(key).append("': ");
+  s.append(message);
+  if (!value.empty()) s.append(" (value '").append(value).append("')");
   return s;
 }
 
