@@ -98,7 +98,6 @@ std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::
     // near-zero d_aver).
     int n = d_aver > 0.0 ? static_cast<int>(std::lround(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
-    prev.points.reserve(prev.points.size() + static_cast<std::size_t>(n - 1) + next.points.size());
     for (int i = 1; i < n; ++i) {
       const double f = static_cast<double>(i) / n;
       const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
