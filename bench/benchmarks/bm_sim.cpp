@@ -1,7 +1,7 @@
 // Simulator speed: one 751-beam lidar scan and one physics / control step, on the Z map
 // with 0 or 20 walking people. Target (issue 2): BM_LidarScan/20 <= 150 us.
-// Run: build/sidestep_bench --benchmark_filter='BM_(LidarScan|SimStep)' --benchmark_repetitions=5 \
-//        --benchmark_report_aggregates_only=true
+// Run: build/sidestep_bench --benchmark_filter='BM_(LidarScan|SimStep)' --benchmark_repetitions=5
+//      --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
