@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Regenerates everything under results/ from the code (each file names its command):
+#   results/summary.md, summary.csv, <study>/, *.svg  sidestep reproduce (the paper's 3,800 trials)
+#   results/variants/zshape3/                         proposed vs proposed-paper on zshape3
+#   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
+#   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
+#   results/frame_headon.png                          one rendered frame of a head-on trial
+# Needs ../shared for the real-data part (skipped with a message when absent).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+B=build/sidestep
+
+$B reproduce --out results
+
+$B experiment zshape3 --methods proposed,proposed-paper --out results/variants/zshape3 > /dev/null
+
+shared=../shared/data/real/leg-tracker/general_tracking_moving_1
+if [ -d "$shared" ]; then
+  {
+    for circle in chord lsq; do
+      echo "\$ $B track $shared --odom $shared/odom.csv --gt $shared/gt_people.csv --circle $circle"
+      $B track "$shared" --odom "$shared/odom.csv" --gt "$shared/gt_people.csv" --circle "$circle"
+      echo
+    done
+  } > results/tracking_moving1.txt 2>&1
+else
+  echo "regenerate-results: ../shared absent, results/tracking_moving1.txt not regenerated" >&2
+fi
+
+rm -rf /tmp/sidestep-frames
+$B run scenarios/headon.yaml --method proposed --seed 1 --frames /tmp/sidestep-frames --every 10 --size 800x600 > /dev/null
+cp /tmp/sidestep-frames/frame_000060.png results/frame_headon.png
+
+{
+  echo "\$ build/sidestep_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true"
+  echo "# $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%Y-%m-%d), git $(git rev-parse --short HEAD)"
+  build/sidestep_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 | grep -E "_median|^Benchmark|^-"
+} > results/benchmarks.txt
+echo "regenerate-results: done"
