@@ -88,6 +88,18 @@ tracker::TrackerParams experiment_tracker_params() {
   // against real ones (zshape3, 20 trials: 26 % success with 17 wall collisions printed,
   // 55 % with none using obstacle_detector's absolute test). See README "Variants".
   p.classification.split_criterion = tracker::SplitCriterion::absolute;
+  // No person walks in zshape3, yet its 20 trials logged 69..1635 dynamic-track scans each
+  // (MOT false positives); the 9 timeouts all had >= 634, the fast successes ~70. A chord
+  // midpoint slides along a static post as the viewpoint moves, the KF reads that as motion
+  // past the 0.3 m/s gate, and TEB steers round phantom movers. The least-squares centre of
+  // a round post does not move with the viewpoint. The margin: TEB already keeps
+  // min_obstacle_dist 0.25 m, so 0.25 m more on every circle closed 2.5 m legs to a
+  // 0.3 m post; 0.1 m keeps the lidar's noise and the robot still passes.
+  // 20 trials each, split absolute only -> + least_squares + safety_margin 0.1:
+  // zshape3 55 % -> 90 %, zshape6 35 % -> 65 %, person 60 % -> 65 %, forest 0 % -> 0 %,
+  // headon (10 x 9 speeds) 100 % -> 100 %. Margin 0.1 alone: zshape3 85 %; lsq alone 65 %.
+  p.classification.circle_variant = tracker::CircleVariant::least_squares;
+  p.classification.safety_margin = 0.1;  // [m] see above; library default stays obstacle_detector's 0.25
   return p;
 }
 
