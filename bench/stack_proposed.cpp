@@ -103,6 +103,18 @@ tracker::TrackerParams experiment_tracker_params() {
   return p;
 }
 
+tracker::TrackerParams paper_tracker_params() {
+  tracker::TrackerParams p;  // numeric defaults are the paper's (T_d, k, W, T_N, 0.2, 5, 3, T_max)
+  p.preprocess.median_mode = tracker::MedianMode::centered;                 // eq. (2), t-1..t+1
+  p.segmentation.variant = tracker::SegmentationVariant::printed;           // eq. (4) as printed
+  p.classification.split_criterion = tracker::SplitCriterion::relative_chord;  // Algorithm 1
+  p.classification.circle_variant = tracker::CircleVariant::chord_midpoint;    // III-A-3
+  p.classification.circle_rule = tracker::CircleRule::point_count;          // circles: < T_N points
+  p.classification.circle_merge_distance = 0.0;                             // no merging of circles
+  p.association.gate = tracker::GateVariant::paper;                         // gates 5, 3, T_max only
+  return p;
+}
+
 namespace {
 
 Stack make_tracker_teb_stack(const StackContext& ctx, const tracker::TrackerParams& tracker_params) {
@@ -118,6 +130,6 @@ Stack make_tracker_teb_stack(const StackContext& ctx, const tracker::TrackerPara
 
 Stack make_proposed_stack(const StackContext& ctx) { return make_tracker_teb_stack(ctx, experiment_tracker_params()); }
 
-Stack make_proposed_paper_stack(const StackContext& ctx) { return make_tracker_teb_stack(ctx, tracker::TrackerParams{}); }
+Stack make_proposed_paper_stack(const StackContext& ctx) { return make_tracker_teb_stack(ctx, paper_tracker_params()); }
 
 }  // namespace sidestep::bench

@@ -52,8 +52,11 @@ tracker::TrackerParams experiment_tracker_params();
 /// The factory registered as "proposed": tracker (experiment_tracker_params) + TEB.
 Stack make_proposed_stack(const StackContext& ctx);
 
-/// The factory registered as "proposed-paper": every tracker stage in its printed form
-/// (TrackerParams{} untouched) + TEB.
+/// Every tracker stage in its printed form: TrackerParams' defaults with the four "ours"
+/// default choices (growing eq. 4, short-chord circles, circle merging, motion gate) undone.
+tracker::TrackerParams paper_tracker_params();
+
+/// The factory registered as "proposed-paper": paper_tracker_params() + TEB.
 Stack make_proposed_paper_stack(const StackContext& ctx);
 
 }  // namespace sidestep::bench
