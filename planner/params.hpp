@@ -93,6 +93,14 @@ struct TebParams {
   int homotopy_max_obstacles = 3;    ///< [1] nearest such obstacles considered for new classes
   // --- feasibility and goal ---
   int feasibility_check_no_poses = 5;  ///< [1] upstream 5
+  bool reject_obstacle_crossing_bands = true;  ///< a candidate whose pose-to-pose edges cross a segment
+                                               ///< obstacle (tracker wall line) is dropped, and such a crossing
+                                               ///< in the first feasibility_check_no_poses edges is infeasible;
+                                               ///< own addition (upstream penalises poses only, so a band can hop
+                                               ///< through a thin wall). Segments only: applied to costmap
+                                               ///< polygons too it regressed the baseline (headon 41 -> 35 of 90,
+                                               ///< zshape3 20 -> 17 of 20: hulls of people and of boxes on the
+                                               ///< global path block every band). false = upstream
   double xy_goal_tolerance = 0.2;   ///< [m] upstream 0.2: stop when this close to the final goal
   double control_period = 0.1;      ///< [s] command period (sidestep's 10 Hz loop); the command's change from
                                     ///< the current (v, omega) is limited to acc * control_period (the Kobuki's

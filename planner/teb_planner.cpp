@@ -63,7 +63,59 @@ void project(const std::vector<Vec2>& path, const std::vector<double>& s, const 
   }
 }
 
+double cross2(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
+
+/// Segments [a, b] and [c, d] share a point (orientation test; collinear overlap counts).
+bool segments_intersect(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross2(b - a, c - a), d2 = cross2(b - a, d - a);
+  const double d3 = cross2(d - c, a - c), d4 = cross2(d - c, b - c);
+  if (((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)))
+    return true;
+  auto on = [](const Vec2& p, const Vec2& q, const Vec2& r, double o) {  // r on [p, q] given collinear
+    return o == 0.0 && std::min(p.x(), q.x()) <= r.x() && r.x() <= std::max(p.x(), q.x()) &&
+           std::min(p.y(), q.y()) <= r.y() && r.y() <= std::max(p.y(), q.y());
+  };
+  return on(a, b, c, d1) || on(a, b, d, d2) || on(c, d, a, d3) || on(c, d, b, d4);
+}
+
 }  // namespace
+
+namespace {
+bool edge_crosses_polygon(const Vec2& a, const Vec2& b, const PolygonObstacle& poly) {
+  const std::size_t n = poly.vertices.size();
+  if (n < 2) return false;
+  const std::size_t edges = n == 2 ? 1 : n;  // two vertices: one line; more: closed ring
+  for (std::size_t i = 0; i < edges; ++i)
+    if (segments_intersect(a, b, poly.vertices[i], poly.vertices[(i + 1) % n])) return true;
+  return false;
+}
+}  // namespace
+
+bool edge_crosses_obstacle(const Vec2& a, const Vec2& b, const ObstacleSet& obstacles) {
+  for (const SegmentObstacle& seg : obstacles.segments)
+    if (segments_intersect(a, b, seg.first_point, seg.last_point)) return true;
+  for (const PolygonObstacle& poly : obstacles.polygons)
+    if (edge_crosses_polygon(a, b, poly)) return true;
+  return false;
+}
+
+bool band_crosses_obstacle(const Band& band, const ObstacleSet& obstacles, std::size_t edge_count) {
+  const std::size_t last = std::min(edge_count, band.size() > 0 ? band.size() - 1 : 0);
+  if (last == 0) return false;
+  const Vec2 start = band.poses.front().position();
+  for (std::size_t k = 0; k < last; ++k) {
+    const Vec2 a = band.poses[k].position(), b = band.poses[k + 1].position();
+    for (const SegmentObstacle& seg : obstacles.segments)
+      if (segments_intersect(a, b, seg.first_point, seg.last_point)) return true;
+  }
+  for (const PolygonObstacle& poly : obstacles.polygons) {
+    // A polygon holding the robot (a costmap hull over free space) may be left: not a crossing.
+    if (poly.vertices.size() >= 3 && distance_to_polygon(start, poly.vertices).distance < 0.0) continue;
+    for (std::size_t k = 0; k < last; ++k)
+      if (edge_crosses_polygon(band.poses[k].position(), band.poses[k + 1].position(), poly)) return true;
+  }
+  return false;
+}
 
 std::vector<Vec2> lookahead_path(const std::vector<Vec2>& path, const Vec2& position, double lookahead) {
   if (path.empty()) return {};
@@ -197,6 +249,11 @@ bool TebPlanner::feasible(const Band& band, const ObstacleSet& obstacles) const 
   const double r = params_.robot.radius;
   const double now = min_clearance(band.poses.front().position(), r, obstacles, 0.0, dyn);
   const std::size_t k_max = std::min(band.size(), static_cast<std::size_t>(params_.teb.feasibility_check_no_poses) + 1);
+  if (params_.teb.reject_obstacle_crossing_bands && k_max >= 1 && !obstacles.segments.empty()) {
+    ObstacleSet walls;  // segments only, see reject_obstacle_crossing_bands
+    walls.segments = obstacles.segments;
+    if (band_crosses_obstacle(band, walls, k_max - 1)) return false;  // an edge through a wall is never drivable
+  }
   double t = 0.0;
   for (std::size_t k = 1; k < k_max; ++k) {
     const Vec2 a = band.poses[k - 1].position(), b = band.poses[k].position();
@@ -376,6 +433,21 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
     int new_selected = -1;
     for (std::size_t i = 0; i < candidates_.size(); ++i) {
       if (drop[i]) continue;
+      if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
+      kept.push_back(std::move(candidates_[i]));
+    }
+    candidates_ = std::move(kept);
+    selected_ = new_selected;
+  }
+  if (teb.reject_obstacle_crossing_bands && !obstacles.segments.empty()) {
+    // A band through a detected wall segment is no topology the robot can take: drop it
+    // (reseeded next cycle). Segments only: see reject_obstacle_crossing_bands for polygons.
+    ObstacleSet walls;
+    walls.segments = obstacles.segments;
+    std::vector<Candidate> kept;
+    int new_selected = -1;
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      if (band_crosses_obstacle(candidates_[i].band, walls, candidates_[i].band.size())) continue;
       if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
       kept.push_back(std::move(candidates_[i]));
     }

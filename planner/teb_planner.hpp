@@ -9,9 +9,11 @@
 ///     most max_number_classes;
 ///  4. optimize every candidate (TebOptimizer: the kept choice with no_outer_iterations, the
 ///     others with alternative_outer_iterations), pick the cheapest, the kept choice's cost
-///     scaled by selection_cost_hysteresis;
+///     scaled by selection_cost_hysteresis; candidates whose edges cross a segment obstacle are
+///     dropped first (reject_obstacle_crossing_bands);
 ///  5. check the first feasibility_check_no_poses poses (and the midpoints between them)
-///     against the obstacles (dynamic ones predicted at t_i); when the best band fails,
+///     against the obstacles (dynamic ones predicted at t_i) and their edges against the
+///     segments; when the best band fails,
 ///     take the next feasible candidate; when none is feasible: RECOVERY = stop (v = 0)
 ///     and rotate in place toward the path at recovery_omega_fraction * max_omega (safe
 ///     for a circular footprint), reset all bands, status `recovering`;
@@ -74,6 +76,13 @@ class TebPlanner {
   Vec2 last_goal_ = Vec2::Zero();
   TebPlanStats stats_;
 };
+
+/// True when the segment [a, b] properly or touchingly intersects a segment obstacle or a
+/// polygon edge in `obstacles` (circles ignored: their depth is checked by distance).
+bool edge_crosses_obstacle(const Vec2& a, const Vec2& b, const ObstacleSet& obstacles);
+/// True when a pose-to-pose edge k -> k+1 with k < edge_count crosses a segment or polygon edge;
+/// polygons that contain the band's first pose (the robot) are skipped: leaving them is allowed.
+bool band_crosses_obstacle(const Band& band, const ObstacleSet& obstacles, std::size_t edge_count);
 
 /// The part of `path` from its point closest to `position` forward until
 /// `lookahead` [m] of arc length (teb transformGlobalPlan, max_global_plan_lookahead_dist).
