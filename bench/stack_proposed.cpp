@@ -86,7 +86,10 @@ tracker::TrackerParams experiment_tracker_params() {
   // Algorithm 1's printed test (a line when D_max < 0.2 |S|) keeps L-shaped wall corners
   // as one line cutting through free space; in the Z map those phantom walls pin the robot
   // against real ones (zshape3, 20 trials: 26 % success with 17 wall collisions printed,
-  // 55 % with none using obstacle_detector's absolute test). See README "Variants".
+  // 55 % with none using obstacle_detector's absolute test). Those numbers predate the TEB's
+  // rejection of bands that cross segments (planner reject_obstacle_crossing_bands); with it
+  // the printed test is no worse: results/variants/zshape3 (50 trials) gives proposed 96 %
+  // against proposed-paper 98 %, within the Wilson intervals. See README "Variants".
   p.classification.split_criterion = tracker::SplitCriterion::absolute;
   // No person walks in zshape3, yet its 20 trials logged 69..1635 dynamic-track scans each
   // (MOT false positives); the 9 timeouts all had >= 634, the fast successes ~70. A chord
