@@ -92,17 +92,18 @@ bool GlobalPlanner::segment_clear(const Vec2& a, const Vec2& b, double min_dist)
   return true;
 }
 
+GlobalPlanStatus GlobalPlanner::end_cells(const Vec2& start, const Vec2& goal, int& sx, int& sy, int& gx,
+                                          int& gy) const {
+  if (!cell_of(start, sx, sy) || map_.is_occupied(sx, sy)) return GlobalPlanStatus::start_blocked;
+  if (!cell_of(goal, gx, gy) || inflated(gx, gy)) return GlobalPlanStatus::goal_blocked;
+  return GlobalPlanStatus::ok;
+}
+
 GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
   GlobalPlanResult out;
   int sx, sy, gx, gy;
-  if (!cell_of(start, sx, sy) || map_.is_occupied(sx, sy)) {
-    out.status = GlobalPlanStatus::start_blocked;
-    return out;
-  }
-  if (!cell_of(goal, gx, gy) || inflated(gx, gy)) {
-    out.status = GlobalPlanStatus::goal_blocked;
-    return out;
-  }
+  out.status = end_cells(start, goal, sx, sy, gx, gy);
+  if (out.status != GlobalPlanStatus::ok) return out;
   const int w = map_.width;
   const double res = map_.resolution;
   const int s_idx = sy * w + sx, g_idx = gy * w + gx;
@@ -194,14 +195,8 @@ GlobalPlanResult GlobalPlanner::finish(const std::vector<Vec2>& raw_cells, const
 GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Vec2& goal) {
   GlobalPlanResult out;
   int sx, sy, gx, gy;
-  if (!cell_of(start, sx, sy) || map_.is_occupied(sx, sy)) {
-    out.status = GlobalPlanStatus::start_blocked;
-    return out;
-  }
-  if (!cell_of(goal, gx, gy) || inflated(gx, gy)) {
-    out.status = GlobalPlanStatus::goal_blocked;
-    return out;
-  }
+  out.status = end_cells(start, goal, sx, sy, gx, gy);
+  if (out.status != GlobalPlanStatus::ok) return out;
   const int w = map_.width;
   const int g_idx = gy * w + gx;
   if (field_goal_ != g_idx) {

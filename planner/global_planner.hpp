@@ -43,6 +43,8 @@ class GlobalPlanner {
 
  private:
   bool cell_of(const Vec2& p, int& ix, int& iy) const;
+  /// The start and goal cells, or why a plan cannot start (start_blocked, goal_blocked).
+  GlobalPlanStatus end_cells(const Vec2& start, const Vec2& goal, int& sx, int& sy, int& gx, int& gy) const;
   Vec2 center_of(int idx) const;
   bool segment_clear(const Vec2& a, const Vec2& b, double min_dist) const;
   std::vector<Vec2> prune(const std::vector<Vec2>& raw) const;
