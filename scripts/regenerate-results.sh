@@ -18,10 +18,12 @@ $B experiment zshape3 --methods proposed,proposed-paper --out results/variants/z
 shared=../shared/data/real/leg-tracker/general_tracking_moving_1
 if [ -d "$shared" ]; then
   {
-    for circle in chord lsq; do
-      echo "\$ $B track $shared --odom $shared/odom.csv --gt $shared/gt_people.csv --circle $circle"
-      $B track "$shared" --odom "$shared/odom.csv" --gt "$shared/gt_people.csv" --circle "$circle"
-      echo
+    for background in none self; do
+      for circle in chord lsq; do
+        echo "\$ $B track $shared --odom $shared/odom.csv --gt $shared/gt_people.csv --circle $circle --background $background"
+        $B track "$shared" --odom "$shared/odom.csv" --gt "$shared/gt_people.csv" --circle "$circle" --background "$background"
+        echo
+      done
     done
   } > results/tracking_moving1.txt 2>&1
 else
