@@ -5,17 +5,14 @@
 #include <limits>
 #include <map>
 
+#include "bench/render/figure_inputs.hpp"
+
 namespace sidestep::bench {
 
 WilsonInterval wilson_interval(long successes, long trials, double z) {
-  if (trials <= 0) return {};
-  const double n = static_cast<double>(trials);
-  const double p = static_cast<double>(successes) / n;
-  const double z2 = z * z;
-  const double denom = 1.0 + z2 / n;
-  const double centre = (p + z2 / (2.0 * n)) / denom;
-  const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+  // One formula in the project: the renderer's (render cannot link bench; bench links render).
+  const auto [low, high] = render::wilson_bounds(successes, trials, z);
+  return {low, high};
 }
 
 namespace {

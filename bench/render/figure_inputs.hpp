@@ -61,8 +61,8 @@ std::vector<SpeedSeries> speed_series_from_trials(const std::filesystem::path& t
                                                   const std::string& experiment = {});
 
 /// Wilson score interval of successes/trials at z (1.96 for 95 %), as fractions;
-/// trials == 0 gives [0, 1]. Same formula as bench/summary_stats.hpp, which render cannot
-/// link (bench depends on render).
+/// trials == 0 gives [0, 1]. The project's one Wilson formula: bench::wilson_interval
+/// (bench/summary_stats.hpp) calls it.
 std::pair<double, double> wilson_bounds(long successes, long trials, double z = 1.959963984540054);
 
 }  // namespace sidestep::render
