@@ -7,8 +7,20 @@
 
 namespace sidestep::tracker {
 
+double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::Kalman& p) {
+  const auto& x = t.kf.x;
+  const auto& P = t.kf.P;
+  const double r2 = p.position_std * p.position_std;
+  const double sxx = P(0, 0) + r2, syy = P(2, 2) + r2, sxy = 0.5 * (P(0, 2) + P(2, 0));
+  const double det = sxx * syy - sxy * sxy;
+  if (!(sxx > 0.0) || !(det > 0.0)) return std::numeric_limits<double>::infinity();
+  const double ex = c.x() - x(0), ey = c.y() - x(2);
+  return (syy * ex * ex - 2.0 * sxy * ex * ey + sxx * ey * ey) / det;
+}
+
 CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles,
-                                     double stamp, const TrackerParams::Association& p) {
+                                     double stamp, const TrackerParams& params) {
+  const TrackerParams::Association& p = params.association;
   const int n_old = static_cast<int>(old_obstacles.size());
   const int n_new = static_cast<int>(new_obstacles.size());
   constexpr double inf = std::numeric_limits<double>::infinity();
@@ -23,6 +35,9 @@ CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, co
       const double d_r = std::abs(c.true_radius - x(4));
       if (!(d_pos < p.position_threshold) || !(d_r < p.radius_threshold)) continue;
       if (p.gate == GateVariant::motion_gate && d_pos > motion_gate) continue;
+      if (p.gate == GateVariant::mahalanobis &&
+          !(squared_mahalanobis(old_obstacles[static_cast<std::size_t>(i)], c.center, params.kalman) <= p.innovation_gate))
+        continue;
       cost[static_cast<std::size_t>(i) * n_new + j] = std::hypot(d_pos, d_r);
     }
   }

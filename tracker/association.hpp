@@ -25,12 +25,19 @@ struct CoarseAssociation {
 };
 
 /// Global nearest neighbour in both directions. A pair is a candidate when the position
-/// distance is < position_threshold (5), the radius distance is < radius_threshold (3) and,
-/// with GateVariant::motion_gate, the position distance is <= max_speed * (stamp -
-/// last_hit_stamp) + gate_slack. Nearest by sqrt(d_pos^2 + d_r^2); T_max (5) removes
-/// correspondences farther than that. Ties go to the lower index. Radii are true radii.
+/// distance is < position_threshold (5), the radius distance is < radius_threshold (3) and
+/// - with GateVariant::motion_gate, the position distance is <= max_speed * (stamp -
+///   last_hit_stamp) + gate_slack;
+/// - with GateVariant::mahalanobis, e^T S^-1 e <= innovation_gate, where e is the position
+///   innovation and S the predicted x-y covariance plus position_std^2 I (Kalman params).
+/// Nearest by sqrt(d_pos^2 + d_r^2); T_max (5) removes correspondences farther than that.
+/// Ties go to the lower index. Radii are true radii. Tracks must be predicted to `stamp`.
 CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles,
-                                     double stamp, const TrackerParams::Association& p);
+                                     double stamp, const TrackerParams& params);
+
+/// e^T S^-1 e for the position innovation e = (c - predicted centre) of track t, with
+/// S = P_xy + position_std^2 I [-]. Infinite when S is not positive definite.
+double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::Kalman& p);
 
 /// One new obstacle that matches several old ones (III-B-1b, end of III-B-2).
 struct Fusion {

@@ -43,6 +43,9 @@ enum class SplitCriterion {
 enum class GateVariant {
   paper,        ///< thresholds 5 and 3 and T_max = 5 only (read as metres)
   motion_gate,  ///< the paper's thresholds AND a new circle must be reachable at max_speed
+                ///< since the track's last hit (the gate grows linearly while it coasts)
+  mahalanobis,  ///< the paper's thresholds AND the innovation's squared Mahalanobis distance
+                ///< under the Kalman prediction, e^T (P_xy + R_xy)^-1 e, is <= innovation_gate
 };
 
 struct TrackerParams {
@@ -102,6 +105,8 @@ struct TrackerParams {
     GateVariant gate = GateVariant::motion_gate;
     double max_speed = 2.5;   ///< [m/s] ours (motion_gate): fastest obstacle we expect (a jogger)
     double gate_slack = 0.3;  ///< [m] ours (motion_gate): detection noise + leg swing allowance
+    /// [-] ours (mahalanobis): chi-square quantile for 2 degrees of freedom at 99 %
+    double innovation_gate = 9.21;
   } association;
 
   struct Kalman {

@@ -72,7 +72,7 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
   for (const Circle& c : detections)
     if (!c.background) news.push_back(c);
 
-  const CoarseAssociation coarse = coarse_association(tracks, news, stamp, p.association);
+  const CoarseAssociation coarse = coarse_association(tracks, news, stamp, p);
   const FineAssociation fine = fine_association(coarse, static_cast<int>(tracks.size()), static_cast<int>(news.size()));
 
   std::vector<Track> next;

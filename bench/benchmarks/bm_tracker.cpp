@@ -127,7 +127,7 @@ const std::vector<StageCase>& stage_cases() {
          benchmark::DoNotOptimize(tracker::detect_obstacles(in.filtered, in.scans[11], in.beams, in.params, nullptr));
        }},
       {"coarse_fine_association", [](StageInputs& in) {
-         const auto c = tracker::coarse_association(in.tracks, in.circles, 1.2, in.params.association);
+         const auto c = tracker::coarse_association(in.tracks, in.circles, 1.2, in.params);
          benchmark::DoNotOptimize(tracker::fine_association(c, static_cast<int>(in.tracks.size()), static_cast<int>(in.circles.size())));
        }},
       {"kalman_predict_update_all_tracks", [](StageInputs& in) {

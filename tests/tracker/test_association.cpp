@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 #include "tracker/association.hpp"
 
 using namespace sidestep::tracker;
@@ -20,7 +22,9 @@ Circle circle_at(double x, double y, double r) {
 }  // namespace
 
 TEST_CASE("coarse_association: nearest neighbour both ways, M_r is their union") {
-  TrackerParams::Association p;
+  TrackerParams params;
+  params.association.gate = GateVariant::motion_gate;
+  const TrackerParams& p = params;
   const std::vector<Track> olds{track_at(0, 0, 0.1), track_at(2, 0, 0.1)};
   const std::vector<Circle> news{circle_at(0.1, 0, 0.1), circle_at(2.0, 0.2, 0.1), circle_at(2.3, 0, 0.1)};
   const auto a = coarse_association(olds, news, 0.1, p);
@@ -36,8 +40,8 @@ TEST_CASE("coarse_association: nearest neighbour both ways, M_r is their union")
 }
 
 TEST_CASE("coarse_association: the paper's gates 5 and 3, T_max, and the motion gate") {
-  TrackerParams::Association p;
-  p.gate = GateVariant::paper;
+  TrackerParams p;
+  p.association.gate = GateVariant::paper;
   const std::vector<Track> olds{track_at(0, 0, 0.1)};
   // 4.9 m passes the position threshold 5 (radius distance 0); 5.1 m does not.
   CHECK(coarse_association(olds, {circle_at(4.9, 0, 0.1)}, 0.1, p).old_to_new[0] == 0);
@@ -50,7 +54,7 @@ TEST_CASE("coarse_association: the paper's gates 5 and 3, T_max, and the motion 
   CHECK(coarse_association(olds, {circle_at(4.5, 0, 3.0)}, 0.1, p).old_to_new[0] == -1);
   // Motion gate: 0.1 s after the last hit a circle 1 m away is out (2.5 * 0.1 + 0.3 = 0.55),
   // 1 s after it is in (2.8 m).
-  p.gate = GateVariant::motion_gate;
+  p.association.gate = GateVariant::motion_gate;
   CHECK(coarse_association({track_at(0, 0, 0.1, 0.9)}, {circle_at(1, 0, 0.1)}, 1.0, p).old_to_new[0] == -1);
   CHECK(coarse_association({track_at(0, 0, 0.1, 0.0)}, {circle_at(1, 0, 0.1)}, 1.0, p).old_to_new[0] == 0);
 }
@@ -87,4 +91,31 @@ TEST_CASE("fine_association: a component with several of both pairs greedily") {
   CHECK(f.fissions[0].news == std::vector<int>{1, 2});
   CHECK(f.unmatched_new.empty());
   CHECK(f.unmatched_old.empty());
+}
+
+TEST_CASE("coarse_association: the Mahalanobis gate follows the predicted covariance") {
+  TrackerParams p;
+  p.association.gate = GateVariant::mahalanobis;
+  // position_std 0.15 -> R_xy = 0.0225 I. A track with P_xy = 0.0175 I has S = 0.04 I
+  // (sigma 0.2 m), so the 99 % gate 9.21 is a radius of 0.2 * sqrt(9.21) = 0.607 m.
+  Track t = track_at(0, 0, 0.1);
+  t.kf.P = Eigen::Matrix<double, 6, 6>::Identity();
+  t.kf.P(0, 0) = t.kf.P(2, 2) = 0.0175;
+  CHECK(squared_mahalanobis(t, Vec2(0.6, 0.0), p.kalman) == Approx(0.36 / 0.04));  // 9.0
+  CHECK(coarse_association({t}, {circle_at(0.6, 0, 0.1)}, 0.1, p).old_to_new[0] == 0);
+  CHECK(coarse_association({t}, {circle_at(0.0, 0.62, 0.1)}, 0.1, p).old_to_new[0] == -1);  // 9.61
+  // A coasting track's covariance grows: with P_xy = 0.2275 I, S = 0.25 I (sigma 0.5 m) and
+  // 1.5 m is in (9.0) while 1.6 m is out (10.24).
+  t.kf.P(0, 0) = t.kf.P(2, 2) = 0.2275;
+  CHECK(coarse_association({t}, {circle_at(1.5, 0, 0.1)}, 0.1, p).old_to_new[0] == 0);
+  CHECK(coarse_association({t}, {circle_at(1.6, 0, 0.1)}, 0.1, p).old_to_new[0] == -1);
+  // Correlated x-y uncertainty stretches the gate along the diagonal: S = [0.25 0.2; 0.2 0.25]
+  // has det 0.0225; e = (1, 1): (0.25 + 0.25 - 0.4) / 0.0225 = 4.44 (in), e = (1, -1):
+  // (0.25 + 0.25 + 0.4) / 0.0225 = 40 (out).
+  t.kf.P(0, 2) = t.kf.P(2, 0) = 0.2;
+  CHECK(squared_mahalanobis(t, Vec2(1, 1), p.kalman) == Approx(0.1 / 0.0225));
+  CHECK(squared_mahalanobis(t, Vec2(1, -1), p.kalman) == Approx(0.9 / 0.0225));
+  // A non-positive-definite S never gates in.
+  t.kf.P(0, 0) = t.kf.P(2, 2) = -1.0;
+  CHECK(std::isinf(squared_mahalanobis(t, Vec2(0, 0), p.kalman)));
 }
