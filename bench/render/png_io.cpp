@@ -1,5 +1,7 @@
 #include "bench/render/png_io.hpp"
 
+#include "bench/render/row_deflate.hpp"
+
 #include <png.h>
 #include <zlib.h>
 
@@ -34,32 +36,54 @@ void on_png_warning(png_structp, png_const_charp) {}
   throw std::runtime_error(file.string() + ": " + what);
 }
 
-/// The image as palette indices, or false when it has more than 256 colours (ignoring
-/// alpha). Consecutive equal pixels, the common case, skip the hash lookup.
-bool to_indexed(const std::vector<std::uint8_t>& rgba, std::vector<std::uint8_t>& indices,
-                std::vector<png_color>& palette) {
+/// The adler32 modulus (RFC 1950).
+constexpr std::uint64_t kAdlerBase = 65521;
+
+/// Whether the 8 RGBA pixels at `p` all equal `word` (branch-free, so it vectorises).
+bool same_8_pixels(const std::uint8_t* p, std::uint32_t word) {
+  std::uint32_t differ = 0;
+  for (int k = 0; k < 8; ++k) {
+    std::uint32_t v;
+    std::memcpy(&v, p + 4 * k, 4);
+    differ |= v ^ word;
+  }
+  return differ == 0;
+}
+
+/// The image as palette indices laid out as PNG's filtered rows: each row is one filter
+/// byte (0, none) and `width` indices. False when it has more than 256 colours (ignoring
+/// alpha). A frame is mostly long runs of one colour: each run costs one hash lookup, a
+/// scan for its end within the row (eight pixels per step), one memset, and one step of
+/// the rows' Adler-32, which a run of n bytes v advances in closed form:
+/// b += n a + v n (n + 1) / 2, a += n v (mod 65521).
+bool to_indexed_rows(const std::vector<std::uint8_t>& rgba, int width, int height,
+                     std::vector<std::uint8_t>& rows, std::vector<png_color>& palette,
+                     std::uint32_t& rows_adler32) {
   constexpr std::size_t kSlots = 1024;  // open addressing, load <= 1/4
   std::array<std::uint32_t, kSlots> keys{};
   std::array<std::uint8_t, kSlots> values{};
   std::array<bool, kSlots> used{};
-  const std::size_t n = rgba.size() / 4;
-  indices.resize(n);
+  const auto w = static_cast<std::size_t>(width);
+  rows.resize((w + 1) * static_cast<std::size_t>(height));
   palette.clear();
-  std::uint32_t last_key = 0, last_word = 0;
-  std::uint8_t last_index = 0;
-  bool have_last = false;
-  const std::uint8_t* data = rgba.data();
-  for (std::size_t i = 0; i < n; ++i) {
-    std::uint32_t word;
-    std::memcpy(&word, data + 4 * i, 4);
-    if (have_last && word == last_word) {  // same RGBA as the previous pixel
-      indices[i] = last_index;
-      continue;
-    }
-    last_word = word;
-    const std::uint8_t* p = data + 4 * i;
-    const std::uint32_t key = (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
-    if (!have_last || key != last_key) {
+  std::uint64_t a = 1, b = 0;
+  for (std::size_t y = 0; y < static_cast<std::size_t>(height); ++y) {
+    const std::uint8_t* src = rgba.data() + y * w * 4;
+    std::uint8_t* dst = rows.data() + y * (w + 1);
+    *dst++ = 0;  // filter type none
+    b = (b + a) % kAdlerBase;
+    std::size_t x = 0;
+    while (x < w) {
+      std::uint32_t word;
+      std::memcpy(&word, src + 4 * x, 4);
+      std::size_t end = x + 1;
+      while (end + 8 <= w && same_8_pixels(src + 4 * end, word)) end += 8;
+      for (std::uint32_t one; end < w; ++end) {
+        std::memcpy(&one, src + 4 * end, 4);
+        if (one != word) break;
+      }
+      const std::uint8_t* p = src + 4 * x;
+      const std::uint32_t key = (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
       std::size_t slot = (key * 2654435761u) >> 22;  // top 10 bits: 0..1023
       while (used[slot] && keys[slot] != key) slot = (slot + 1) % kSlots;
       if (!used[slot]) {
@@ -69,12 +93,15 @@ bool to_indexed(const std::vector<std::uint8_t>& rgba, std::vector<std::uint8_t>
         values[slot] = static_cast<std::uint8_t>(palette.size());
         palette.push_back(png_color{p[0], p[1], p[2]});
       }
-      last_key = key;
-      last_index = values[slot];
-      have_last = true;
+      const std::uint8_t v = values[slot];
+      const std::uint64_t n = end - x;
+      std::memset(dst + x, v, n);
+      b = (b + n * a + v * (n * (n + 1) / 2)) % kAdlerBase;
+      a = (a + n * v) % kAdlerBase;
+      x = end;
     }
-    indices[i] = last_index;
   }
+  rows_adler32 = static_cast<std::uint32_t>((b << 16) | a);
   return true;
 }
 
@@ -95,6 +122,23 @@ void PngEncoder::write(const std::filesystem::path& file, int width, int height,
   }
   FilePtr out(std::fopen(file.c_str(), "wb"));
   if (!out) fail(file, "cannot open for writing");
+  std::vector<png_color> palette;
+  std::uint32_t rows_adler32 = 0;
+  const bool indexed = options.indexed &&
+                       to_indexed_rows(rgba, width, height, indexed_rows_, palette, rows_adler32);
+  const auto row_stride = static_cast<std::size_t>(width) + 1;  // indexed: filter byte + row
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    rows[static_cast<std::size_t>(y)] =
+        indexed ? indexed_rows_.data() + static_cast<std::size_t>(y) * row_stride + 1
+                : const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4);
+  }
+  // Deflate reaches back at most 32 KB: wider rows (never a frame, <= 8192 px) use zlib.
+  // volatile: read after setjmp (GCC's -Wclobbered).
+  const volatile bool own_deflate = indexed && options.row_deflate && row_stride <= 32768;
+  if (own_deflate) {
+    deflate_rows(indexed_rows_.data(), indexed_rows_.size(), row_stride, rows_adler32, idat_);
+  }
   PngErrorState error;
   png_structp png =
       png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, on_png_error, on_png_warning);
@@ -102,15 +146,6 @@ void PngEncoder::write(const std::filesystem::path& file, int width, int height,
   if (!png || !info) {
     png_destroy_write_struct(&png, &info);
     fail(file, "libpng: out of memory");
-  }
-  std::vector<std::uint8_t>& indices = indices_;
-  std::vector<png_color> palette;
-  const bool indexed = options.indexed && to_indexed(rgba, indices, palette);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  for (int y = 0; y < height; ++y) {
-    rows[static_cast<std::size_t>(y)] =
-        indexed ? indices.data() + static_cast<std::size_t>(y) * width
-                : const_cast<png_bytep>(rgba.data() + static_cast<std::size_t>(y) * width * 4);
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
@@ -124,13 +159,23 @@ void PngEncoder::write(const std::filesystem::path& file, int width, int height,
                indexed ? PNG_COLOR_TYPE_PALETTE : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   if (indexed) png_set_PLTE(png, info, palette.data(), static_cast<int>(palette.size()));
-  png_set_compression_level(png, options.compression_level);
-  if (options.rle_strategy && indexed) png_set_compression_strategy(png, Z_RLE);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_write_info(png, info);
-  if (!indexed) png_set_filler(png, 0, PNG_FILLER_AFTER);  // input rows carry a 4th byte to drop
-  png_write_image(png, rows.data());
-  png_write_end(png, nullptr);
+  if (own_deflate) {
+    // libpng writes the signature, IHDR, PLTE and every chunk's CRC; the image data is
+    // already one zlib stream of the filtered rows, written as a single IDAT chunk.
+    png_write_info(png, info);
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IDAT"), idat_.data(), idat_.size());
+    png_write_chunk(png, reinterpret_cast<png_const_bytep>("IEND"), nullptr, 0);
+  } else {
+    png_set_compression_level(png, options.compression_level);
+    if (options.rle_strategy && indexed) png_set_compression_strategy(png, Z_RLE);
+    png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
+    // The indices come from the palette built above: libpng's per-byte range check is moot.
+    if (indexed) png_set_check_for_invalid_index(png, 0);
+    png_write_info(png, info);
+    if (!indexed) png_set_filler(png, 0, PNG_FILLER_AFTER);  // input rows carry a 4th byte to drop
+    png_write_image(png, rows.data());
+    png_write_end(png, nullptr);
+  }
   png_destroy_write_struct(&png, &info);
   if (std::fflush(out.get()) != 0) fail(file, "write failed (disk full?)");
 }

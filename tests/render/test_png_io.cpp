@@ -42,7 +42,7 @@ TEST_CASE("png_io reads back every compression level") {
   for (int level : {0, 1, 9}) {
     for (bool rle : {false, true}) {
       const auto file = dir / ("l" + std::to_string(level) + (rle ? "r" : "") + ".png");
-      write_png(file, 2, 2, rgba, PngOptions{level, rle, level != 9});
+      write_png(file, 2, 2, rgba, PngOptions{level, rle, level != 9, false});
       const DecodedImage img = read_png(file);
       CHECK(img.rgba == rgba);
     }
@@ -70,6 +70,49 @@ TEST_CASE("png_io falls back to RGB beyond 256 colours") {
   CHECK(std::filesystem::file_size(dir / "indexed.png") <
         std::filesystem::file_size(dir / "rgb.png"));
   CHECK(read_png(dir / "indexed.png").rgba == read_png(dir / "rgb.png").rgba);
+}
+
+TEST_CASE("png_io writes indexed frames with row_deflate and with zlib to the same pixels") {
+  // A rendered frame (runs, rows repeating the row above) and a noisy 256-colour image
+  // (mostly literals): both paths must decode, through libpng and zlib's Adler-32 check,
+  // to the input.
+  RenderOptions o = testing::small_view_options();
+  o.width = 230;
+  o.height = 170;
+  FrameRenderer r(o);
+  const bench::MapView map = testing::wall_map();
+  r.render(testing::wall_and_robot_scene(map));
+  std::vector<std::uint8_t> noisy(64 * 48 * 4);
+  std::uint32_t state = 12345;
+  for (std::size_t i = 0; i < noisy.size(); i += 4) {
+    state = state * 1664525u + 1013904223u;  // fixed LCG: the same image every run
+    const auto v = static_cast<std::uint8_t>(state >> 24);
+    noisy[i] = v;
+    noisy[i + 1] = static_cast<std::uint8_t>(255 - v);
+    noisy[i + 2] = 7;
+    noisy[i + 3] = 255;
+  }
+  const auto dir = temp_dir("row_deflate");
+  struct Image {
+    const char* name;
+    int width, height;
+    const std::vector<std::uint8_t>* rgba;
+  };
+  for (const Image& im : {Image{"frame", 230, 170, &r.rgba()}, Image{"noisy", 64, 48, &noisy}}) {
+    INFO(im.name);
+    PngOptions ours, zlib;
+    zlib.row_deflate = false;
+    write_png(dir / (std::string(im.name) + "_ours.png"), im.width, im.height, *im.rgba, ours);
+    write_png(dir / (std::string(im.name) + "_zlib.png"), im.width, im.height, *im.rgba, zlib);
+    const DecodedImage a = read_png(dir / (std::string(im.name) + "_ours.png"));
+    const DecodedImage b = read_png(dir / (std::string(im.name) + "_zlib.png"));
+    CHECK(a.width == im.width);
+    CHECK(a.height == im.height);
+    CHECK(a.rgba == *im.rgba);
+    CHECK(b.rgba == *im.rgba);
+  }
+  // The frame is flat colour: far below its 230 x 171 = 39330 bytes of filtered rows.
+  CHECK(std::filesystem::file_size(dir / "frame_ours.png") < 4000);
 }
 
 TEST_CASE("png_io reports bad input naming the file") {
