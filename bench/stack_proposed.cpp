@@ -82,7 +82,25 @@ planner::LocalPlan TebLocalPlanner::plan(const planner::RobotState& state, const
 }
 
 tracker::TrackerParams experiment_tracker_params() {
-  tracker::TrackerParams p;
+  tracker::TrackerParams p;  // the paper as printed; then the sensible variants, with reasons
+  // Eq. (4) as printed shrinks the split threshold beyond T_d although III-A-2 says it grows
+  // with range; `growing` does what the text says (README "Variants").
+  p.segmentation.variant = tracker::SegmentationVariant::growing;
+  // At 0.36 deg a person closer than ~5 m gives >= T_N = 10 points, so Algorithm 1 makes it
+  // a line and it is never tracked; a block with a chord under 0.7 m is person-sized: a circle.
+  p.classification.circle_rule = tracker::CircleRule::point_count_or_chord;
+  // A person whose legs are more than W apart gives two blocks; one obstacle, not two tracks.
+  p.classification.circle_merge_distance = 0.45;
+  // With the paper's 5 m gates every new person near an old track is a fission of it. The
+  // Mahalanobis gate follows the Kalman prediction; the motion gate (max_speed x time since
+  // the last hit) let a track coasting behind one person grab the next person's leg, then
+  // fuse with that person's track (tests/bench/test_tracker_accuracy.cpp, 3 crossing people:
+  // velocity RMSE 0.26 -> 0.10 m/s with accel_std 0.5, MOTA 0.93 -> 0.96). accel_std 0.5
+  // m/s^2: walking people keep their velocity over a scan; 1.0 let the leg swing into the
+  // velocity. On the studies the pair is neutral (proposed, 100 person trials: 56 % ->
+  // 57 %; 30 trials each: zshape3 28 -> 26, zshape6 22 -> 22, forest 0 -> 0, headon 90/90).
+  p.association.gate = tracker::GateVariant::mahalanobis;
+  p.kalman.accel_std = 0.5;  // [m/s^2] see above; library default (ours) stays 1.0
   // Algorithm 1's printed test (a line when D_max < 0.2 |S|) keeps L-shaped wall corners
   // as one line cutting through free space; in the Z map those phantom walls pin the robot
   // against real ones (zshape3, 20 trials: 26 % success with 17 wall collisions printed,
@@ -107,7 +125,7 @@ tracker::TrackerParams experiment_tracker_params() {
 }
 
 tracker::TrackerParams paper_tracker_params() {
-  tracker::TrackerParams p;  // numeric defaults are the paper's (T_d, k, W, T_N, 0.2, 5, 3, T_max)
+  tracker::TrackerParams p;  // the defaults ARE the paper; spelled out so this stack reads on its own
   p.preprocess.median_mode = tracker::MedianMode::centered;                 // eq. (2), t-1..t+1
   p.segmentation.variant = tracker::SegmentationVariant::printed;           // eq. (4) as printed
   p.classification.split_criterion = tracker::SplitCriterion::relative_chord;  // Algorithm 1

@@ -1,6 +1,10 @@
 #pragma once
 /// The tracker's one params struct (paper Section III). Every field: default, unit, source.
-/// "ours" marks a value the paper leaves open, with the reason.
+/// The defaults are the paper as printed: its values, and its form wherever it gives one
+/// (eq. (2) centred median, eq. (4) as printed, Algorithm 1's 0.2 |S| test, circles for
+/// blocks under T_N points at the chord midpoint, no circle merging, the 5 / 3 / T_max gates).
+/// "ours" marks a value the paper leaves open, with the reason. The sensible variants the
+/// experiments use are set by bench/stack_proposed.cpp experiment_tracker_params().
 
 namespace sidestep::tracker {
 
@@ -57,8 +61,8 @@ struct TrackerParams {
     double robot_width = 0.354;  ///< [m] W, eq. (3)-(5): Turtlebot-2 width, 2 * 0.177 m (paper IV)
     double t_d = 10.0;           ///< [m] T_d, eq. (4)
     double k_near = 0.15;        ///< [-] k for mean range <= T_d, eq. (4)
-    /// ours: `growing` does what the text of III-A-2 says; `printed` shrinks the threshold.
-    SegmentationVariant variant = SegmentationVariant::growing;
+    /// eq. (4) as printed (the paper's); `growing` does what the text of III-A-2 says
+    SegmentationVariant variant = SegmentationVariant::printed;
     /// [points] ours: smaller blocks are dropped as noise (2 returns cannot tell a leg from
     /// speckle; a 0.12 m leg at 7 m still gives 3 beams at 0.35 deg)
     int min_block_points = 3;
@@ -76,17 +80,18 @@ struct TrackerParams {
     /// distance", no value; obstacle_detector radius_enlargement = 0.25
     double safety_margin = 0.25;
     CircleVariant circle_variant = CircleVariant::chord_midpoint;  ///< paper's, see README
-    /// ours: at 0.36 deg a walking person closer than ~5 m gives >= T_N points and would be a
-    /// line, never tracked; a chord this short is a person-sized object, so a circle
-    CircleRule circle_rule = CircleRule::point_count_or_chord;
+    /// Algorithm 1 (the paper's): circles are blocks under T_N points. At 0.36 deg a walking
+    /// person closer than ~5 m gives >= T_N points and becomes a line, never tracked;
+    /// point_count_or_chord (ours) also makes short-chord blocks circles
+    CircleRule circle_rule = CircleRule::point_count;
     double max_circle_chord = 0.7;  ///< [m] ours (point_count_or_chord): a walking person's two legs, side on
     /// [m] ours: a least-squares fit larger than this is ill-posed (nearly straight arc);
     /// fall back to the chord midpoint (obstacle_detector max_circle_radius = 0.6)
     double max_fit_radius = 0.6;
-    /// [m] ours: circles whose centres are closer than this are one obstacle (a person whose
-    /// legs are more than W apart gives two blocks); 0 turns merging off. obstacle_detector
-    /// also merges overlapping circles.
-    double circle_merge_distance = 0.45;
+    /// [m] circles whose centres are closer than this are one obstacle (a person whose legs
+    /// are more than W apart gives two blocks). 0 (the paper: no merging) turns it off; the
+    /// experiments use 0.45 (ours; obstacle_detector also merges overlapping circles)
+    double circle_merge_distance = 0.0;
   } classification;
 
   struct Background {
@@ -101,8 +106,9 @@ struct TrackerParams {
     double position_threshold = 5.0;  ///< [m] position distance gate, III-B-1a ("5")
     double radius_threshold = 3.0;    ///< [m] radius distance gate, III-B-1a ("3")
     double t_max = 5.0;               ///< [m] T_max on M_{n->o}, M_{o->n}, III-B-1a
-    /// ours: with 5 m gates every new person near an old track would be a fission of it
-    GateVariant gate = GateVariant::motion_gate;
+    /// the paper's gates. With 5 m gates every new person near an old track is a fission of
+    /// it; the motion_gate and mahalanobis variants (ours) add a tighter test
+    GateVariant gate = GateVariant::paper;
     double max_speed = 2.5;   ///< [m/s] ours (motion_gate): fastest obstacle we expect (a jogger)
     double gate_slack = 0.3;  ///< [m] ours (motion_gate): detection noise + leg swing allowance
     /// [-] ours (mahalanobis): chi-square quantile for 2 degrees of freedom at 99 %

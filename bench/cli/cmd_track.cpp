@@ -10,6 +10,7 @@
 
 #include "bench/cli/commands.hpp"
 #include "bench/replay.hpp"
+#include "bench/stack_proposed.hpp"
 #include "sim/input_error.hpp"
 
 namespace sidestep::cli {
@@ -20,9 +21,8 @@ struct TrackArgs {
   std::string input;
   std::string format;
   std::string meta, odom, gt, out;
-  std::string circle = "chord";
-  std::string segmentation = "growing";
-  std::string median = "centered";
+  std::string preset = "experiments";
+  std::string circle, segmentation, median;  // empty: the preset's
   std::string score = "dynamic";
   std::string background = "none";
 };
@@ -37,19 +37,35 @@ E pick(const std::string& flag, const std::string& value, std::initializer_list<
   throw InputError(describe_input_error("<command line>", 0, flag, "expected one of " + names, value));
 }
 
+const char* median_name(tracker::MedianMode m) {
+  switch (m) {
+    case tracker::MedianMode::centered: return "centered";
+    case tracker::MedianMode::causal: return "causal";
+    case tracker::MedianMode::spatial: return "spatial";
+    case tracker::MedianMode::off: return "off";
+  }
+  return "?";
+}
+
 int run_track(const TrackArgs& a) {
   namespace fs = std::filesystem;
   using bench::ReplayFormat;
   bench::ReplayOptions opt;
-  opt.params.classification.circle_variant = pick<tracker::CircleVariant>(
-      "--circle", a.circle, {{"chord", tracker::CircleVariant::chord_midpoint}, {"lsq", tracker::CircleVariant::least_squares}});
-  opt.params.segmentation.variant = pick<tracker::SegmentationVariant>(
-      "--segmentation", a.segmentation,
-      {{"printed", tracker::SegmentationVariant::printed}, {"growing", tracker::SegmentationVariant::growing}});
-  opt.params.preprocess.median_mode = pick<tracker::MedianMode>(
-      "--median", a.median,
-      {{"centered", tracker::MedianMode::centered}, {"causal", tracker::MedianMode::causal},
-       {"spatial", tracker::MedianMode::spatial}, {"off", tracker::MedianMode::off}});
+  opt.params = pick<bool>("--preset", a.preset, {{"experiments", true}, {"paper", false}})
+                   ? bench::experiment_tracker_params()
+                   : bench::paper_tracker_params();
+  if (!a.circle.empty())
+    opt.params.classification.circle_variant = pick<tracker::CircleVariant>(
+        "--circle", a.circle, {{"chord", tracker::CircleVariant::chord_midpoint}, {"lsq", tracker::CircleVariant::least_squares}});
+  if (!a.segmentation.empty())
+    opt.params.segmentation.variant = pick<tracker::SegmentationVariant>(
+        "--segmentation", a.segmentation,
+        {{"printed", tracker::SegmentationVariant::printed}, {"growing", tracker::SegmentationVariant::growing}});
+  if (!a.median.empty())
+    opt.params.preprocess.median_mode = pick<tracker::MedianMode>(
+        "--median", a.median,
+        {{"centered", tracker::MedianMode::centered}, {"causal", tracker::MedianMode::causal},
+         {"spatial", tracker::MedianMode::spatial}, {"off", tracker::MedianMode::off}});
   opt.scored = pick<bench::ScoredTracks>("--score", a.score,
                                          {{"dynamic", bench::ScoredTracks::dynamic}, {"confirmed", bench::ScoredTracks::confirmed}});
 
@@ -87,8 +103,11 @@ int run_track(const TrackArgs& a) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   std::printf("track: %s (%s, world frame: %s)\n", a.input.c_str(), bench::to_string(format), log.world_frame.c_str());
-  std::printf("  circle=%s segmentation=%s median=%s score=%s background=%s\n", a.circle.c_str(),
-              a.segmentation.c_str(), a.median.c_str(), a.score.c_str(), a.background.c_str());
+  const tracker::TrackerParams& tp = opt.params;
+  std::printf("  preset=%s circle=%s segmentation=%s median=%s score=%s background=%s\n", a.preset.c_str(),
+              tp.classification.circle_variant == tracker::CircleVariant::least_squares ? "lsq" : "chord",
+              tp.segmentation.variant == tracker::SegmentationVariant::growing ? "growing" : "printed",
+              median_name(tp.preprocess.median_mode), a.score.c_str(), a.background.c_str());
   std::printf("  scans %ld: processed %ld, warming up %ld, rejected %ld (non-increasing stamp / bad pose)\n", s.scans,
               s.processed, s.warming_up, s.rejected);
   std::printf("  per scan: %.1f circles, %.1f segments, latency %.3f s\n", s.mean_circles, s.mean_segments,
@@ -123,9 +142,11 @@ void register_track_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--odom", args->odom, "leg_tracker odom.csv: track in the odom frame");
   cmd->add_option("--gt", args->gt, "leg_tracker gt_people.csv: score with CLEAR MOT");
   cmd->add_option("--out", args->out, "write tracks as JSON Lines");
-  cmd->add_option("--circle", args->circle, "chord (paper, default) | lsq (least-squares fit)");
-  cmd->add_option("--segmentation", args->segmentation, "growing (default) | printed (eq. 4 as printed)");
-  cmd->add_option("--median", args->median, "centered (paper, default) | causal | spatial | off");
+  cmd->add_option("--preset", args->preset,
+                  "experiments (default: the tracker of the `proposed` stack) | paper (every printed form)");
+  cmd->add_option("--circle", args->circle, "chord (paper) | lsq (least-squares fit; experiments)");
+  cmd->add_option("--segmentation", args->segmentation, "growing (experiments) | printed (eq. 4 as printed; paper)");
+  cmd->add_option("--median", args->median, "centered (paper and experiments) | causal | spatial | off");
   cmd->add_option("--score", args->score, "dynamic (default) | confirmed: which tracks are hypotheses");
   cmd->add_option("--background", args->background,
                   "none (default) | self: background map built from the log (cells hit in >= 15 scans)");

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "bench/replay.hpp"
+#include "bench/stack_proposed.hpp"
 #include "tests/shared_data.hpp"
 
 using namespace sidestep;
@@ -20,6 +21,7 @@ TEST_CASE("replay_moving1: general_tracking_moving_1 replays with sane CLEAR MOT
   REQUIRE(log.frames.size() == 873);  // README: 873 scans
   for (auto variant : {tracker::CircleVariant::chord_midpoint, tracker::CircleVariant::least_squares}) {
     bench::ReplayOptions opt;
+    opt.params = bench::experiment_tracker_params();  // what `sidestep track` runs by default
     opt.params.classification.circle_variant = variant;
     const auto s = bench::run_replay(log, opt, nullptr);
     CHECK(s.processed == 872);  // the first scan only warms the centred median up

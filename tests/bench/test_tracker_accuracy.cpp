@@ -6,7 +6,10 @@
 #include <cmath>
 #include <map>
 #include <random>
+#include <sstream>
+#include <string>
 
+#include "bench/stack_proposed.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 #include "tracker/clear_mot.hpp"
@@ -46,14 +49,20 @@ people:
   - {model: legs, route: [[7.5, -5.0], [7.5, 8.0]], speed: 1.2}
 )";
 
-/// A person at range d and bearing b (sensor frame) is visible when a beam within +-0.25 m of
-/// its centre (laterally) returns within 0.4 m of d: hidden people are not ground truth
-/// (leg_tracker's annotators, too, only mark people they can see in the scan).
-bool visible(const Scan& scan, double d, double b) {
-  const double half = std::atan2(0.25, d);
+/// A person is ground truth in a scan when at least one return lies on it: within its leg
+/// discs' radius + 0.05 m (the lidar's noise and one beam gap at 5 m), or its body disc
+/// without legs. (Testing only a window around the body centre misses a person whose legs
+/// are spread across the line of sight, and counted the tracker's correct track as an FP.)
+bool hit_by_scan(const Scan& scan, const sim::AgentTruth& a) {
+  std::vector<sim::CircleShape> parts = a.legs;
+  if (parts.empty()) parts.push_back(sim::CircleShape{a.position, a.radius});
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (std::abs(scan.angle(i) - b) > half) continue;
-    if (std::abs(scan.ranges[i] - d) < 0.4) return true;
+    const double r = scan.ranges[i];
+    if (!std::isfinite(r) || r < scan.range_min || r > scan.range_max) continue;
+    const double th = scan.sensor_pose.theta + scan.angle(i);
+    const double hx = scan.sensor_pose.x + r * std::cos(th), hy = scan.sensor_pose.y + r * std::sin(th);
+    for (const auto& c : parts)
+      if (std::hypot(hx - c.center.x(), hy - c.center.y()) < c.radius + 0.05) return true;
   }
   return false;
 }
@@ -80,7 +89,7 @@ Result run_scene(const tracker::TrackerParams& params) {
       const double dx = a.position.x() - scan.sensor_pose.x, dy = a.position.y() - scan.sensor_pose.y;
       const double bearing = std::atan2(dy, dx) - scan.sensor_pose.theta;
       if (std::hypot(dx, dy) > scan.range_max || std::abs(std::remainder(bearing, 2 * M_PI)) > 0.75 * M_PI) continue;
-      if (!visible(scan, std::hypot(dx, dy), std::remainder(bearing, 2 * M_PI))) continue;
+      if (!hit_by_scan(scan, a)) continue;
       gt.push_back(tracker::MotObject{a.id, a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y(), true});
     }
     truth_at[scan.stamp] = gt;
@@ -98,40 +107,79 @@ Result run_scene(const tracker::TrackerParams& params) {
   return Result{mot.summary()};
 }
 
-}  // namespace
-
-TEST_CASE("tracker_accuracy: 3 people crossing in front of a moving robot, default tracker") {
-  // The paper's centred 3x3 median erases the swinging leg (2x walking speed: 0.2 m per scan
-  // at 1 m/s), so the circle jumps between legs and the velocity is noisy. Measured (seed 7):
-  // MOTA 0.905, velocity RMSE 0.26 m/s. The issue's 0.15 m/s target is NOT met with the
-  // paper's median; see the spatial-median case below.
-  const Result r = run_scene(tracker::TrackerParams{});
-  INFO("MOTA " << r.mot.mota << " MOTP " << r.mot.motp << " misses " << r.mot.misses << " fp "
-               << r.mot.false_positives << " idsw " << r.mot.id_switches << " vel RMSE " << r.mot.velocity_rmse
-               << " (" << r.mot.velocity_samples << " samples) gt " << r.mot.gt_objects);
-  REQUIRE(r.mot.gt_objects > 150);  // 3 people visible for most of the 10 s
-  CHECK(r.mot.mota >= 0.9);
-  CHECK(r.mot.velocity_samples > 50);
-  CHECK(r.mot.velocity_rmse <= 0.3);
+std::string describe(const tracker::MotSummary& m) {
+  std::ostringstream o;
+  o << "MOTA " << m.mota << " MOTP " << m.motp << " misses " << m.misses << " fp " << m.false_positives << " idsw "
+    << m.id_switches << " vel RMSE " << m.velocity_rmse << " (" << m.velocity_samples << " samples) gt " << m.gt_objects;
+  return o.str();
 }
 
-TEST_CASE("tracker_accuracy: spatial-only median meets the velocity target") {
-  // Measured (seed 7): MOTA 0.895, velocity RMSE 0.12 m/s.
-  tracker::TrackerParams p;
-  p.preprocess.median_mode = tracker::MedianMode::spatial;
-  const Result r = run_scene(p);
-  INFO("MOTA " << r.mot.mota << " MOTP " << r.mot.motp << " misses " << r.mot.misses << " fp "
-               << r.mot.false_positives << " idsw " << r.mot.id_switches << " vel RMSE " << r.mot.velocity_rmse);
-  CHECK(r.mot.mota >= 0.85);
+}  // namespace
+
+// Measured at seed 7 (lidar noise), the figures the README quotes; `build/tests/test_bench
+// "tracker_accuracy*" -s` prints them. With seeds 1..5 instead (not run here) the RMSE of
+// the experiments' tracker ranged 0.097..0.170 m/s (a least-squares fit on 3..8 returns of
+// a 0.06 m leg is noisy) and that of the chord-midpoint variant 0.088..0.090.
+
+TEST_CASE("tracker_accuracy: the experiments' tracker meets MOTA >= 0.9 and velocity RMSE <= 0.15") {
+  // experiment_tracker_params(): least-squares circles, Mahalanobis gate, accel_std 0.5.
+  // Measured: MOTA 0.956, MOTP 0.086 m, 10 misses, 3 FP, 0 ID switches, RMSE 0.103 m/s.
+  const Result r = run_scene(bench::experiment_tracker_params());
+  INFO(describe(r.mot));
+  REQUIRE(r.mot.gt_objects > 250);  // 3 people visible for most of the 10 s (100 scans)
+  CHECK(r.mot.velocity_samples > 200);
+  CHECK(r.mot.mota >= 0.9);
   CHECK(r.mot.velocity_rmse <= 0.15);
 }
 
-TEST_CASE("tracker_accuracy: the least-squares circle variant on the same scene") {
-  tracker::TrackerParams p;
-  p.classification.circle_variant = tracker::CircleVariant::least_squares;
+TEST_CASE("tracker_accuracy: the paper's chord-midpoint circle on the experiments' tracker") {
+  // The issue's comparison of the two circle variants on moving legs. Measured: MOTA 0.959,
+  // MOTP 0.076 m, RMSE 0.088 m/s: on walking legs the chord midpoint is the steadier centre
+  // (on static posts it slides with the viewpoint; see stack_proposed.cpp).
+  tracker::TrackerParams p = bench::experiment_tracker_params();
+  p.classification.circle_variant = tracker::CircleVariant::chord_midpoint;
   const Result r = run_scene(p);
-  INFO("MOTA " << r.mot.mota << " MOTP " << r.mot.motp << " misses " << r.mot.misses << " fp "
-               << r.mot.false_positives << " idsw " << r.mot.id_switches << " vel RMSE " << r.mot.velocity_rmse);
-  CHECK(r.mot.mota >= 0.85);
-  CHECK(r.mot.velocity_rmse <= 0.3);
+  INFO(describe(r.mot));
+  CHECK(r.mot.mota >= 0.9);
+  CHECK(r.mot.velocity_rmse <= 0.15);
+}
+
+TEST_CASE("tracker_accuracy: the paper as printed loses walking people") {
+  // TrackerParams{}: eq. (4) printed, Algorithm 1's point-count rule (a person nearer than
+  // ~5 m is >= T_N points: a line, or pieces), no circle merging (two legs, two tracks), the
+  // 5 m / 3 m gates (a new leg becomes a fission of the nearest track). Measured: MOTA 0.49,
+  // RMSE 0.97 m/s. It must stay far below the experiments' tracker: that gap is why the
+  // experiments use the variants.
+  const Result paper = run_scene(tracker::TrackerParams{});
+  const Result ours = run_scene(bench::experiment_tracker_params());
+  INFO("paper: " << describe(paper.mot) << "; experiments: " << describe(ours.mot));
+  CHECK(paper.mot.gt_objects == ours.mot.gt_objects);  // same scene, same ground truth
+  CHECK(paper.mot.mota < ours.mot.mota - 0.2);
+  CHECK(paper.mot.velocity_rmse > ours.mot.velocity_rmse);
+}
+
+TEST_CASE("tracker_accuracy: one variant at a time on the experiments' tracker") {
+  const Result ours = run_scene(bench::experiment_tracker_params());
+  SECTION("spatial median instead of eq. (2)'s centred one") {
+    // Measured: MOTA 0.906 (20 FP: the swinging leg survives the median and splits off as
+    // its own circle and track), RMSE 0.092 m/s (no latency, the leg is not erased).
+    tracker::TrackerParams p = bench::experiment_tracker_params();
+    p.preprocess.median_mode = tracker::MedianMode::spatial;
+    const Result r = run_scene(p);
+    INFO(describe(r.mot));
+    CHECK(r.mot.false_positives > ours.mot.false_positives);
+    CHECK(r.mot.mota < ours.mot.mota);
+    CHECK(r.mot.mota >= 0.85);
+  }
+  SECTION("motion gate and accel_std 1.0 instead of Mahalanobis and 0.5") {
+    // Measured: MOTA 0.929, RMSE 0.277 m/s: a coasting track's gate grows 2.5 m/s x time,
+    // grabs the next person's leg, then fuses with that person's track.
+    tracker::TrackerParams p = bench::experiment_tracker_params();
+    p.association.gate = tracker::GateVariant::motion_gate;
+    p.kalman.accel_std = 1.0;
+    const Result r = run_scene(p);
+    INFO(describe(r.mot));
+    CHECK(r.mot.velocity_rmse > 0.15);
+    CHECK(r.mot.velocity_rmse > ours.mot.velocity_rmse);
+  }
 }

@@ -79,7 +79,8 @@ TEST_CASE("circle_from_block: least squares falls back to the chord midpoint whe
 }
 
 TEST_CASE("circle_from_block: merge_close_circles joins a person's two leg circles") {
-  TrackerParams::Classification p;  // circle_merge_distance 0.45, safety margin 0.25
+  TrackerParams::Classification p;  // safety margin 0.25
+  p.circle_merge_distance = 0.45;    // the experiments' value (the paper does not merge)
   Circle a, b, far, wall;
   a.center = Vec2(2.0, 0.0);
   a.true_radius = 0.06;

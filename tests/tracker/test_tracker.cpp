@@ -13,10 +13,37 @@ using sidestep::testing::Wall;
 namespace {
 /// A 0.15 m disc walking along +y at 1 m/s from (3, -1.5), sensor static at the origin.
 Scan walker_scan(int k) { return cast_scan(Pose2{}, {Disc{3.0, -1.5 + 0.1 * k, 0.15}}, {}, 0.1 * k); }
+
+/// The paper's defaults, except that short-chord blocks are circles: a 0.3 m disc at 3 m
+/// spans 0.3 / 3 rad = 5.7 deg = 16 beams >= T_N, which Algorithm 1 as printed makes a line.
+tracker::TrackerParams short_chord_circles() {
+  tracker::TrackerParams p;
+  p.classification.circle_rule = tracker::CircleRule::point_count_or_chord;
+  return p;
+}
 }  // namespace
 
+TEST_CASE("Tracker: with the paper's defaults a person-sized disc at 3 m is never one circle") {
+  // The disc gives ~15 returns >= T_N = 10, so Algorithm 1 as printed sends it to the split
+  // test: its arc's sagitta against 0.2 |S| (0.2 * ~0.28 m = 0.056 m) makes it one line or
+  // two half-arc circles, depending on how many edge returns the median keeps; here (scan 2,
+  // centred median) it is one line. The short-chord rule (chord < 0.7 m) makes it one circle.
+  tracker::Tracker paper;
+  tracker::Tracker ours(short_chord_circles());
+  tracker::TrackerOutput a, b;
+  for (int k = 0; k <= 3; ++k) {
+    a = paper.process(walker_scan(k));
+    b = ours.process(walker_scan(k));
+  }
+  REQUIRE(a.status == tracker::ScanStatus::processed);
+  CHECK(b.circles.size() == 1);
+  CHECK(b.segments.empty());
+  INFO("paper: " << a.circles.size() << " circles, " << a.segments.size() << " segments");
+  CHECK(a.circles.size() != 1);
+}
+
 TEST_CASE("Tracker: a walking disc becomes one confirmed dynamic track with its velocity") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   tracker::TrackerOutput out;
   for (int k = 0; k <= 30; ++k) out = trk.process(walker_scan(k));
   REQUIRE(out.status == tracker::ScanStatus::processed);
@@ -39,7 +66,7 @@ TEST_CASE("Tracker: a walking disc becomes one confirmed dynamic track with its 
 }
 
 TEST_CASE("Tracker: a static disc and a wall; the wall is a line, the disc a static track") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   tracker::TrackerOutput out;
   for (int k = 0; k <= 10; ++k)
     out = trk.process(cast_scan(Pose2{}, {Disc{2.0, 0.5, 0.1}}, {Wall{4, -3, 4, 3}}, 0.1 * k));
@@ -52,7 +79,7 @@ TEST_CASE("Tracker: a static disc and a wall; the wall is a line, the disc a sta
 
 TEST_CASE("Tracker: sensor pose puts detections in the world frame") {
   // Sensor at (10, 5) facing +y (theta = pi/2); a disc at world (10, 7): 2 m straight ahead.
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   const Pose2 pose{10.0, 5.0, M_PI / 2};
   tracker::TrackerOutput out;
   for (int k = 0; k < 3; ++k) out = trk.process(cast_scan(pose, {Disc{10.0, 7.0, 0.1}}, {}, 0.1 * k));
@@ -68,7 +95,7 @@ TEST_CASE("Tracker: detections on the known background map are not tracked") {
   map.width = 20;
   map.height = 20;  // covers [1.5, 2.5] x [0, 1]
   map.occupied.assign(400, 1);
-  tracker::Tracker trk(tracker::TrackerParams{}, map);
+  tracker::Tracker trk(short_chord_circles(), map);
   tracker::TrackerOutput out;
   for (int k = 0; k <= 5; ++k)
     out = trk.process(cast_scan(Pose2{}, {Disc{2.0, 0.5, 0.1}, Disc{2.0, -1.0, 0.1}}, {}, 0.1 * k));
@@ -81,7 +108,7 @@ TEST_CASE("Tracker: detections on the known background map are not tracked") {
 }
 
 TEST_CASE("Tracker: every range invalid gives an empty processed output") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   Scan s = walker_scan(0);
   std::fill(s.ranges.begin(), s.ranges.end(), std::numeric_limits<double>::quiet_NaN());
   trk.process(s);
@@ -94,7 +121,7 @@ TEST_CASE("Tracker: every range invalid gives an empty processed output") {
 }
 
 TEST_CASE("Tracker: a single-beam scan is processed without output") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   Scan s;
   s.range_max = 10.0;
   s.ranges = {2.0};
@@ -109,7 +136,7 @@ TEST_CASE("Tracker: a single-beam scan is processed without output") {
 }
 
 TEST_CASE("Tracker: a beam count change restarts the median history, tracks survive") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   for (int k = 0; k <= 5; ++k) trk.process(walker_scan(k));
   REQUIRE(trk.tracks().size() == 1);
   // Same scene with half the beams at twice the increment.
@@ -126,7 +153,7 @@ TEST_CASE("Tracker: a beam count change restarts the median history, tracks surv
 }
 
 TEST_CASE("Tracker: non-increasing stamps are rejected and change nothing") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   for (int k = 0; k <= 5; ++k) trk.process(walker_scan(k));
   const auto tracks_before = trk.tracks();
   Scan same = walker_scan(5);  // stamp 0.5 again
@@ -142,7 +169,7 @@ TEST_CASE("Tracker: non-increasing stamps are rejected and change nothing") {
 }
 
 TEST_CASE("Tracker: a NaN pose gives an empty output, never a crash") {
-  tracker::Tracker trk;
+  tracker::Tracker trk(short_chord_circles());
   for (int k = 0; k <= 3; ++k) trk.process(walker_scan(k));
   Scan s = walker_scan(4);
   s.sensor_pose.theta = std::numeric_limits<double>::quiet_NaN();
@@ -158,7 +185,7 @@ TEST_CASE("Tracker: a NaN pose gives an empty output, never a crash") {
 
 TEST_CASE("Tracker: causal and off median modes report without latency") {
   for (auto mode : {tracker::MedianMode::causal, tracker::MedianMode::off, tracker::MedianMode::spatial}) {
-    tracker::TrackerParams p;
+    tracker::TrackerParams p = short_chord_circles();
     p.preprocess.median_mode = mode;
     tracker::Tracker trk(p);
     const auto first = trk.process(walker_scan(0));
