@@ -25,18 +25,27 @@ void AsyncPngWriter::throw_if_failed_locked() {
 
 void AsyncPngWriter::submit(const std::filesystem::path& file, int width, int height,
                             const std::vector<std::uint8_t>& rgba) {
+  std::vector<std::uint8_t> copy = recycled_buffer();
+  copy.assign(rgba.begin(), rgba.end());
+  submit(file, width, height, std::move(copy));
+}
+
+void AsyncPngWriter::submit(const std::filesystem::path& file, int width, int height,
+                            std::vector<std::uint8_t>&& rgba) {
   std::unique_lock<std::mutex> lock(mutex_);
   changed_.wait(lock, [this] { return queue_.size() < max_pending_ || !error_.empty(); });
   throw_if_failed_locked();
-  Job job{file, width, height, {}};
-  if (!spare_.empty()) {
-    job.rgba = std::move(spare_.back());
-    spare_.pop_back();
-  }
-  job.rgba.assign(rgba.begin(), rgba.end());
-  queue_.push_back(std::move(job));
+  queue_.push_back(Job{file, width, height, std::move(rgba)});
   lock.unlock();
   changed_.notify_all();
+}
+
+std::vector<std::uint8_t> AsyncPngWriter::recycled_buffer() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (spare_.empty()) return {};
+  std::vector<std::uint8_t> buffer = std::move(spare_.back());
+  spare_.pop_back();
+  return buffer;
 }
 
 void AsyncPngWriter::drain() {

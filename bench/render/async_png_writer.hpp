@@ -1,7 +1,7 @@
 #pragma once
 /// PNG encoding on a background thread, so the trial and the renderer do not wait for
-/// zlib: submit() copies the frame into a pooled buffer and returns; a worker writes the
-/// files in submission order. Only files are written off-thread; no simulated value is
+/// it: submit() takes the frame (moved, or copied into a pooled buffer) and returns; a
+/// worker writes the files in submission order and recycles the buffers. Only files are written off-thread; no simulated value is
 /// touched, so trials keep their bits.
 #include <condition_variable>
 #include <cstdint>
@@ -29,6 +29,12 @@ class AsyncPngWriter {
   /// write's message, if an earlier frame failed.
   void submit(const std::filesystem::path& file, int width, int height,
               const std::vector<std::uint8_t>& rgba);
+  /// As above, queuing the buffer itself (no copy).
+  void submit(const std::filesystem::path& file, int width, int height,
+              std::vector<std::uint8_t>&& rgba);
+  /// The buffer of a frame already written, to draw a new frame into; empty when none is
+  /// free yet.
+  std::vector<std::uint8_t> recycled_buffer();
   /// Waits until every queued frame is written; throws the first failure as submit().
   void drain();
   /// Frames written so far.

@@ -132,7 +132,8 @@ Vec2 beam_end(const Scan& scan, std::size_t i, double r) {
 }
 
 /// Indices of the points to keep so that dropping the others moves the outline by at most
-/// `tolerance` (Douglas-Peucker). Keeps the first and last point.
+/// `tolerance` (Douglas-Peucker, distances to the kept segment). Keeps the first and last
+/// point.
 std::vector<std::size_t> simplify_outline(const std::vector<Vec2>& pts, double tolerance) {
   std::vector<std::size_t> keep;
   if (pts.size() <= 2) {
@@ -146,12 +147,14 @@ std::vector<std::size_t> simplify_outline(const std::vector<Vec2>& pts, double t
     const auto [a, b] = spans.back();
     spans.pop_back();
     const Vec2 d = pts[b] - pts[a];
-    const double len = d.norm();
+    const double len2 = d.squaredNorm();
     double worst = -1.0;
     std::size_t worst_i = a;
     for (std::size_t i = a + 1; i < b; ++i) {
+      // Distance to the segment, not its line: a path that turns back keeps its tip.
       const Vec2 w = pts[i] - pts[a];
-      const double dist = len > 0.0 ? std::abs(d.x() * w.y() - d.y() * w.x()) / len : w.norm();
+      const double t = len2 > 0.0 ? std::clamp(w.dot(d) / len2, 0.0, 1.0) : 0.0;
+      const double dist = (w - t * d).norm();
       if (dist > worst) {
         worst = dist;
         worst_i = i;
@@ -200,14 +203,35 @@ void draw_scan(const Painter& p, const Scan& scan, const RenderOptions& o) {
   }
 }
 
-void draw_scan_hits(const Scan& scan) {
+/// One 2 px dot per finite return. Neighbouring beams often end in the same pixel (at
+/// 800 x 600 over a 20 m map, 0.36 deg apart within 3 m); only the first return in each
+/// pixel of a run is drawn, which roughly halves the points llvmpipe has to set up.
+void draw_scan_hits(const Painter& p, const Scan& scan, const Vec2& view_min) {
   set_color(colors::scan_hit);
   glPointSize(2.0f);
   glBegin(GL_POINTS);
+  std::int64_t last_col = std::numeric_limits<std::int64_t>::min(), last_row = last_col;
   for (std::size_t i = 0; i < scan.size(); ++i) {
-    if (finite_range(scan, scan.ranges[i])) vertex(beam_end(scan, i, scan.ranges[i]));
+    if (!finite_range(scan, scan.ranges[i])) continue;
+    const Vec2 hit = beam_end(scan, i, scan.ranges[i]);
+    const auto col = static_cast<std::int64_t>(std::floor((hit.x() - view_min.x()) / p.m_per_px));
+    const auto row = static_cast<std::int64_t>(std::floor((hit.y() - view_min.y()) / p.m_per_px));
+    if (col == last_col && row == last_row) continue;
+    last_col = col;
+    last_row = row;
+    vertex(hit);
   }
   glEnd();
+}
+
+/// `pts` without the points that move the line by at most half a pixel: a trail or a
+/// path of hundreds of points draws as a few dozen wide-line segments.
+std::vector<Vec2> simplified_polyline(const std::vector<Vec2>& pts, double m_per_px) {
+  std::vector<Vec2> out;
+  const std::vector<std::size_t> keep = simplify_outline(pts, 0.5 * m_per_px);
+  out.reserve(keep.size());
+  for (std::size_t i : keep) out.push_back(pts[i]);
+  return out;
 }
 
 void draw_map(const Painter& p, const bench::MapView& map, const RenderOptions& o) {
@@ -374,6 +398,13 @@ FrameRenderer::FrameRenderer(const RenderOptions& options) : options_(options) {
     throw std::runtime_error("FrameRenderer: OSMesaMakeCurrent failed");
   }
   context_ = ctx;
+  bound_buffer_ = buffer_.data();
+}
+
+std::vector<std::uint8_t> FrameRenderer::exchange_buffer(std::vector<std::uint8_t> next) {
+  next.resize(buffer_.size());
+  std::swap(buffer_, next);
+  return next;
 }
 
 FrameRenderer::~FrameRenderer() {
@@ -403,9 +434,12 @@ std::optional<std::pair<int, int>> FrameRenderer::world_to_pixel(const Vec2& p) 
 
 void FrameRenderer::render(const bench::FrameSnapshot& s) {
   auto* ctx = static_cast<OSMesaContext>(context_);
-  if (OSMesaGetCurrentContext() != ctx && !OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, options_.width,
-                         options_.height)) {
-    throw std::runtime_error("FrameRenderer: OSMesaMakeCurrent failed");
+  if (OSMesaGetCurrentContext() != ctx || bound_buffer_ != buffer_.data()) {
+    if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, options_.width,
+                           options_.height)) {
+      throw std::runtime_error("FrameRenderer: OSMesaMakeCurrent failed");
+    }
+    bound_buffer_ = buffer_.data();
   }
   OSMesaPixelStore(OSMESA_Y_UP, 0);  // row 0 of the buffer is the top of the image
 
@@ -428,11 +462,13 @@ void FrameRenderer::render(const bench::FrameSnapshot& s) {
   glClear(GL_COLOR_BUFFER_BIT);
 
   if (s.scan) draw_scan(p, *s.scan, options_);
-  p.polyline(s.global_path, colors::global_path, options_.line_width_px);
-  p.polyline(s.robot_trail, colors::robot_trail, options_.line_width_px);
+  p.polyline(simplified_polyline(s.global_path, p.m_per_px), colors::global_path,
+             options_.line_width_px);
+  p.polyline(simplified_polyline(s.robot_trail, p.m_per_px), colors::robot_trail,
+             options_.line_width_px);
   if (s.map) draw_map(p, *s.map, options_);
   draw_agents(p, s.agents, options_);
-  if (s.scan && options_.draw_scan_hits) draw_scan_hits(*s.scan);
+  if (s.scan && options_.draw_scan_hits) draw_scan_hits(p, *s.scan, view_.min);
   draw_perceived(p, s.perceived, options_);
   draw_band(p, s.local_plan);
   draw_goals(p, s.goals);

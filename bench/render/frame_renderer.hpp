@@ -55,6 +55,10 @@ class FrameRenderer {
   int height() const { return options_.height; }
   /// RGBA, 4 bytes per pixel, rows top to bottom (row 0 is the top of the image).
   const std::vector<std::uint8_t>& rgba() const { return buffer_; }
+  /// Hands out the buffer holding the last frame and renders from now on into `next`
+  /// (resized to the frame size; its contents do not matter): a sink passes frames on
+  /// without copying them. rgba() is `next` until the next render().
+  std::vector<std::uint8_t> exchange_buffer(std::vector<std::uint8_t> next);
   /// The pixel at column x, row y (row 0 at the top).
   Rgba pixel(int x, int y) const;
   /// The world extent of the last frame (the requested extent widened to the aspect ratio).
@@ -69,6 +73,7 @@ class FrameRenderer {
   RenderOptions options_;
   std::vector<std::uint8_t> buffer_;
   void* context_ = nullptr;  // OSMesaContext, kept opaque so callers need no GL headers
+  const std::uint8_t* bound_buffer_ = nullptr;  // the buffer OSMesa draws into
   ViewBox view_;
   long frames_rendered_ = 0;
 };

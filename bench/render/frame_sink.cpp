@@ -77,22 +77,24 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
   }
   renderer_->render(snapshot);
   ++stats_.frames_rendered;
-  if (!options_.frames_dir.empty()) {
-    if (writer_) {
-      writer_->submit(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
-                      renderer_->rgba());
-    } else {
-      png_.write(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
-                 renderer_->rgba());
-      ++stats_.pngs_written;
-    }
-  }
   if (want_video_) {
     if (!video_) {
       video_ = std::make_unique<VideoPipe>(options_.video_file, renderer_->width(),
                                            renderer_->height(), options_.video_fps);
     }
     if (video_->write_frame(renderer_->rgba())) ++stats_.video_frames;
+  }
+  if (!options_.frames_dir.empty()) {
+    if (writer_) {
+      // The frame's buffer itself goes to the writer; the next frame is drawn into one the
+      // writer has finished with.
+      writer_->submit(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
+                      renderer_->exchange_buffer(writer_->recycled_buffer()));
+    } else {
+      png_.write(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
+                 renderer_->rgba());
+      ++stats_.pngs_written;
+    }
   }
 }
 

@@ -172,6 +172,22 @@ TEST_CASE("frame_renderer draws a realistic snapshot with every layer") {
   CHECK(r.pixel(leg->first, leg->second) == colors::person_leg);
 }
 
+TEST_CASE("frame_renderer simplifies long polylines but keeps a trail's turning point") {
+  // A trail of 201 points out along y = 1.05 to x = 9 and back to x = 5: simplified to
+  // half a pixel it is three points, and the tip at x = 9 must still be drawn, e.g. the
+  // pixel of (8.85, 1.05): column 88, row 10 - 1.05 -> 89 from the top (0.1 m per pixel).
+  const bench::MapView map = testing::wall_map();
+  bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
+  for (int k = 0; k <= 100; ++k) s.robot_trail.push_back(Vec2(1.0 + 0.08 * k, 1.05));
+  for (int k = 1; k <= 100; ++k) s.robot_trail.push_back(Vec2(9.0 - 0.04 * k, 1.05));
+  FrameRenderer r(testing::small_view_options());
+  r.render(s);
+  CHECK(r.pixel(88, 89) == colors::robot_trail);
+  CHECK(r.pixel(20, 89) == colors::robot_trail);
+  CHECK(r.pixel(92, 89) == colors::background);  // beyond the tip (x = 9.25)
+  CHECK(r.pixel(50, 80) == colors::background);  // 0.9 m off the line
+}
+
 TEST_CASE("frame_renderer fits the automatic view to the frame's aspect ratio") {
   // A 4 m x 2 m box on a 100 x 100 frame: y grows to 4 m around its middle (y = 1).
   const ViewBox v = fit_aspect(ViewBox{Vec2(0, 0), Vec2(4, 2)}, 100, 100);
