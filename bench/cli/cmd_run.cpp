@@ -1,5 +1,5 @@
 // `sidestep run SCENARIO.yaml [--method NAME] [--seed N] [--set key=value]... [--record FILE.jsonl]
-//                [--timing] [--frames DIR [--every N] [--size WxH] [--video FILE.mp4]]`:
+//                [--timing] [--frames DIR] [--video FILE.mp4] [--every N] [--size WxH]`:
 //   one trial, one JSON line on stdout. The wall time goes to stderr
 // (and into the JSON only with --timing), so the same seed prints the same line.
 #include <algorithm>
@@ -34,6 +34,7 @@ struct RunOptions {
   int every = 1;                  ///< --every N: every N-th control tick
   std::string size = "800x600";   ///< --size WxH
   std::string video;              ///< --video FILE.mp4 through ffmpeg, when installed
+  bool every_or_size_given = false;  ///< set from the parsed options: need --frames or --video
 };
 
 void add_run_options(CLI::App& cmd, RunOptions& o) {
@@ -47,10 +48,10 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
       ->allow_extra_args(false);
   cmd.add_option("--record", o.record, "write every control tick (pose, scan, ground truth) as JSON Lines");
   cmd.add_flag("--timing", o.timing, "include wall_time_s and the *_us_median timings in the JSON line");
-  CLI::Option* frames = cmd.add_option("--frames", o.frames, "render PNG frames (OSMesa, off-screen) into DIR");
-  cmd.add_option("--every", o.every, "with --frames: render every N-th control tick")->capture_default_str()->needs(frames);
-  cmd.add_option("--size", o.size, "with --frames: frame size WxH in pixels")->capture_default_str()->needs(frames);
-  cmd.add_option("--video", o.video, "with --frames: also encode FILE.mp4 with ffmpeg (if installed)")->needs(frames);
+  cmd.add_option("--frames", o.frames, "render PNG frames (OSMesa, off-screen) into DIR");
+  cmd.add_option("--video", o.video, "render and encode FILE.mp4 with ffmpeg (apt-get install ffmpeg)");
+  cmd.add_option("--every", o.every, "with --frames/--video: render every N-th control tick")->capture_default_str();
+  cmd.add_option("--size", o.size, "with --frames/--video: frame size WxH in pixels")->capture_default_str();
 }
 
 int run_one(const RunOptions& o) {
@@ -71,8 +72,13 @@ int run_one(const RunOptions& o) {
     recorder.emplace(o.record, o.scenario, o.method, o.seed);
     request.observer = recorder->observer();
   }
+  if (o.every_or_size_given && o.frames.empty() && o.video.empty()) {
+    throw InputError(describe_input_error("command line", 0, "--every/--size",
+                                          "needs --frames DIR or --video FILE.mp4",
+                                          "--every " + std::to_string(o.every) + " --size " + o.size));
+  }
   std::shared_ptr<render::FrameSink> frames;
-  if (!o.frames.empty()) {
+  if (!o.frames.empty() || !o.video.empty()) {
     render::FrameSinkOptions fo;
     fo.frames_dir = o.frames;
     fo.every = o.every;
@@ -85,7 +91,9 @@ int run_one(const RunOptions& o) {
   const bench::TrialResult result = bench::run_trial(request);
   if (frames) {
     frames->finish();
-    std::cerr << "frames: " << frames->stats().pngs_written << " PNG frames in " << o.frames << "\n";
+    if (!o.frames.empty()) {
+      std::cerr << "frames: " << frames->stats().pngs_written << " PNG frames in " << o.frames << "\n";
+    }
   }
   std::cout << bench::trial_result_json(result, o.scenario, o.timing).dump() << std::endl;
   std::cerr << "wall_time_s=" << result.wall_time_s << "\n";
@@ -98,7 +106,10 @@ void register_run_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "run one trial and print its result as one JSON line");
   add_run_options(*cmd, *options);
-  cmd->callback([options, &exit_code] { exit_code = run_one(*options); });
+  cmd->callback([cmd, options, &exit_code] {
+    options->every_or_size_given = cmd->count("--every") > 0 || cmd->count("--size") > 0;
+    exit_code = run_one(*options);
+  });
 }
 
 }  // namespace sidestep::cli

@@ -7,6 +7,7 @@
 #include "bench/frame_recorder.hpp"
 #include "bench/trial.hpp"
 #include "sim/scenario.hpp"
+#include "tests/render/video_probe.hpp"
 
 using namespace sidestep;
 
@@ -102,4 +103,41 @@ TEST_CASE("frame_recorder a trial without an observer never touches the renderer
     CHECK(fs::exists(dir4 / f));
   }
   CHECK(render::read_png(dir4 / "frame_000004.png").width == 80);
+}
+
+TEST_CASE("frame_recorder writes a short trial as an mp4 through ffmpeg") {
+  if (render::find_on_path("ffmpeg").empty()) {
+    WARN("skipped: ffmpeg is not on PATH (apt-get install ffmpeg)");
+    return;
+  }
+  const sim::Scenario s = open_scenario();
+  const auto dir = fresh_dir("video");
+  fs::create_directories(dir);
+  render::FrameSinkOptions o = small_sink(fs::path(), 2);  // video only, every 2nd tick
+  o.video_file = dir / "open.mp4";
+  o.video_fps = 5.0;
+  auto sink = std::make_shared<render::FrameSink>(o);
+  bench::TrialRequest req;
+  req.scenario = &s;
+  req.method = "direct";
+  const bench::TrialResult without = bench::run_trial(req);
+  req.observer = bench::frame_observer(sink);
+  const bench::TrialResult with = bench::run_trial(req);
+  sink->finish();
+  // Ticks 0..9, every 2nd: 0, 2, 4, 6, 8 -> 5 frames of 80 x 60 (even: no padding).
+  CHECK(sink->stats().video_frames == 5);
+  CHECK(with.path_length_m == without.path_length_m);
+  CHECK(with.min_clearance_m == without.min_clearance_m);
+  REQUIRE(fs::exists(o.video_file));
+  CHECK(render::testing::has_mp4_header(o.video_file));
+  const fs::path ffprobe = render::find_on_path("ffprobe");
+  if (ffprobe.empty()) {
+    WARN("ffprobe not on PATH: frame count and size of the mp4 not checked");
+    return;
+  }
+  const auto probe = render::testing::probe_video(ffprobe, o.video_file);
+  CHECK(probe.ok);
+  CHECK(probe.frames == 5);
+  CHECK(probe.width == 80);
+  CHECK(probe.height == 60);
 }

@@ -11,6 +11,7 @@
 #include "bench/render/frame_sink.hpp"
 #include "sim/input_error.hpp"
 #include "tests/render/scene_fixtures.hpp"
+#include "tests/render/video_probe.hpp"
 
 namespace sidestep::render {
 namespace {
@@ -167,6 +168,13 @@ TEST_CASE("frame_sink says clearly when ffmpeg is missing and keeps the PNG fram
   CHECK(sink.stats().pngs_written == 1);
   CHECK(sink.stats().video_frames == 0);
   CHECK_FALSE(fs::exists(dir / "out.mp4"));
+  // The pipe on its own says the same and swallows frames.
+  VideoPipe pipe(dir / "direct.mp4", 100, 100, 10.0);
+  CHECK_FALSE(pipe.is_open());
+  CHECK_THAT(pipe.status(), Catch::Contains("ffmpeg is not installed") &&
+                                Catch::Contains("direct.mp4"));
+  CHECK_FALSE(pipe.write_frame(std::vector<std::uint8_t>(100 * 100 * 4, 0)));
+  CHECK_FALSE(pipe.finish());
 }
 
 TEST_CASE("frame_sink pipes raw RGBA frames to ffmpeg") {
@@ -188,6 +196,46 @@ TEST_CASE("frame_sink pipes raw RGBA frames to ffmpeg") {
   // 4 frames x 100 x 100 px x 4 bytes = 160000 bytes of raw video.
   CHECK(fs::file_size(dir / "out.mp4") == 160000);
   CHECK_THAT(log.str(), Catch::Contains("wrote 4 frames"));
+}
+
+TEST_CASE("frame_sink writes a real mp4 through ffmpeg") {
+  if (find_on_path("ffmpeg").empty()) {
+    WARN("skipped: ffmpeg is not on PATH (apt-get install ffmpeg)");
+    return;
+  }
+  const auto dir = fresh_dir("real_video");
+  FrameSinkOptions o;  // video only: no PNG directory
+  o.render = testing::small_view_options();
+  o.render.width = 101;  // odd on both sides: ffmpeg pads to 102 x 76 for yuv420p
+  o.render.height = 75;
+  o.video_file = dir / "trial.mp4";
+  std::ostringstream log;
+  const bench::MapView map = testing::wall_map();
+  bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
+  {
+    FrameSink sink(o, &log);
+    for (int k = 0; k < 12; ++k) {
+      s.tick = k;
+      s.robot_pose.x = 1.0 + 0.5 * k;  // the robot drives along the wall
+      sink.consume(s);
+    }
+    sink.finish();
+    CHECK(sink.stats().video_frames == 12);
+    CHECK(sink.stats().pngs_written == 0);
+  }
+  CHECK_THAT(log.str(), Catch::Contains("wrote 12 frames to") && Catch::Contains("trial.mp4"));
+  REQUIRE(fs::exists(o.video_file));
+  CHECK(testing::has_mp4_header(o.video_file));
+  const fs::path ffprobe = find_on_path("ffprobe");
+  if (ffprobe.empty()) {
+    WARN("ffprobe not on PATH: frame count and size of the mp4 not checked");
+    return;
+  }
+  const testing::VideoProbe probe = testing::probe_video(ffprobe, o.video_file);
+  CHECK(probe.ok);
+  CHECK(probe.frames == 12);
+  CHECK(probe.width == 102);
+  CHECK(probe.height == 76);
 }
 
 TEST_CASE("frame_sink survives an ffmpeg that dies (no SIGPIPE crash)") {
