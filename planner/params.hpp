@@ -31,6 +31,19 @@ struct GlobalPlannerParams {
   int smoothing_iterations = 10;     ///< [1] fixed passes of Laplacian smoothing after pruning (own choice)
   double smoothing_weight = 0.25;    ///< [1] per pass: point moves this fraction toward its neighbours' mean
   double waypoint_spacing = 0.1;     ///< [m] output path resampled at this arc-length step
+  // --- global costmap obstacle layer (move_base global_costmap: StaticLayer + ObstacleLayer) ---
+  bool plan_with_sensed_obstacles = true;  ///< the trial's global planner plans over the known map PLUS the
+                                           ///< cells the lidar marked (planner/obstacle_layer.hpp), as
+                                           ///< move_base does with an obstacle layer in its global costmap
+                                           ///< (the common navigation config; the paper ran move_base). Same
+                                           ///< raw scan for every stack, so the comparison stays fair.
+                                           ///< false = known map only (the previous behaviour): the path then
+                                           ///< runs straight through new obstacles and the TEB starts every
+                                           ///< band in a local minimum (forest 20 trials: proposed 0 %,
+                                           ///< baseline 5 % with false; see bench/global_path.hpp)
+  double obstacle_range = 2.5;   ///< [m] costmap_2d ObstacleLayer obstacle_range, upstream 2.5: hits farther
+                                 ///< are not marked
+  double raytrace_range = 3.0;   ///< [m] costmap_2d raytrace_range, upstream 3.0: clearing ray length
 };
 
 /// Compact TEB (Rösmann et al.; teb_local_planner names).
@@ -53,6 +66,18 @@ struct TebParams {
                                     ///< pairs with its default "point" footprint (0.5 from the centre); here
                                     ///< the circular 0.177 m footprint is used, 0.177 + 0.25 ~ 0.43 m from the
                                     ///< centre; tracked circles already carry their own margin
+  bool narrow_passage_min_dist = true;  ///< ours (upstream has no such rule): a pose with static obstacles
+                                        ///< on both sides (within obstacle_association_cutoff_factor x
+                                        ///< min_obstacle_dist) asks only for the clearance h the passage's
+                                        ///< centre gives, max(0, min(min_obstacle_dist, h - penalty_epsilon)),
+                                        ///< instead of min_obstacle_dist from both walls. Without it a passage
+                                        ///< narrower than 2 (radius + min_obstacle_dist) = 0.854 m is a saddle
+                                        ///< that pushes every pose out along the band: the band hops the gap
+                                        ///< with one long edge and the robot stalls in front of it. The forest
+                                        ///< spawner guarantees only 0.45 m gaps; the largest clearance a grid
+                                        ///< path keeps through forest seeds is 0.05..0.25 m beyond the radius
+                                        ///< (median 0.15 m, 49 of 50 seeds below 0.25 m). Dynamic obstacles
+                                        ///< keep min_obstacle_dist. false = upstream
   double inflation_dist = 0.6;      ///< [m] inflation_dist, upstream 0.6
   double dynamic_obstacle_inflation_dist = 0.6;  ///< [m] upstream 0.6
   bool include_dynamic_obstacles = true;  ///< predict circles at c + v t_i; upstream default false (experimental),

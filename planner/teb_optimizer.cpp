@@ -130,29 +130,48 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
       const Vec2 heading(std::cos(pose.theta), std::sin(pose.theta));
       int left = -1, right = -1;
       double left_d = std::numeric_limits<double>::infinity(), right_d = left_d;
+      // Nearest static clearance on each side over every obstacle within the cutoff (the
+      // passage this pose is in), for narrow_passage_min_dist.
+      double near_left = left_d, near_right = left_d;
+      const std::size_t first_static = links_.size();
       for (int k = 0; k < m; ++k) {
         if (is_dynamic_circle(o, k, teb_.include_dynamic_obstacles)) {
           // EdgeDynamicObstacle: every pose against every dynamic obstacle at t_i
           // (skipped only when far beyond any penalty's reach).
           const double t = times[static_cast<std::size_t>(i)];
           const double d = flat_obstacle_distance(o, k, p, t, true).distance - robot_.radius;
-          if (d < std::max(cutoff_d, teb_.dynamic_obstacle_inflation_dist) + 1.0) links_.push_back({i, k, t, true});
+          if (d < std::max(cutoff_d, teb_.dynamic_obstacle_inflation_dist) + 1.0)
+            links_.push_back({i, k, t, true, min_d});
           continue;
         }
         const PointDistance pd = flat_obstacle_distance(o, k, p, 0.0, false);
         const double d = pd.distance - robot_.radius;
+        if (d >= cutoff_d) continue;
+        const Vec2 to_obstacle = -pd.gradient;
+        const double side = heading.x() * to_obstacle.y() - heading.y() * to_obstacle.x();
+        if (side >= 0.0) near_left = std::min(near_left, d); else near_right = std::min(near_right, d);
         if (d < force_d) {
-          links_.push_back({i, k, 0.0, false});
-        } else if (d < cutoff_d) {
+          links_.push_back({i, k, 0.0, false, min_d});
+        } else {
           // Nearest obstacle on each side of the heading (teb AddEdgesObstacles).
-          const Vec2 to_obstacle = -pd.gradient;
-          const double side = heading.x() * to_obstacle.y() - heading.y() * to_obstacle.x();
           if (side >= 0.0 && d < left_d) { left_d = d; left = k; }
           if (side < 0.0 && d < right_d) { right_d = d; right = k; }
         }
       }
-      if (left >= 0) links_.push_back({i, left, 0.0, false});
-      if (right >= 0) links_.push_back({i, right, 0.0, false});
+      if (left >= 0) links_.push_back({i, left, 0.0, false, min_d});
+      if (right >= 0) links_.push_back({i, right, 0.0, false, min_d});
+      if (teb_.narrow_passage_min_dist && std::isfinite(near_left) && std::isfinite(near_right)) {
+        // Between obstacles on both sides the best a pose can do is the passage's centre,
+        // clearance h = (left + right) / 2 (invariant to sliding across the passage). When h
+        // is below min_obstacle_dist + penalty_epsilon, asking for min_obstacle_dist on both
+        // sides makes the passage a saddle that expels every pose along the band, which then
+        // hops the gap with one long edge and stalls in front of it. Ask for what the centre
+        // gives instead (never below 0: a passage narrower than the footprint stays penalised).
+        const double h = 0.5 * (near_left + near_right);
+        const double passage_d = std::clamp(h - teb_.penalty_epsilon, 0.0, min_d);
+        for (std::size_t l = first_static; l < links_.size(); ++l)
+          if (!links_[l].dynamic) links_[l].min_dist = passage_d;
+      }
     }
   }
   // Via-points: each to the closest pose at or after the previous one's (teb AddEdgesViaPoints).
@@ -311,10 +330,10 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
       const double w_infl = l.dynamic ? teb_.weight_dynamic_obstacle_inflation : teb_.weight_inflation;
       const double infl = l.dynamic ? teb_.dynamic_obstacle_inflation_dist : teb_.inflation_dist;
       const int idx[2] = {pose_var(l.pose, 0), pose_var(l.pose, 1)};
-      if (d < teb_.min_obstacle_dist + eps) {
+      if (d < l.min_dist + eps) {
         const double sw = std::sqrt(w_min);
         const double J[2] = {-sw * pd.gradient.x(), -sw * pd.gradient.y()};
-        acc.row(kObstacle, sw * (teb_.min_obstacle_dist + eps - d), idx, J, 2);
+        acc.row(kObstacle, sw * (l.min_dist + eps - d), idx, J, 2);
       }
       if (d < infl) {
         const double sw = std::sqrt(w_infl);

@@ -59,7 +59,9 @@ class TebOptimizer {
                               std::vector<std::vector<double>>& jac);
 
  private:
-  struct ObstacleLink { int pose; int obstacle; double t; bool dynamic; };
+  /// min_dist: [m] the clearance this link's penalty asks for (min_obstacle_dist, or less in a
+  /// passage narrower than the band can clear at min_obstacle_dist, see narrow_passage_min_dist).
+  struct ObstacleLink { int pose; int obstacle; double t; bool dynamic; double min_dist; };
   struct ViaLink { int pose; Vec2 point; };
   struct Accum;
 

@@ -19,6 +19,7 @@ struct LoopResult {
   int cycles = 0;
   double max_v = 0.0, max_omega = 0.0, max_acc = 0.0, max_acc_omega = 0.0;
   double min_clearance = 1e9;  // footprint clearance to the obstacles (dynamic at sim time)
+  Vec2 final_position = Vec2::Zero();
 };
 
 /// Closed loop at 10 Hz with exact unicycle integration of the command.
@@ -45,6 +46,7 @@ LoopResult drive(TebPlanner& planner, RobotState state, const Vec2& goal, Obstac
       if (o.dynamic) o.center += o.velocity * dt;
     r.min_clearance = std::min(r.min_clearance, min_clearance(state.position, 0.177, obstacles, 0.0, false));
     r.cycles = k + 1;
+    r.final_position = state.position;
     if ((state.position - goal).norm() < goal_tol) {
       r.reached = true;
       break;
@@ -327,4 +329,61 @@ TEST_CASE("teb_planner is deterministic: same inputs, same bits") {
   CHECK(ra.cycles == rb.cycles);
   CHECK(ra.min_clearance == rb.min_clearance);
   CHECK(ra.max_acc == rb.max_acc);
+}
+
+TEST_CASE("teb_planner drives through a doorway narrower than 2 (radius + min_obstacle_dist)") {
+  // A wall x = 2.5 with a doorway y in (-0.33, 0.33): 0.66 m < 2 (0.177 + 0.25) = 0.854 m.
+  // At the doorway's centre the footprint clearance is h = 0.33 - 0.177 = 0.153 m, below
+  // min_obstacle_dist + penalty_epsilon = 0.30. With narrow_passage_min_dist each pose in the
+  // doorway asks only for h - 0.05 = 0.103 m, so the band stays centred: the robot reaches
+  // (5, 0) and its clearance stays near h (>= 0.14, 1.3 cm for the 10 Hz integration;
+  // measured 0.152).
+  ObstacleSet obs;
+  obs.segments.push_back({{2.5, 0.33}, {2.5, 3.0}});
+  obs.segments.push_back({{2.5, -0.33}, {2.5, -3.0}});
+  RobotState s;
+  s.position = {0.0, 0.03};
+  PlannerParams params;
+  params.teb.control_period = 0.1;
+  REQUIRE(params.teb.narrow_passage_min_dist);
+  TebPlanner planner(params);
+  const LoopResult r = drive(planner, s, {5.0, 0.0}, obs, 300);
+  CHECK(r.reached);
+  CHECK(r.min_clearance >= 0.14);
+}
+
+TEST_CASE("teb_optimizer narrow_passage_min_dist keeps poses in a doorway instead of hopping it") {
+  // The doorway above; one optimize() (4 outer loops) of the band initialised on the line
+  // (1.5, 0) -> (3.5, 0), poses every max_v dt_ref = 0.21 m. Upstream (false) asks 0.30 m from
+  // both jambs: a pose in the doorway is pushed out along the band (a saddle), so no inner pose
+  // stays within 0.25 m of x = 2.5 and the band crosses with one long edge (measured 0.65 m,
+  // nearest pose 0.30 m away). With the rule the spacing stays ~dt_ref apart (every edge
+  // <= 0.3 m; measured 0.25) and a pose sits in the doorway (within 0.15 m; measured 0.045).
+  ObstacleSet obs;
+  obs.segments.push_back({{2.5, 0.33}, {2.5, 3.0}});
+  obs.segments.push_back({{2.5, -0.33}, {2.5, -3.0}});
+  TebProblem problem;
+  problem.obstacles = &obs;
+  problem.start_v = 0.7;
+  auto optimized = [&](bool rule, double& max_edge, double& nearest_to_door) {
+    TebParams teb;
+    teb.narrow_passage_min_dist = rule;
+    const RobotLimits robot;
+    TebOptimizer optimizer(teb, robot);
+    Band band = init_band_along_path({{1.5, 0.0}, {3.5, 0.0}}, {1.5, 0.0, 0.0}, {3.5, 0.0, 0.0}, teb, robot);
+    optimizer.optimize(band, problem);
+    max_edge = 0.0;
+    nearest_to_door = 1e9;
+    for (std::size_t i = 0; i + 1 < band.size(); ++i)
+      max_edge = std::max(max_edge, (band.poses[i + 1].position() - band.poses[i].position()).norm());
+    for (std::size_t i = 1; i + 1 < band.size(); ++i)
+      nearest_to_door = std::min(nearest_to_door, std::abs(band.poses[i].x - 2.5));
+  };
+  double edge_upstream, door_upstream, edge_rule, door_rule;
+  optimized(false, edge_upstream, door_upstream);
+  optimized(true, edge_rule, door_rule);
+  CHECK(edge_upstream > 0.5);
+  CHECK(door_upstream > 0.25);
+  CHECK(edge_rule <= 0.3);
+  CHECK(door_rule < 0.15);
 }
