@@ -1,12 +1,19 @@
 #pragma once
-/// The trial's global planner: A* on the known map (planner::GlobalPlanner), replanned
-/// from the robot's estimated position at a fixed rate and whenever the goal changes, as
-/// ROS's global_planner does on a static map (planner_frequency). Counted in control
-/// ticks, never in wall time.
+/// The trial's global planner: A* replanned from the robot's estimated position at a fixed
+/// rate and whenever the goal changes, as ROS's global_planner does (planner_frequency).
+/// Counted in control ticks, never in wall time.
+///
+/// With planner::GlobalPlannerParams::plan_with_sensed_obstacles (default) it plans over a
+/// global costmap like move_base's: the known map (static layer) plus an obstacle layer the
+/// raw lidar scan marks and clears (planner/obstacle_layer.hpp). Every stack gets the same
+/// scan and so the same global path: the comparison between stacks stays fair. When no path
+/// exists through the sensed cells (a person stands in a doorway, the goal is hemmed in),
+/// the known-map path is used instead, as move_base's recovery clears its costmap.
 #include <cstdint>
 #include <vector>
 
 #include "planner/global_planner.hpp"
+#include "planner/obstacle_layer.hpp"
 #include "planner/types.hpp"
 
 namespace sidestep::bench {
@@ -18,9 +25,14 @@ struct GlobalPathParams {
 
 class GlobalPathProvider {
  public:
-  /// The known map is inflated by `robot_radius` [m] (costmap_2d inscribed radius).
+  /// The known map is inflated by `robot_radius` [m] (costmap_2d inscribed radius);
+  /// `planner_params` supplies everything else (its inflation_radius is replaced).
   GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
-                     const GlobalPathParams& params = {});
+                     const GlobalPathParams& params = {}, const planner::GlobalPlannerParams& planner_params = {});
+
+  /// One scan into the obstacle layer (world frame: sensor position, returned beams' end
+  /// points). Ignored unless plan_with_sensed_obstacles.
+  void observe(const planner::Vec2& sensor_origin, const std::vector<planner::Vec2>& hits);
 
   /// The path from `position` to `goal` for this control tick. When A* fails (the robot
   /// is pushed into the inflated zone, the goal is blocked), the last good path for the
@@ -28,16 +40,23 @@ class GlobalPathProvider {
   const std::vector<planner::Vec2>& path(std::int64_t control_tick, const planner::Vec2& position,
                                          const planner::Vec2& goal);
 
-  int failures() const { return failures_; }  ///< A* calls that returned no path
+  int failures() const { return failures_; }  ///< replans that returned no path at all
+  /// Replans whose path had to ignore the sensed cells (none through them).
+  int sensed_fallbacks() const { return sensed_fallbacks_; }
+  bool uses_sensed_obstacles() const { return use_sensed_; }
 
  private:
-  planner::GlobalPlanner planner_;
+  planner::GlobalPlanner known_;   ///< known map only, cached goal field
+  planner::GlobalPlanner sensed_;  ///< known map + obstacle layer, A* per replan
+  planner::ObstacleLayer layer_;
+  bool use_sensed_;
   GlobalPathParams params_;
   std::vector<planner::Vec2> path_;
   planner::Vec2 goal_ = planner::Vec2::Constant(1e300);
   std::int64_t last_plan_tick_ = -1;
   bool have_path_ = false;
   int failures_ = 0;
+  int sensed_fallbacks_ = 0;
 };
 
 /// A straight segment from `start` to `goal` sampled every `step` [m].

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "bench/global_path.hpp"
+#include "bench/stack_baseline.hpp"
 #include "bench/trial_mot.hpp"
 #include "sim/input_error.hpp"
 #include "sim/world.hpp"
@@ -144,7 +145,9 @@ TrialResult run_trial(const TrialRequest& request) {
   ctx.max_acc_omega = scenario.robot.max_acc_omega;
   ctx.control_period = world.control_period();
   Stack stack = registry.make(request.method, ctx);
-  GlobalPathProvider global_planner(grid, scenario.robot.radius);
+  const planner::GlobalPlannerParams global_params;
+  GlobalPathProvider global_planner(grid, scenario.robot.radius, GlobalPathParams{}, global_params);
+  std::vector<Vec2> layer_hits, layer_no_returns;
   const bool score_tracks = stack.perception && stack.perception->tracks_obstacles();
   TrialMotScorer mot;
 
@@ -191,6 +194,10 @@ TrialResult run_trial(const TrialRequest& request) {
     world.scan_into(scan);
     const Pose2 estimate = world.estimated_pose();
     scan.sensor_pose = estimate;  // the stack sees the scan where it believes the robot is
+    if (global_planner.uses_sensed_obstacles()) {  // the global costmap's obstacle layer, same for every stack
+      scan_end_points(scan, global_params.raytrace_range, layer_hits, layer_no_returns);
+      global_planner.observe(Vec2(estimate.x, estimate.y), layer_hits);
+    }
 
     planner::ObstacleSet obstacles;
     if (stack.perception) {

@@ -51,10 +51,55 @@ GlobalPlanner::GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams
     }
   }
   const std::size_t n = static_cast<std::size_t>(w) * h;
+  known_occupied_ = map_.occupied;
+  known_dist_ = dist_;
+  is_touched_.assign(n, 0);
   g_.assign(n, 0.0);
   parent_.assign(n, -1);
   stamp_.assign(n, 0u);
   closed_.assign(n, 0);
+}
+
+void GlobalPlanner::stamp_distances(int ix, int iy) {
+  // The disc of exact distances the constructor stamps around a boundary cell.
+  const int w = map_.width;
+  const double res = map_.resolution;
+  const int rc = static_cast<int>(std::ceil(cap_ / res));
+  for (int dy = -rc; dy <= rc; ++dy) {
+    for (int dx = -rc; dx <= rc; ++dx) {
+      const int jx = ix + dx, jy = iy + dy;
+      if (!map_.in_bounds(jx, jy)) continue;
+      const float d = static_cast<float>(std::sqrt(double(dx * dx + dy * dy)) * res);
+      const std::size_t j = static_cast<std::size_t>(jy) * w + jx;
+      if (d < dist_[j]) {
+        if (!is_touched_[j]) {
+          is_touched_[j] = 1;
+          touched_.push_back(static_cast<int>(j));
+        }
+        dist_[j] = d;
+      }
+    }
+  }
+}
+
+void GlobalPlanner::set_sensed_cells(const std::vector<int>& cells) {
+  // Undo the previous set, then stamp the new one. Every sensed cell is treated as a
+  // boundary cell (scan hits are outlines); stamping is order-independent (a minimum).
+  for (int j : touched_) {
+    dist_[static_cast<std::size_t>(j)] = known_dist_[static_cast<std::size_t>(j)];
+    is_touched_[static_cast<std::size_t>(j)] = 0;
+  }
+  touched_.clear();
+  for (int j : sensed_) map_.occupied[static_cast<std::size_t>(j)] = known_occupied_[static_cast<std::size_t>(j)];
+  sensed_.clear();
+  const int n = map_.width * map_.height;
+  for (int j : cells) {
+    if (j < 0 || j >= n || map_.occupied[static_cast<std::size_t>(j)]) continue;
+    map_.occupied[static_cast<std::size_t>(j)] = 1;
+    sensed_.push_back(j);
+    stamp_distances(j % map_.width, j / map_.width);
+  }
+  field_goal_ = -1;  // the cost-to-go field was computed on the old costs
 }
 
 double GlobalPlanner::obstacle_distance(int ix, int iy) const {
@@ -99,7 +144,15 @@ GlobalPlanStatus GlobalPlanner::end_cells(const Vec2& start, const Vec2& goal, i
   return GlobalPlanStatus::ok;
 }
 
-GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
+GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) { return astar(start, goal, nullptr); }
+
+GlobalPlanResult GlobalPlanner::plan_guided(const Vec2& start, const Vec2& goal, const std::vector<double>& lower_bound) {
+  if (lower_bound.size() != static_cast<std::size_t>(map_.width) * static_cast<std::size_t>(map_.height))
+    return astar(start, goal, nullptr);  // not this map's field: plain octile A*
+  return astar(start, goal, &lower_bound);
+}
+
+GlobalPlanResult GlobalPlanner::astar(const Vec2& start, const Vec2& goal, const std::vector<double>* lower_bound) {
   GlobalPlanResult out;
   int sx, sy, gx, gy;
   out.status = end_cells(start, goal, sx, sy, gx, gy);
@@ -112,6 +165,7 @@ GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
     generation_ = 1;
   }
   auto heuristic = [&](int ix, int iy) {
+    if (lower_bound) return (*lower_bound)[static_cast<std::size_t>(iy) * w + ix];
     const double dx = std::abs(ix - gx), dy = std::abs(iy - gy);
     return res * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
@@ -148,6 +202,7 @@ GlobalPlanResult GlobalPlanner::plan(const Vec2& start, const Vec2& goal) {
       g_[j] = g_new;
       parent_[j] = idx;
       const double hj = heuristic(jx, jy);
+      if (!std::isfinite(hj)) continue;  // no way to the goal from there even without sensed cells
       open.emplace(g_new + hj, hj, j);
     }
   }

@@ -2,6 +2,7 @@
 /// Global planner: A* (8-connected) on the known occupancy grid inflated by the robot
 /// radius, with a clearance cost near walls, line-of-sight pruning, resampling and
 /// Laplacian smoothing. Mirrors ROS global_planner (use_dijkstra=false) on a static map.
+#include <cstdint>
 #include <vector>
 
 #include "planner/params.hpp"
@@ -31,10 +32,26 @@ class GlobalPlanner {
   explicit GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams& params = {});
   /// A* from start to goal (8-connected, octile heuristic), then prune, resample, smooth.
   GlobalPlanResult plan(const Vec2& start, const Vec2& goal);
+  /// The same A* guided by `lower_bound`: per cell a cost-to-go that never exceeds this
+  /// planner's (the goal field of a planner on the same map WITHOUT sensed cells: adding
+  /// obstacles only removes edges and raises step costs, so it is admissible). Cells where
+  /// it is +inf cannot reach the goal. Far fewer expansions than octile distance on a
+  /// winding map; same path cost. `lower_bound` must have one entry per map cell.
+  GlobalPlanResult plan_guided(const Vec2& start, const Vec2& goal, const std::vector<double>& lower_bound);
   /// Same costs and result quality for 1 Hz replanning toward one goal: the first call for
   /// a goal cell runs Dijkstra from the goal over the map (a navfn-style cost-to-go field,
   /// cached); later calls only walk the field from the start (microseconds).
   GlobalPlanResult plan_with_goal_field(const Vec2& start, const Vec2& goal);
+  /// The cached cost-to-go field of the last plan_with_goal_field() goal (empty before).
+  const std::vector<double>& goal_field() const { return field_cost_; }
+
+  /// Extra occupied cells on top of the known map (a global costmap's obstacle layer,
+  /// planner/obstacle_layer.hpp), replacing the previous set: distances around the old and
+  /// new cells are recomputed (only within the cost cap), the cached goal field is dropped.
+  /// `cells` are indices iy * width + ix of map(); out-of-range indices are ignored.
+  void set_sensed_cells(const std::vector<int>& cells);
+  /// Number of sensed cells in effect (known-map cells among them do not count).
+  int sensed_cell_count() const { return static_cast<int>(sensed_.size()); }
 
   /// [m] distance from cell (ix, iy) to the nearest occupied cell (capped).
   double obstacle_distance(int ix, int iy) const;
@@ -51,10 +68,18 @@ class GlobalPlanner {
   std::vector<Vec2> resample_and_smooth(const std::vector<Vec2>& pruned) const;
   bool edge_allowed(int from_ix, int from_iy, int k) const;
   double step_cost(int to_idx, int k) const;
+  GlobalPlanResult astar(const Vec2& start, const Vec2& goal, const std::vector<double>* lower_bound);
   GlobalPlanResult finish(const std::vector<Vec2>& raw_cells, const Vec2& start, const Vec2& goal, int expanded) const;
+
+  void stamp_distances(int ix, int iy);
 
   OccupancyGrid map_;
   GlobalPlannerParams params_;
+  std::vector<std::uint8_t> known_occupied_;  ///< map_.occupied before any sensed cells
+  std::vector<float> known_dist_;             ///< dist_ before any sensed cells
+  std::vector<int> sensed_;                   ///< sensed cells now marked in map_.occupied
+  std::vector<int> touched_;                  ///< cells whose dist_ differs from known_dist_
+  std::vector<unsigned char> is_touched_;
   std::vector<float> dist_;  ///< [m] to nearest occupied cell, capped at cap_
   double cap_ = 0.0;
   std::vector<double> g_;

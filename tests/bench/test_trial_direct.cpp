@@ -94,3 +94,34 @@ TEST_CASE("trial_direct observer sees every control tick") {
   bench::run_trial(req);
   CHECK(ticks == 20);  // 2 s at 10 Hz: ticks 0..19, the limit ends it at tick 20
 }
+
+TEST_CASE("trial_direct global path goes round an obstacle the lidar sees and the known map lacks") {
+  // A spawned disc r 0.4 at (2.5, 0) (new: not in the known map) on the straight line from
+  // the start (0, 0) to the goal (6, 0). Its near rim is 2.1 m away, within the obstacle
+  // layer's obstacle_range 2.5 m, so the first scan marks it and the tick-0 path (planned
+  // after that scan) bends round it: at x = 2.5 the path keeps at least the disc radius plus
+  // the inflation 0.177 m = 0.577 m from its centre (cells: allow 0.05 m).
+  const std::string text =
+      "map:\n"
+      "  bounds: {min: [-2, -4], max: [8, 4]}\n"
+      "  walls: [[[-1, -3], [7, -3], [7, 3], [-1, 3], [-1, -3]]]\n"
+      "robot: {start: [0, 0, 0]}\n"
+      "goals: {points: [[6, 0]]}\n"
+      "time_limit_s: 1\n"
+      "randomization:\n"
+      "  spawn: [{name: one, min: [2.5, 0], max: [2.5, 0], count: 1, circle_fraction: 1.0,\n"
+      "           radius: [0.4, 0.4], side: [0.3, 0.3]}]\n";
+  const sim::Scenario s = sim::parse_scenario(text, "sensed.yaml");
+  std::vector<planner::Vec2> first_path;
+  bench::TrialRequest req;
+  req.scenario = &s;
+  req.observer = [&](const bench::FrameSnapshot& snap) {
+    if (snap.tick == 0) first_path = snap.global_path;
+  };
+  bench::run_trial(req);
+  REQUIRE(first_path.size() > 2);
+  double closest = 1e9;
+  for (const planner::Vec2& q : first_path) closest = std::min(closest, (q - planner::Vec2(2.5, 0.0)).norm());
+  CHECK(closest >= 0.577 - 0.05);
+  CHECK(first_path.back().isApprox(planner::Vec2(6.0, 0.0)));
+}
