@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -376,6 +377,10 @@ ViewBox fit_aspect(const ViewBox& box, int width, int height) {
   return out;
 }
 
+void default_rasterizer_threads(int threads) {
+  if (threads >= 0) ::setenv("LP_NUM_THREADS", std::to_string(threads).c_str(), 0);
+}
+
 FrameRenderer::FrameRenderer(const RenderOptions& options) : options_(options) {
   if (options_.width <= 0 || options_.height <= 0 || options_.width > 8192 ||
       options_.height > 8192) {
@@ -390,6 +395,7 @@ FrameRenderer::FrameRenderer(const RenderOptions& options) : options_(options) {
   // but only set once something renders; it changes no computed value.
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
+  default_rasterizer_threads(options_.rasterizer_threads);
   OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (!ctx) throw std::runtime_error("FrameRenderer: OSMesaCreateContextExt failed");
   if (!OSMesaMakeCurrent(ctx, buffer_.data(), GL_UNSIGNED_BYTE, options_.width,

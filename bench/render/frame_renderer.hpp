@@ -35,7 +35,18 @@ struct RenderOptions {
   double velocity_arrow_s = 1.0;   ///< [s] a track's arrow is its velocity times this
   int label_cell_px = 2;           ///< [px] side of one cell of the 3x5 digit font
   bool draw_clock = true;          ///< sim time in the top-left corner
+  /// llvmpipe rasterizer threads (its LP_NUM_THREADS) when the process makes its first
+  /// context, unless the environment already sets it; -1: llvmpipe's default, one per
+  /// core. 0 draws in the calling thread: on 2 shared cores handing each frame to 2
+  /// threads cost more CPU (0.87 against 0.75 ms per 800x600 frame) than it saved, and a
+  /// FrameSink already draws on its own thread.
+  int rasterizer_threads = 0;
 };
+
+/// Sets LP_NUM_THREADS to `threads` unless it is set or `threads` < 0. llvmpipe reads it
+/// once, at the process's first context; call it before that, and before other threads
+/// might read the environment.
+void default_rasterizer_threads(int threads);
 
 /// One OSMesa context and RGBA buffer of a fixed size, created once and reused for every
 /// frame. Not copyable; use one per thread.

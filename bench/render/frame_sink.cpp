@@ -1,6 +1,8 @@
 #include "bench/render/frame_sink.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 #include <ostream>
 #include <system_error>
 
@@ -27,6 +29,10 @@ FrameSink::FrameSink(FrameSinkOptions options, std::ostream* log)
                                             options_.frames_dir.string()));
     }
   }
+  // Here, on the caller's thread, before the render thread exists.
+  if (!options_.frames_dir.empty() || !options_.video_file.empty()) {
+    default_rasterizer_threads(options_.render.rasterizer_threads);
+  }
   if (!options_.video_file.empty()) {
     if (find_on_path("ffmpeg").empty()) {
       if (log_) {
@@ -52,6 +58,7 @@ FrameSink::~FrameSink() {
 }
 
 FrameSinkStats FrameSink::stats() const {
+  std::lock_guard<std::mutex> lock(mutex_);
   FrameSinkStats s = stats_;
   if (writer_) s.pngs_written = writer_->written();
   return s;
@@ -63,27 +70,88 @@ std::filesystem::path FrameSink::frame_path(std::int64_t tick) const {
   return options_.frames_dir / name;
 }
 
+void FrameSink::throw_if_failed() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!error_.empty()) throw std::runtime_error(error_);
+}
+
 void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
-  const bool due = stats_.snapshots_seen % options_.every == 0;
-  ++stats_.snapshots_seen;
+  bool due = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    due = stats_.snapshots_seen % options_.every == 0;
+    ++stats_.snapshots_seen;
+  }
   if (!due || finished_) return;
   if (options_.frames_dir.empty() && !want_video_) return;
+  if (!options_.background_render) {
+    draw_and_write(snapshot);
+    return;
+  }
+  OwnedSnapshot owned{snapshot, std::nullopt, std::nullopt};
+  if (snapshot.map) owned.snapshot.map = &owned.map.emplace(*snapshot.map);
+  if (snapshot.scan) owned.snapshot.scan = &owned.scan.emplace(*snapshot.scan);
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (!render_thread_.joinable()) render_thread_ = std::thread([this] { render_loop(); });
+  const auto max_pending = static_cast<std::size_t>(std::max(1, options_.max_pending_snapshots));
+  changed_.wait(lock, [&] { return pending_.size() < max_pending || !error_.empty(); });
+  if (!error_.empty()) throw std::runtime_error(error_);
+  pending_.push_back(std::move(owned));
+  // The copies moved with their optionals: point the snapshot at them again.
+  OwnedSnapshot& queued = pending_.back();
+  if (queued.map) queued.snapshot.map = &*queued.map;
+  if (queued.scan) queued.snapshot.scan = &*queued.scan;
+  lock.unlock();
+  changed_.notify_all();
+}
+
+void FrameSink::render_loop() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [this] { return !pending_.empty() || stopping_; });
+    if (pending_.empty()) return;  // stopping and drained
+    OwnedSnapshot job = std::move(pending_.front());
+    pending_.pop_front();
+    if (job.map) job.snapshot.map = &*job.map;
+    if (job.scan) job.snapshot.scan = &*job.scan;
+    rendering_ = true;
+    const bool failed = !error_.empty();
+    lock.unlock();
+    std::string failure;
+    if (!failed) {  // after a failure the remaining snapshots are dropped
+      try {
+        draw_and_write(job.snapshot);
+      } catch (const std::exception& e) {
+        failure = e.what();
+      }
+    }
+    lock.lock();
+    rendering_ = false;
+    if (!failure.empty() && error_.empty()) error_ = failure;
+    changed_.notify_all();
+  }
+}
+
+void FrameSink::draw_and_write(const bench::FrameSnapshot& snapshot) {
   if (!renderer_) {
-    renderer_ = std::make_unique<FrameRenderer>(options_.render);
+    auto renderer = std::make_unique<FrameRenderer>(options_.render);
+    std::lock_guard<std::mutex> lock(mutex_);
+    renderer_ = std::move(renderer);
     stats_.renderer_created = true;
     if (options_.background_png && !options_.frames_dir.empty()) {
       writer_ = std::make_unique<AsyncPngWriter>(options_.png);
     }
   }
   renderer_->render(snapshot);
-  ++stats_.frames_rendered;
+  bool video_frame = false;
   if (want_video_) {
     if (!video_) {
       video_ = std::make_unique<VideoPipe>(options_.video_file, renderer_->width(),
                                            renderer_->height(), options_.video_fps);
     }
-    if (video_->write_frame(renderer_->rgba())) ++stats_.video_frames;
+    video_frame = video_->write_frame(renderer_->rgba());
   }
+  bool png_written = false;
   if (!options_.frames_dir.empty()) {
     if (writer_) {
       // The frame's buffer itself goes to the writer; the next frame is drawn into one the
@@ -93,19 +161,34 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
     } else {
       png_.write(frame_path(snapshot.tick), renderer_->width(), renderer_->height(),
                  renderer_->rgba());
-      ++stats_.pngs_written;
+      png_written = true;
     }
   }
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.frames_rendered;
+  if (video_frame) ++stats_.video_frames;
+  if (png_written) ++stats_.pngs_written;
+}
+
+void FrameSink::stop_render_thread() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  changed_.notify_all();
+  if (render_thread_.joinable()) render_thread_.join();
 }
 
 void FrameSink::finish() {
   if (finished_) return;
   finished_ = true;
+  stop_render_thread();  // draws what is queued first
   if (video_) {
     video_->finish();
     if (log_) *log_ << "sidestep: " << video_->status() << "\n";
   }
   if (writer_) writer_->drain();
+  throw_if_failed();
 }
 
 std::pair<int, int> parse_frame_size(const std::string& text, const std::string& option) {

@@ -1,13 +1,19 @@
 #pragma once
 /// Turns a stream of snapshots into PNG frames (DIR/frame_TTTTTT.png, TTTTTT = the
 /// snapshot's tick) and, optionally, a video through ffmpeg. Nothing is created before
-/// the first frame is due: no GL context, no ffmpeg process; a sink that is never fed
-/// costs nothing.
+/// the first frame is due: no thread, no GL context, no ffmpeg process; a sink that is
+/// never fed costs nothing. By default a due snapshot is copied and drawn on a render
+/// thread, so the trial runs on while llvmpipe draws; only pixels and files are made
+/// there, no simulated value is touched, so trials keep their bits.
+#include <condition_variable>
+#include <deque>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <utility>
 
 #include "bench/render/async_png_writer.hpp"
@@ -24,6 +30,8 @@ struct FrameSinkOptions {
   RenderOptions render;              ///< frame size and what to draw
   PngOptions png;                    ///< compression (fast by default)
   bool background_png = true;        ///< encode PNGs on a worker thread (files only)
+  bool background_render = true;     ///< draw on a render thread (snapshots are copied)
+  int max_pending_snapshots = 4;     ///< with background_render: queued before consume() waits
   std::filesystem::path video_file;  ///< e.g. run.mp4; empty: no video
   double video_fps = 10.0;           ///< [1/s] playback rate; 10 / every is real time at 10 Hz
 };
@@ -47,7 +55,9 @@ class FrameSink {
   FrameSink(const FrameSink&) = delete;
   FrameSink& operator=(const FrameSink&) = delete;
 
-  /// Counts the snapshot; renders and writes it if it is due.
+  /// Counts the snapshot; renders and writes it if it is due (with background_render:
+  /// copies it for the render thread). Throws std::runtime_error with the first failure
+  /// of an earlier frame.
   void consume(const bench::FrameSnapshot& snapshot);
   /// Waits for the queued PNGs, closes the video (waits for ffmpeg) and reports the
   /// video's fate on `log`. Idempotent. Throws std::runtime_error naming the file if a PNG
@@ -60,15 +70,34 @@ class FrameSink {
   std::filesystem::path frame_path(std::int64_t tick) const;
 
  private:
+  /// A due snapshot with its own copies of what FrameSnapshot points to.
+  struct OwnedSnapshot {
+    bench::FrameSnapshot snapshot;
+    std::optional<bench::MapView> map;
+    std::optional<Scan> scan;
+  };
+  /// Renders `snapshot` and hands the frame to the PNG writer and the video.
+  void draw_and_write(const bench::FrameSnapshot& snapshot);
+  void render_loop();
+  void stop_render_thread();
+  void throw_if_failed();
+
   FrameSinkOptions options_;
   std::ostream* log_;
   bool want_video_ = false;
   bool finished_ = false;
-  std::unique_ptr<FrameRenderer> renderer_;
+  std::unique_ptr<FrameRenderer> renderer_;  // used by the render thread only, while it runs
   PngEncoder png_;                          // background_png == false
   std::unique_ptr<AsyncPngWriter> writer_;  // background_png == true, made with the renderer
   std::unique_ptr<VideoPipe> video_;
+  mutable std::mutex mutex_;                // guards what follows
+  std::condition_variable changed_;
   FrameSinkStats stats_;
+  std::deque<OwnedSnapshot> pending_;
+  bool rendering_ = false;                  // the render thread is drawing a frame
+  bool stopping_ = false;
+  std::string error_;                       // the first failure on the render thread
+  std::thread render_thread_;               // background_render, started at the first due frame
 };
 
 /// Parses "WxH" (e.g. "800x600", 16..8192 per side) for `--size`. Throws

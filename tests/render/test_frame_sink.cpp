@@ -99,25 +99,38 @@ TEST_CASE("frame_sink renders every N-th snapshot into frame_TICK.png") {
   CHECK(Rgba{img.rgba[i], img.rgba[i + 1], img.rgba[i + 2], img.rgba[i + 3]} == colors::robot);
 }
 
-TEST_CASE("frame_sink writes the same files with and without the background writer") {
+TEST_CASE("frame_sink writes the same files with and without the background threads") {
+  // Four ways: render thread on/off x PNG writer thread on/off; the decoded frames must
+  // be identical, and differ from frame to frame (the robot moves).
   const bench::MapView map = testing::wall_map();
-  bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
-  std::vector<std::vector<std::uint8_t>> decoded[2];
-  for (int background = 0; background < 2; ++background) {
-    const auto dir = fresh_dir(background ? "bg" : "fg");
+  Scan scan;  // the render thread draws from its own copy of the scan and the map
+  scan.angle_min = -1.0;
+  scan.angle_increment = 0.1;
+  scan.range_min = 0.05;
+  scan.range_max = 20.0;
+  scan.ranges.assign(21, 1.5);
+  std::vector<std::vector<std::vector<std::uint8_t>>> decoded;
+  for (int way = 0; way < 4; ++way) {
+    const auto dir = fresh_dir("ways" + std::to_string(way));
     FrameSinkOptions o = small_options(dir);
-    o.background_png = background == 1;
+    o.background_png = (way & 1) != 0;
+    o.background_render = (way & 2) != 0;
     FrameSink sink(o);
+    bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
+    s.scan = &scan;
     for (int k = 0; k < 5; ++k) {
       s.tick = k;
       s.robot_pose.x = 2.0 + k;  // a different frame each time
+      scan.sensor_pose = s.robot_pose;
       sink.consume(s);
     }
     sink.finish();
     CHECK(sink.stats().pngs_written == 5);
-    for (int k = 0; k < 5; ++k) decoded[background].push_back(read_png(sink.frame_path(k)).rgba);
+    CHECK(sink.stats().frames_rendered == 5);
+    decoded.emplace_back();
+    for (int k = 0; k < 5; ++k) decoded.back().push_back(read_png(sink.frame_path(k)).rgba);
   }
-  CHECK(decoded[0] == decoded[1]);
+  for (int way = 1; way < 4; ++way) CHECK(decoded[static_cast<std::size_t>(way)] == decoded[0]);
   CHECK(decoded[0][0] != decoded[0][1]);
 }
 
