@@ -37,10 +37,12 @@ struct GlobalPlannerParams {
                                            ///< move_base does with an obstacle layer in its global costmap
                                            ///< (the common navigation config; the paper ran move_base). Same
                                            ///< raw scan for every stack, so the comparison stays fair.
-                                           ///< false = known map only (the previous behaviour): the path then
-                                           ///< runs straight through new obstacles and the TEB starts every
-                                           ///< band in a local minimum (forest 20 trials: proposed 0 %,
-                                           ///< baseline 5 % with false; see bench/global_path.hpp)
+                                           ///< false = known map only (the previous behaviour): the path runs
+                                           ///< straight through new obstacles and every band starts there.
+                                           ///< Measured (20 trials, narrow_passage_min_dist on, tracker of
+                                           ///< 12c79bf): forest proposed 25 % -> 50 %, baseline 95 % -> 100 %;
+                                           ///< zshape6 100/100 % -> 95/100 %, person 55/100 % -> 55/100 %
+                                           ///< (proposed/baseline): it helps in clutter, elsewhere within noise
   double obstacle_range = 2.5;   ///< [m] costmap_2d ObstacleLayer obstacle_range, upstream 2.5: hits farther
                                  ///< are not marked
   double raytrace_range = 3.0;   ///< [m] costmap_2d raytrace_range, upstream 3.0: clearing ray length
@@ -77,7 +79,14 @@ struct TebParams {
                                         ///< spawner guarantees only 0.45 m gaps; the largest clearance a grid
                                         ///< path keeps through forest seeds is 0.05..0.25 m beyond the radius
                                         ///< (median 0.15 m, 49 of 50 seeds below 0.25 m). Dynamic obstacles
-                                        ///< keep min_obstacle_dist. false = upstream
+                                        ///< keep min_obstacle_dist. false = upstream. Measured (20 trials,
+                                        ///< with plan_with_sensed_obstacles, tracker of 12c79bf): forest
+                                        ///< proposed 0 % -> 50 %, baseline 5 % -> 100 %; zshape6 75/90 % ->
+                                        ///< 95/100 %; zshape3 100/100 %; person 65/100 % -> 55..75/95..100 %
+                                        ///< (two runs differing only in A* ties); headon baseline 44 -> 52 %.
+                                        ///< Lowering min_obstacle_dist to 0.1 m instead also opened the forest
+                                        ///< (baseline 100 %, proposed 65 %) but cost the person study
+                                        ///< (proposed 25 %, baseline 65 %: the walker came too close)
   double inflation_dist = 0.6;      ///< [m] inflation_dist, upstream 0.6
   double dynamic_obstacle_inflation_dist = 0.6;  ///< [m] upstream 0.6
   bool include_dynamic_obstacles = true;  ///< predict circles at c + v t_i; upstream default false (experimental),
