@@ -1,15 +1,25 @@
 // Rendering speed: one 800x600 frame of a realistic snapshot (Z map, 751 beams, people,
-// tracks, band), with and without writing the PNG.
-// Run: build/sidestep_bench --benchmark_filter=BM_Render
+// tracks, band), with and without writing the PNG; and the ratio: a whole 30 s
+// trial (zshape6, proposed, seed 1: 300 control ticks, a timeout) with and without a PNG
+// frame of every tick, exactly what `sidestep run scenarios/zshape6.yaml --method proposed
+// --set time_limit_s=30 [--frames DIR]` does (the PNG queue drained inside the timing).
+// Run: build/sidestep_bench --benchmark_filter='BM_Render|BM_Trial' \
+//          --benchmark_enable_random_interleaving=true
+// (interleaving spreads a shared machine's changing load over both trial cases). The
+// ratio is BM_TrialWithFramesEveryTick / BM_Trial, goal < 3 at 800x600.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <memory>
 #include <numbers>
 
+#include "bench/frame_recorder.hpp"
 #include "bench/render/frame_renderer.hpp"
 #include "bench/render/png_io.hpp"
+#include "bench/trial.hpp"
+#include "sim/scenario.hpp"
 
 namespace {
 
@@ -135,15 +145,20 @@ void run_case(benchmark::State& state, const Case& c) {
   options.height = c.height;
   sidestep::render::FrameRenderer renderer(options);
   sidestep::render::PngEncoder png;
-  const auto file = std::filesystem::temp_directory_path() / "sidestep_bm_render.png";
+  // A new file per frame, as a frame sink writes them: rewriting one file measures ext4
+  // flushing the truncated file's blocks instead.
+  const auto dir = std::filesystem::temp_directory_path() / "sidestep_bm_render";
+  std::filesystem::create_directories(dir);
+  long frame = 0;
   for (auto _ : state) {
     renderer.render(scene.snapshot);
     if (c.write_png) {
-      png.write(file, renderer.width(), renderer.height(), renderer.rgba());
+      png.write(dir / ("frame_" + std::to_string(frame++) + ".png"), renderer.width(),
+                renderer.height(), renderer.rgba());
     }
     benchmark::DoNotOptimize(renderer.rgba().data());
   }
-  std::filesystem::remove(file);
+  std::filesystem::remove_all(dir);  // after the timed loop
 }
 
 constexpr Case kCases[] = {
@@ -153,7 +168,56 @@ constexpr Case kCases[] = {
     {"BM_RenderFrameAndPng/400x300", 400, 300, true},
 };
 
+struct TrialCase {
+  const char* name;
+  int width, height;  ///< 0: no rendering at all
+};
+
+void run_trial_case(benchmark::State& state, const TrialCase& c) {
+  const sidestep::sim::Scenario scenario = sidestep::sim::load_scenario(
+      std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios" / "zshape6.yaml",
+      {"time_limit_s=30"});
+  const auto dir = std::filesystem::temp_directory_path() / "sidestep_bm_trial_frames";
+  bench::TrialRequest request;
+  request.scenario = &scenario;
+  request.method = "proposed";
+  request.seed = 1;
+  long frames = 0;
+  for (auto _ : state) {
+    std::shared_ptr<sidestep::render::FrameSink> sink;
+    if (c.width > 0) {
+      sidestep::render::FrameSinkOptions o;
+      o.frames_dir = dir;
+      o.render.width = c.width;
+      o.render.height = c.height;
+      sink = std::make_shared<sidestep::render::FrameSink>(o);
+    }
+    request.observer = bench::frame_observer(sink);
+    const bench::TrialResult result = bench::run_trial(request);
+    if (sink) {
+      sink->finish();
+      frames = sink->stats().pngs_written;
+    }
+    benchmark::DoNotOptimize(result.path_length_m);
+  }
+  state.counters["frames"] = static_cast<double>(frames);
+  std::filesystem::remove_all(dir);
+}
+
+constexpr TrialCase kTrialCases[] = {
+    {"BM_Trial/zshape6_30s", 0, 0},
+    {"BM_TrialWithFramesEveryTick/zshape6_30s/800x600", 800, 600},
+};
+
 const int kRegistered = [] {
+  for (const TrialCase& c : kTrialCases) {
+    benchmark::RegisterBenchmark(c.name, [c](benchmark::State& st) { run_trial_case(st, c); })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->Repetitions(7)
+        ->ReportAggregatesOnly(true)
+        ->UseRealTime();
+  }
   for (const Case& c : kCases) {
     benchmark::RegisterBenchmark(c.name, [c](benchmark::State& st) { run_case(st, c); })
         ->Unit(benchmark::kMillisecond)
