@@ -1,5 +1,7 @@
 #include "tracker/classify.hpp"
 
+#include "tracker/segmentation.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -20,17 +22,13 @@ double distance_to_segment(const Vec2& x, const Vec2& a, const Vec2& b) {
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
-void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::size_t hi,
-                        std::size_t first_beam, const TrackerParams::Classification& p, Classification& out) {
+void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::size_t hi, const PointRun& parent,
+                        const TrackerParams::Classification& p, RunClassification& out) {
   const std::size_t n = hi - lo + 1;
   const bool short_chord = p.circle_rule == CircleRule::point_count_or_chord &&
                            (pts[hi].p - pts[lo].p).norm() < p.max_circle_chord;
   if (static_cast<int>(n) < p.t_n || short_chord) {
-    Block b;
-    b.first_beam = first_beam;
-    b.last_beam = first_beam;
-    b.points.assign(pts.begin() + static_cast<std::ptrdiff_t>(lo), pts.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
-    out.circle_blocks.push_back(std::move(b));
+    out.circle_runs.push_back(PointRun{lo, hi + 1, parent.first_beam, parent.last_beam});
     return;
   }
   const Vec2& a = pts[lo].p;
@@ -51,27 +49,32 @@ void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::
     out.segments.push_back(Segment{a, b});
     return;
   }
-  classify_recursive(pts, lo, k, first_beam, p, out);
-  classify_recursive(pts, k, hi, first_beam, p, out);
+  classify_recursive(pts, lo, k, parent, p, out);
+  classify_recursive(pts, k, hi, parent, p, out);
 }
 
 }  // namespace
 
-Classification split_and_classify(const std::vector<Block>& blocks, const TrackerParams::Classification& p) {
-  Classification out;
-  for (const Block& b : blocks) {
-    if (b.points.empty()) continue;
-    const std::size_t before = out.circle_blocks.size();
-    classify_recursive(b.points, 0, b.points.size() - 1, b.first_beam, p, out);
-    for (std::size_t i = before; i < out.circle_blocks.size(); ++i) {
-      out.circle_blocks[i].first_beam = b.first_beam;
-      out.circle_blocks[i].last_beam = b.last_beam;
-    }
+RunClassification classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p) {
+  RunClassification out;
+  for (const PointRun& r : blocks.runs) {
+    if (r.size() == 0) continue;
+    classify_recursive(blocks.points, r.begin, r.end - 1, r, p, out);
   }
   return out;
 }
 
-bool is_convex(const std::vector<ScanPoint>& points, const Vec2& lidar_origin, double t_io) {
+Classification split_and_classify(const std::vector<Block>& blocks, const TrackerParams::Classification& p) {
+  const PointRuns runs = to_point_runs(blocks);
+  RunClassification rc = classify_runs(runs, p);
+  Classification out;
+  out.segments = std::move(rc.segments);
+  PointRuns circles{runs.points, std::move(rc.circle_runs)};
+  out.circle_blocks = to_blocks(circles);
+  return out;
+}
+
+bool is_convex(std::span<const ScanPoint> points, const Vec2& lidar_origin, double t_io) {
   if (points.size() < 3) return false;
   const Vec2& p1 = points.front().p;
   const Vec2& pn = points.back().p;
@@ -88,31 +91,31 @@ bool is_convex(const std::vector<ScanPoint>& points, const Vec2& lidar_origin, d
   return inside > 0 && static_cast<double>(inside) > t_io * static_cast<double>(outside);
 }
 
-Circle circle_chord_midpoint(const Block& block, const TrackerParams::Classification& p) {
+Circle circle_chord_midpoint(std::span<const ScanPoint> points, const TrackerParams::Classification& p) {
   Circle c;
-  if (block.points.empty()) return c;
-  c.center = 0.5 * (block.points.front().p + block.points.back().p);
+  if (points.empty()) return c;
+  c.center = 0.5 * (points.front().p + points.back().p);
   double r = 0.0;
-  for (const ScanPoint& q : block.points) r = std::max(r, (q.p - c.center).norm());
+  for (const ScanPoint& q : points) r = std::max(r, (q.p - c.center).norm());
   c.true_radius = r;
   c.radius = r + p.safety_margin;
-  c.convex = is_convex(block.points, Vec2::Zero(), p.t_io);
-  c.num_points = static_cast<int>(block.points.size());
+  c.convex = is_convex(points, Vec2::Zero(), p.t_io);
+  c.num_points = static_cast<int>(points.size());
   return c;
 }
 
-Circle circle_least_squares(const Block& block, const TrackerParams::Classification& p) {
-  const Circle fallback = circle_chord_midpoint(block, p);
-  const std::size_t n = block.points.size();
+Circle circle_least_squares(std::span<const ScanPoint> points, const TrackerParams::Classification& p) {
+  const Circle fallback = circle_chord_midpoint(points, p);
+  const std::size_t n = points.size();
   if (n < 3) return fallback;
   // Centre the points for conditioning: fit in coordinates relative to their mean.
   Vec2 mean = Vec2::Zero();
-  for (const ScanPoint& q : block.points) mean += q.p;
+  for (const ScanPoint& q : points) mean += q.p;
   mean /= static_cast<double>(n);
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atb = Eigen::Vector3d::Zero();
   double nearest = std::numeric_limits<double>::infinity();
-  for (const ScanPoint& q : block.points) {
+  for (const ScanPoint& q : points) {
     const Vec2 d = q.p - mean;
     const Eigen::Vector3d row(d.x(), d.y(), 1.0);
     const double rhs = -(d.x() * d.x() + d.y() * d.y());
@@ -162,9 +165,9 @@ std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const Track
   return circles;
 }
 
-Circle circle_from_block(const Block& block, const TrackerParams::Classification& p) {
-  return p.circle_variant == CircleVariant::least_squares ? circle_least_squares(block, p)
-                                                          : circle_chord_midpoint(block, p);
+Circle circle_from_points(std::span<const ScanPoint> points, const TrackerParams::Classification& p) {
+  return p.circle_variant == CircleVariant::least_squares ? circle_least_squares(points, p)
+                                                          : circle_chord_midpoint(points, p);
 }
 
 }  // namespace sidestep::tracker

@@ -1,6 +1,7 @@
 #pragma once
 /// Section III-A-3: lines and circles. Algorithm 1 (split into subsets), Algorithm 2
 /// (convexity against T_io) and the circle centre and radius.
+#include <span>
 #include <vector>
 
 #include "tracker/params.hpp"
@@ -21,20 +22,34 @@ struct Classification {
 /// blocks whose chord is shorter than max_circle_chord.
 Classification split_and_classify(const std::vector<Block>& blocks, const TrackerParams::Classification& p);
 
+/// split_and_classify in the compact form (the pipeline's path; split_and_classify calls
+/// it): circle_runs index into blocks.points and carry their parent block's beams.
+struct RunClassification {
+  std::vector<Segment> segments;      ///< sensor frame
+  std::vector<PointRun> circle_runs;  ///< into the classified PointRuns::points
+};
+RunClassification classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p);
+
 /// Algorithm 2: point p_i is inside the triangle (o_l, p_1, p_N) when the cross products
 /// T1 = p_i o_l x p_i p_1, T2 = p_i p_1 x p_i p_N, T3 = p_i p_N x p_i o_l share one strict
 /// sign. Convex (true) when N_inside > T_io * N_outside and N_inside > 0 (this is
 /// r_io = N_i / N_o > T_io without dividing by zero). The end points are not tested.
-bool is_convex(const std::vector<ScanPoint>& points, const Vec2& lidar_origin, double t_io);
+bool is_convex(std::span<const ScanPoint> points, const Vec2& lidar_origin, double t_io);
 
 /// The paper's circle: centre = midpoint of the chord p_1 p_N, true_radius = distance to
 /// the farthest point; radius = true_radius + safety_margin. Sensor frame, origin = lidar.
-Circle circle_chord_midpoint(const Block& block, const TrackerParams::Classification& p);
+Circle circle_chord_midpoint(std::span<const ScanPoint> points, const TrackerParams::Classification& p);
+inline Circle circle_chord_midpoint(const Block& b, const TrackerParams::Classification& p) {
+  return circle_chord_midpoint(std::span<const ScanPoint>(b.points), p);
+}
 
 /// Least-squares (Kasa) circle fit: minimises sum (x^2 + y^2 + D x + E y + F)^2. Falls back
 /// to circle_chord_midpoint with fewer than 3 points, a singular system, a radius above
 /// max_fit_radius, or a centre nearer the lidar than the nearest return.
-Circle circle_least_squares(const Block& block, const TrackerParams::Classification& p);
+Circle circle_least_squares(std::span<const ScanPoint> points, const TrackerParams::Classification& p);
+inline Circle circle_least_squares(const Block& b, const TrackerParams::Classification& p) {
+  return circle_least_squares(std::span<const ScanPoint>(b.points), p);
+}
 
 /// Ours (not in the paper): greedily merges circles (any frame) whose centres are closer than
 /// circle_merge_distance, in order. The merged centre is the point-count-weighted mean; its
@@ -43,6 +58,9 @@ Circle circle_least_squares(const Block& block, const TrackerParams::Classificat
 std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const TrackerParams::Classification& p);
 
 /// Dispatches on p.circle_variant.
-Circle circle_from_block(const Block& block, const TrackerParams::Classification& p);
+Circle circle_from_points(std::span<const ScanPoint> points, const TrackerParams::Classification& p);
+inline Circle circle_from_block(const Block& b, const TrackerParams::Classification& p) {
+  return circle_from_points(std::span<const ScanPoint>(b.points), p);
+}
 
 }  // namespace sidestep::tracker

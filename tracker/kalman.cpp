@@ -51,10 +51,31 @@ KalmanState kalman_init(const Eigen::Vector3d& m, const TrackerParams::Kalman& p
 
 void kalman_predict(KalmanState& k, double s, const TrackerParams::Kalman& p) {
   if (!(s > 0.0)) return;
-  const Matrix6 f = transition_matrix(s);
-  const Eigen::Matrix<double, 6, 3> g = noise_gain(s);
-  k.x = f * k.x;                                                   // eq. (15)
-  k.P = f * k.P * f.transpose() + g * process_noise(p) * g.transpose();  // eq. (18)
+  // F and G are block diagonal (eq. (8), (9)), so eq. (15) and (18) act on 2x2 blocks:
+  // (F P F^T)_IJ = A P_IJ A^T for every block pair (cross blocks included) and G Q G^T has
+  // only the diagonal blocks q_b B B^T. Written out, each entry is the same sum of the same
+  // nonzero products as the dense 6x6 product (whose other terms are exact zeros), so the
+  // result is the dense one's, bit for bit (tests/tracker/test_kalman.cpp checks).
+  for (int b = 0; b < 3; ++b) k.x(2 * b) += s * k.x(2 * b + 1);  // eq. (15): x <- x + s xd
+  Matrix6& P = k.P;
+  for (int i = 0; i < 6; i += 2) {
+    for (int j = 0; j < 6; j += 2) {
+      const double m00 = P(i, j), m01 = P(i, j + 1), m10 = P(i + 1, j), m11 = P(i + 1, j + 1);
+      const double fp00 = m00 + s * m10, fp01 = m01 + s * m11;  // A M
+      P(i, j) = fp00 + fp01 * s;                                  // (A M) A^T
+      P(i, j + 1) = fp01;
+      P(i + 1, j) = m10 + m11 * s;
+    }
+  }
+  const Eigen::Matrix3d q = process_noise(p);
+  const double half_s2 = 0.5 * s * s;
+  for (int b = 0; b < 3; ++b) {  // + G Q G^T, eq. (18)
+    const double g0q = half_s2 * q(b, b), g1q = s * q(b, b);
+    P(2 * b, 2 * b) += g0q * half_s2;
+    P(2 * b, 2 * b + 1) += g0q * s;
+    P(2 * b + 1, 2 * b) += g1q * half_s2;
+    P(2 * b + 1, 2 * b + 1) += g1q * s;
+  }
 }
 
 void kalman_update(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p) {

@@ -7,11 +7,11 @@
 namespace sidestep::tracker {
 
 std::vector<double> range_filter(const Scan& scan) {
-  std::vector<double> out(scan.ranges.size(), 0.0);
-  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
-    const double r = scan.ranges[i];
+  std::vector<double> out;
+  out.reserve(scan.ranges.size());
+  for (const double r : scan.ranges) {
     // std::isfinite rejects NaN and inf; r > 0 keeps 0 (and negatives) invalid too.
-    if (std::isfinite(r) && r > 0.0 && r >= scan.range_min && r <= scan.range_max) out[i] = r;
+    out.push_back(std::isfinite(r) && r > 0.0 && r >= scan.range_min && r <= scan.range_max ? r : 0.0);
   }
   return out;
 }
@@ -56,7 +56,6 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
                                   const std::vector<double>* row_c) {
   const std::size_t n = row_b.size();
   std::vector<double> out(n, 0.0);
-  if (n == 0) return out;
   const std::array<const std::vector<double>*, 3> rows{row_a, &row_b, row_c};
   const bool full = row_a != nullptr && row_c != nullptr && row_a->size() == n && row_c->size() == n;
   if (!full || n < 3) {
@@ -69,24 +68,32 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
   // Fast path: with every one of the 9 entries valid, sort each beam's column of three
   // and take med3(max of minima, med3 of middles, min of maxima), which is the exact
   // median of the 9 (the classic 3x3 median decomposition).
-  std::vector<std::array<double, 3>> col(n);
-  for (std::size_t j = 0; j < n; ++j) {
+  // A rolling window of three sorted columns (lo, mid, hi); the edge beams and any window
+  // with an invalid entry take the general path.
+  const auto sorted_column = [&](std::size_t j) {
     double x = a[j], y = b[j], z = c[j];
     sort2(x, y);
     sort2(y, z);
     sort2(x, y);
-    col[j] = {x, y, z};
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (i == 0 || i + 1 == n || col[i - 1][0] <= 0.0 || col[i][0] <= 0.0 || col[i + 1][0] <= 0.0) {
+    return std::array<double, 3>{x, y, z};
+  };
+  out[0] = median_with_gaps(rows, 0, n);
+  std::array<double, 3> left = sorted_column(0), centre = sorted_column(1);
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const std::array<double, 3> right = sorted_column(i + 1);
+    if (left[0] <= 0.0 || centre[0] <= 0.0 || right[0] <= 0.0) {
       out[i] = median_with_gaps(rows, i, n);
-      continue;
+    } else {
+      const double max_lo = std::max(left[0], std::max(centre[0], right[0]));
+      const double mid = median3(left[1], centre[1], right[1]);
+      const double min_hi = std::min(left[2], std::min(centre[2], right[2]));
+      out[i] = median3(max_lo, mid, min_hi);
     }
-    const double max_lo = std::max(col[i - 1][0], std::max(col[i][0], col[i + 1][0]));
-    const double mid = median3(col[i - 1][1], col[i][1], col[i + 1][1]);
-    const double min_hi = std::min(col[i - 1][2], std::min(col[i][2], col[i + 1][2]));
-    out[i] = median3(max_lo, mid, min_hi);
+    left = centre;
+    centre = right;
   }
+  out[n - 1] = median_with_gaps(rows, n - 1, n);
+  return out;
   return out;
 }
 

@@ -52,46 +52,89 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
   return out;
 }
 
+PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                              const TrackerParams::Segmentation& p) {
+  PointRuns out;
+  const std::size_t n = std::min(ranges.size(), beams.cos.size());
+  out.points.reserve(n);
+  out.runs.reserve(64);  // a cluttered 751-beam scan has ~90 blocks; grows as needed
+  const double cos_da = std::cos(angle_increment);
+  std::size_t i = 0;
+  while (i < n) {
+    if (ranges[i] <= 0.0) {
+      ++i;
+      continue;
+    }
+    // [i, end): a run of valid beams cut where eq. (3) exceeds k W, exactly as segment().
+    std::size_t end = i + 1;
+    while (end < n && ranges[end] > 0.0) {
+      const double ri = ranges[end - 1];
+      const double rn = ranges[end];
+      const double d2 = ri * ri + rn * rn - 2.0 * ri * rn * cos_da;  // eq. (3), squared
+      const double threshold = amplification_factor(ri, rn, p) * p.robot_width;
+      if (d2 > threshold * threshold) break;
+      ++end;
+    }
+    const std::size_t begin = out.points.size();
+    out.runs.push_back(PointRun{begin, begin + (end - i), i, end - 1});
+    out.points.resize(begin + (end - i));  // within the reserved n: no reallocation
+    ScanPoint* q = out.points.data() + begin;
+    for (std::size_t j = i; j < end; ++j, ++q) {
+      const double r = ranges[j];
+      *q = ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
+                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false};
+    }
+    i = end;
+  }
+  return out;
+}
+
+std::vector<Block> find_segmented_blocks(const std::vector<double>& ranges, const BeamTable& beams,
+                                         double angle_increment, const TrackerParams::Segmentation& p) {
+  return to_blocks(find_segmented_runs(ranges, beams, angle_increment, p));
+}
+
 namespace {
 
-/// Sum of adjacent-point distances and their count.
-void add_spacing(const Block& b, double& sum, int& count) {
-  for (std::size_t i = 1; i < b.points.size(); ++i) {
-    sum += (b.points[i].p - b.points[i - 1].p).norm();
+/// Sum of adjacent-point distances of points [begin, end) and their count.
+void add_spacing(const std::vector<ScanPoint>& pts, std::size_t begin, std::size_t end, double& sum, int& count) {
+  for (std::size_t i = begin + 1; i < end; ++i) {
+    sum += (pts[i].p - pts[i - 1].p).norm();
     ++count;
   }
 }
 
 }  // namespace
 
-std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::Segmentation& p) {
-  std::vector<Block> merged;
-  merged.reserve(blocks.size());
-  // Running sum and count of adjacent-point spacings of merged.back(), so a long wall made of
-  // many merges stays O(points) (compensated spacings count as the gap L over N of them).
+PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) {
+  PointRuns out;
+  out.points.reserve(in.points.size() + 128);
+  out.runs.reserve(in.runs.size());
+  const auto append = [&](const PointRun& r) {
+    out.points.insert(out.points.end(), in.points.begin() + static_cast<std::ptrdiff_t>(r.begin),
+                      in.points.begin() + static_cast<std::ptrdiff_t>(r.end));
+  };
+  // Running sum and count of adjacent-point spacings of the last output run, so a long wall
+  // made of many merges stays O(points) (compensated spacings count as the gap L over N of them).
   double back_sum = 0.0;
   int back_count = 0;
-  for (Block& next : blocks) {
-    if (next.points.empty()) continue;
+  for (const PointRun& next : in.runs) {
+    if (next.size() == 0) continue;
     double next_sum = 0.0;
     int next_count = 0;
-    add_spacing(next, next_sum, next_count);
-    if (merged.empty()) {
-      merged.push_back(std::move(next));
+    add_spacing(in.points, next.begin, next.end, next_sum, next_count);
+    const double gap = out.runs.empty()
+                           ? 0.0
+                           : (in.points[next.begin].p - out.points[out.runs.back().end - 1].p).norm();
+    if (out.runs.empty() || gap >= p.robot_width) {
+      out.runs.push_back(PointRun{out.points.size(), out.points.size() + next.size(), next.first_beam, next.last_beam});
+      append(next);
       back_sum = next_sum;
       back_count = next_count;
       continue;
     }
-    Block& prev = merged.back();
-    const ScanPoint pp = prev.points.back();
-    const ScanPoint pq = next.points.front();
-    const double gap = (pq.p - pp.p).norm();
-    if (gap >= p.robot_width) {
-      merged.push_back(std::move(next));
-      back_sum = next_sum;
-      back_count = next_count;
-      continue;
-    }
+    const ScanPoint pp = out.points[out.runs.back().end - 1];
+    const ScanPoint& pq = in.points[next.begin];
     const int count = back_count + next_count;
     const double d_aver = count > 0 ? (back_sum + next_sum) / count : 0.0;
     // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
@@ -102,18 +145,44 @@ std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::
       const double f = static_cast<double>(i) / n;
       const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
       const double a = pp.angle + f * (pq.angle - pp.angle);
-      prev.points.push_back(ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true});
+      out.points.push_back(ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true});
     }
-    prev.points.insert(prev.points.end(), next.points.begin(), next.points.end());
-    prev.last_beam = next.last_beam;
+    append(next);
+    out.runs.back().end = out.points.size();
+    out.runs.back().last_beam = next.last_beam;
     back_sum += next_sum + gap;
     back_count += next_count + n;
   }
-  const auto too_small = [&](const Block& b) {
-    return static_cast<int>(b.points.size()) < p.min_block_points;
-  };
-  merged.erase(std::remove_if(merged.begin(), merged.end(), too_small), merged.end());
-  return merged;
+  const auto too_small = [&](const PointRun& r) { return static_cast<int>(r.size()) < p.min_block_points; };
+  out.runs.erase(std::remove_if(out.runs.begin(), out.runs.end(), too_small), out.runs.end());
+  return out;
+}
+
+std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p) {
+  return to_blocks(merge_runs(to_point_runs(blocks), p));
+}
+
+PointRuns to_point_runs(const std::vector<Block>& blocks) {
+  PointRuns out;
+  out.runs.reserve(blocks.size());
+  for (const Block& b : blocks) {
+    out.runs.push_back(PointRun{out.points.size(), out.points.size() + b.points.size(), b.first_beam, b.last_beam});
+    out.points.insert(out.points.end(), b.points.begin(), b.points.end());
+  }
+  return out;
+}
+
+std::vector<Block> to_blocks(const PointRuns& runs) {
+  std::vector<Block> out;
+  out.reserve(runs.runs.size());
+  for (const PointRun& r : runs.runs) {
+    Block& b = out.emplace_back();
+    b.first_beam = r.first_beam;
+    b.last_beam = r.last_beam;
+    b.points.assign(runs.points.begin() + static_cast<std::ptrdiff_t>(r.begin),
+                    runs.points.begin() + static_cast<std::ptrdiff_t>(r.end));
+  }
+  return out;
 }
 
 }  // namespace sidestep::tracker

@@ -3,9 +3,14 @@
 #include <vector>
 
 #include "tracker/params.hpp"
+#include "tracker/preprocess.hpp"
 #include "tracker/types.hpp"
 
 namespace sidestep::tracker {
+
+/// Blocks to the compact form and back (copies; empty blocks stay empty runs).
+PointRuns to_point_runs(const std::vector<Block>& blocks);
+std::vector<Block> to_blocks(const PointRuns& runs);
 
 /// Eq. (3): distance between consecutive returns R_i, R_{i+1} that are d_alpha apart.
 double beam_gap(double r_i, double r_next, double d_alpha);
@@ -20,11 +25,22 @@ double amplification_factor(double r_i, double r_next, const TrackerParams::Segm
 std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
                            const TrackerParams::Segmentation& p);
 
+/// find_blocks followed by segment in one pass over the beams, without building and then
+/// copying the unsplit blocks: equal to segment(find_blocks(ranges, beams), angle_increment, p)
+/// (tested). The pipeline's path; the two stages stay separate functions for their tests.
+std::vector<Block> find_segmented_blocks(const std::vector<double>& ranges, const BeamTable& beams,
+                                         double angle_increment, const TrackerParams::Segmentation& p);
+/// find_segmented_blocks in the compact form (the pipeline's path).
+PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                              const TrackerParams::Segmentation& p);
+
 /// Eq. (5) and Fig. 2(c): merges angularly adjacent blocks whose end-to-start gap L is
 /// below W. N = round(L / d_aver): N - 1 points are compensated between p and q, where d_aver is the mean
 /// spacing of adjacent points in both blocks (earlier compensated gaps included); point i (1..N-1) gets R_i = R_p + i (R_q - R_p) / N
 /// at the angle interpolated the same way. Blocks left with fewer than min_block_points
 /// points are dropped afterwards.
-std::vector<Block> merge_blocks(std::vector<Block> blocks, const TrackerParams::Segmentation& p);
+std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p);
+/// merge_blocks in the compact form (the pipeline's path; merge_blocks calls it).
+PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p);
 
 }  // namespace sidestep::tracker

@@ -35,23 +35,23 @@ struct Rigid {
 
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
                             const TrackerParams& p, const BackgroundMap* background) {
-  std::vector<Block> blocks = find_blocks(filtered_ranges, beams);
-  std::vector<Block> segmented = segment(std::move(blocks), scan.angle_increment, p.segmentation);
-  const std::vector<Block> merged = merge_blocks(std::move(segmented), p.segmentation);
-  const Classification classes = split_and_classify(merged, p.classification);
+  const PointRuns segmented = find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation);
+  const PointRuns merged = merge_runs(segmented, p.segmentation);
+  const RunClassification classes = classify_runs(merged, p.classification);
 
   Detections out;
   const Rigid to_world(scan.sensor_pose);
   out.segments.reserve(classes.segments.size());
   for (const Segment& s : classes.segments) out.segments.push_back(Segment{to_world(s.first_point), to_world(s.last_point)});
-  out.circles.reserve(classes.circle_blocks.size());
+  out.circles.reserve(classes.circle_runs.size());
   std::vector<Vec2> world_points;
-  for (const Block& b : classes.circle_blocks) {
-    Circle c = circle_from_block(b, p.classification);
+  for (const PointRun& r : classes.circle_runs) {
+    const std::span<const ScanPoint> points(merged.points.data() + r.begin, r.size());
+    Circle c = circle_from_points(points, p.classification);
     c.center = to_world(c.center);
     if (background != nullptr) {
       world_points.clear();
-      for (const ScanPoint& q : b.points) world_points.push_back(to_world(q.p));
+      for (const ScanPoint& q : points) world_points.push_back(to_world(q.p));
       c.background = is_background(*background, world_points, p.background);
     }
     out.circles.push_back(c);

@@ -24,6 +24,21 @@ struct Block {
   std::vector<ScanPoint> points;
 };
 
+/// A list of blocks in the pipeline's compact form: every point in one array, each block a
+/// run [begin, end) of it, so segmentation, merging and classification pass index ranges
+/// instead of allocating and copying one vector per block (BM_TrackerScan). The Block-based
+/// stage functions convert with to_point_runs / to_blocks around the same code.
+struct PointRun {
+  std::size_t begin = 0, end = 0;  ///< [begin, end) in PointRuns::points
+  std::size_t first_beam = 0;      ///< beam index of the first point
+  std::size_t last_beam = 0;       ///< beam index of the last point
+  std::size_t size() const { return end - begin; }
+};
+struct PointRuns {
+  std::vector<ScanPoint> points;
+  std::vector<PointRun> runs;  ///< in angular order; points outside every run are unused
+};
+
 /// A line-segment obstacle (obstacle_detector SegmentObstacle).
 struct Segment {
   Vec2 first_point = Vec2::Zero();  ///< [m]

@@ -1,4 +1,5 @@
-// Tracker benchmarks: the whole pipeline on one 751-beam scan (BM_TrackerScan), one case per
+// Tracker benchmarks: the whole pipeline on one 751-beam scan (BM_TrackerScan: the experiments'
+// tracker; BM_TrackerScanPaperForms: TrackerParams{}), one case per
 // stage, and the replay throughput. Table-driven; every case reports the median of 5
 // repetitions. Run: build/sidestep_bench --benchmark_filter=Tracker
 #include <benchmark/benchmark.h>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "bench/replay.hpp"
+#include "bench/stack_proposed.hpp"
 #include "tests/tracker/synthetic_scan.hpp"
 #include "tracker/association.hpp"
 #include "tracker/classify.hpp"
@@ -49,7 +51,7 @@ std::vector<Scan> benchmark_scene(int frames) {
 /// Shared inputs for the per-stage cases: one scan's intermediate results.
 struct StageInputs {
   std::vector<Scan> scans = benchmark_scene(100);
-  tracker::TrackerParams params;
+  tracker::TrackerParams params = bench::experiment_tracker_params();
   std::vector<double> r0, r1, r2, filtered;
   tracker::BeamTable beams;
   std::vector<tracker::Block> blocks, segmented, merged;
@@ -79,9 +81,11 @@ StageInputs& inputs() {
   return in;
 }
 
-void BM_TrackerScan(benchmark::State& state) {
+/// The whole pipeline with `params`: experiment_tracker_params() (what the trials run) or
+/// the paper as printed (TrackerParams{}).
+void tracker_scan(benchmark::State& state, const tracker::TrackerParams& params) {
   std::vector<Scan> scans = benchmark_scene(100);
-  tracker::Tracker trk;
+  tracker::Tracker trk(params);
   double stamp = 0.0;
   std::size_t k = 0;
   for (int i = 0; i < 3; ++i, ++k) trk.process(scans[k]);  // fill the median history
@@ -166,6 +170,7 @@ void BM_TrackerReplay(benchmark::State& state) {
     state.SetLabel("synthetic (../shared absent)");
   }
   bench::ReplayOptions opt;
+  opt.params = bench::experiment_tracker_params();  // as `sidestep track` by default
   for (auto _ : state) benchmark::DoNotOptimize(bench::run_replay(log, opt, nullptr));
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(log.frames.size()));
   state.counters["scans_per_s"] =
@@ -176,7 +181,8 @@ int register_tracker_benchmarks() {
   const auto median_of_5 = [](benchmark::internal::Benchmark* b) {
     b->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
   };
-  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScan", BM_TrackerScan));
+  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScan", tracker_scan, bench::experiment_tracker_params()));
+  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScanPaperForms", tracker_scan, tracker::TrackerParams{}));
   for (const StageCase& c : stage_cases())
     median_of_5(benchmark::RegisterBenchmark((std::string("BM_TrackerStage/") + c.name).c_str(),
                                              [&c](benchmark::State& st) {

@@ -76,3 +76,25 @@ TEST_CASE("kalman: a constant-velocity target's velocity is recovered") {
   CHECK(k.x(4) == Approx(0.2).margin(1e-6));
   CHECK(k.P.isApprox(k.P.transpose()));
 }
+
+TEST_CASE("kalman: the block-wise predict equals the dense eq. (15) and (18) bit for bit") {
+  // A full covariance (cross-block terms too) and an odd sampling period: the dense
+  // F P F^T + G Q G^T with the matrices of eq. (8), (9), (12) must give identical bits.
+  TrackerParams::Kalman p;
+  p.accel_std = 0.7;
+  p.radius_rate_std = 0.13;
+  KalmanState k;
+  k.x << 1.25, -0.4, 3.5, 0.9, 0.31, 0.02;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) k.P(i, j) = 0.01 * (1 + i + j) + (i == j ? 0.5 : 0.0) + 0.001 * i * j;
+  for (double s : {0.1, 0.0999, 0.37}) {
+    const Matrix6 f = transition_matrix(s);
+    const Eigen::Matrix<double, 6, 3> g = noise_gain(s);
+    const Eigen::Matrix<double, 6, 1> x_dense = f * k.x;
+    const Matrix6 p_dense = f * k.P * f.transpose() + g * process_noise(p) * g.transpose();
+    KalmanState blockwise = k;
+    kalman_predict(blockwise, s, p);
+    CHECK(blockwise.x == x_dense);
+    CHECK(blockwise.P == p_dense);
+  }
+}

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "tracker/preprocess.hpp"
+#include "tests/tracker/synthetic_scan.hpp"
 #include "tracker/segmentation.hpp"
 
 using namespace sidestep::tracker;
@@ -59,4 +60,35 @@ TEST_CASE("segment: the printed variant fragments a far wall, the growing one ke
   CHECK(segment({b}, 0.004, p).size() == 4);
   p.variant = SegmentationVariant::growing;
   CHECK(segment({b}, 0.004, p).size() == 1);
+}
+
+TEST_CASE("segment: find_segmented_blocks equals find_blocks then segment") {
+  // A scene with every case: discs in front of walls (range jumps), a far wall beyond
+  // T_d = 10 m (the printed and growing k differ there), open sky (invalid beams), and a
+  // single-beam gap made by a NaN return.
+  sidestep::Scan scan = sidestep::testing::cast_scan(
+      sidestep::Pose2{}, {{2.0, 0.5, 0.15}, {3.0, -1.0, 0.1}, {6.0, 2.0, 0.3}},
+      {{12.0, -8.0, 12.0, 8.0}, {-2.0, 3.0, 4.0, 3.0}}, 0.0);
+  scan.ranges[400] = std::nan("");
+  const std::vector<double> ranges = range_filter(scan);
+  const BeamTable beams = make_beam_table(scan.angle_min, scan.angle_increment, ranges.size());
+  for (auto variant : {SegmentationVariant::printed, SegmentationVariant::growing}) {
+    TrackerParams::Segmentation p;
+    p.variant = variant;
+    const auto two_pass = segment(find_blocks(ranges, beams), scan.angle_increment, p);
+    const auto one_pass = find_segmented_blocks(ranges, beams, scan.angle_increment, p);
+    REQUIRE(two_pass.size() > 5);  // the scene is not trivially one block
+    REQUIRE(one_pass.size() == two_pass.size());
+    for (std::size_t k = 0; k < one_pass.size(); ++k) {
+      CHECK(one_pass[k].first_beam == two_pass[k].first_beam);
+      CHECK(one_pass[k].last_beam == two_pass[k].last_beam);
+      REQUIRE(one_pass[k].points.size() == two_pass[k].points.size());
+      for (std::size_t i = 0; i < one_pass[k].points.size(); ++i) {
+        CHECK(one_pass[k].points[i].p == two_pass[k].points[i].p);  // bit-equal
+        CHECK(one_pass[k].points[i].range == two_pass[k].points[i].range);
+        CHECK(one_pass[k].points[i].angle == two_pass[k].points[i].angle);
+      }
+    }
+  }
+  CHECK(find_segmented_blocks({}, beams, scan.angle_increment, TrackerParams::Segmentation{}).empty());
 }
