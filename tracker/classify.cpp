@@ -11,13 +11,11 @@ namespace sidestep::tracker {
 
 namespace {
 
-/// Distance from x to the segment a-b.
-double distance_to_segment(const Vec2& x, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  if (len2 <= 0.0) return (x - a).norm();
+/// Squared distance from x to the segment from a along ab (len2 = |ab|^2).
+double squared_distance_to_segment(const Vec2& x, const Vec2& a, const Vec2& ab, double len2) {
+  if (len2 <= 0.0) return (x - a).squaredNorm();
   const double t = std::clamp((x - a).dot(ab) / len2, 0.0, 1.0);
-  return (x - (a + t * ab)).norm();
+  return (x - (a + t * ab)).squaredNorm();
 }
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
@@ -33,15 +31,19 @@ void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::
   }
   const Vec2& a = pts[lo].p;
   const Vec2& b = pts[hi].p;
-  double d_max = -1.0;
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  // The farthest point by squared distance (one sqrt per block, not per point).
+  double d2_max = -1.0;
   std::size_t k = lo;
   for (std::size_t i = lo + 1; i < hi; ++i) {
-    const double d = distance_to_segment(pts[i].p, a, b);
-    if (d > d_max) {
-      d_max = d;
+    const double d2 = squared_distance_to_segment(pts[i].p, a, ab, len2);
+    if (d2 > d2_max) {
+      d2_max = d2;
       k = i;
     }
   }
+  const double d_max = d2_max < 0.0 ? -1.0 : std::sqrt(d2_max);
   const double tolerance = p.split_criterion == SplitCriterion::relative_chord
                                ? p.split_ratio * (b - a).norm()
                                : p.max_split_distance + p.distance_proportion * pts[k].range;

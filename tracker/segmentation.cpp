@@ -114,25 +114,32 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) 
     out.points.insert(out.points.end(), in.points.begin() + static_cast<std::ptrdiff_t>(r.begin),
                       in.points.begin() + static_cast<std::ptrdiff_t>(r.end));
   };
-  // Running sum and count of adjacent-point spacings of the last output run, so a long wall
-  // made of many merges stays O(points) (compensated spacings count as the gap L over N of them).
+  // Sum and count of adjacent-point spacings of the last output run, so a long wall made of
+  // many merges stays O(points) (compensated spacings count as the gap L over N of them).
+  // Computed only when a merge needs it: until then the run is one input run, `pending`.
   double back_sum = 0.0;
   int back_count = 0;
+  const PointRun* pending = nullptr;
   for (const PointRun& next : in.runs) {
     if (next.size() == 0) continue;
-    double next_sum = 0.0;
-    int next_count = 0;
-    add_spacing(in.points, next.begin, next.end, next_sum, next_count);
     const double gap = out.runs.empty()
                            ? 0.0
                            : (in.points[next.begin].p - out.points[out.runs.back().end - 1].p).norm();
     if (out.runs.empty() || gap >= p.robot_width) {
       out.runs.push_back(PointRun{out.points.size(), out.points.size() + next.size(), next.first_beam, next.last_beam});
       append(next);
-      back_sum = next_sum;
-      back_count = next_count;
+      pending = &next;
       continue;
     }
+    if (pending != nullptr) {
+      back_sum = 0.0;
+      back_count = 0;
+      add_spacing(in.points, pending->begin, pending->end, back_sum, back_count);
+      pending = nullptr;
+    }
+    double next_sum = 0.0;
+    int next_count = 0;
+    add_spacing(in.points, next.begin, next.end, next_sum, next_count);
     const ScanPoint pp = out.points[out.runs.back().end - 1];
     const ScanPoint& pq = in.points[next.begin];
     const int count = back_count + next_count;
