@@ -54,7 +54,7 @@ struct StageInputs {
   tracker::TrackerParams params = bench::experiment_tracker_params();
   std::vector<double> r0, r1, r2, filtered;
   tracker::BeamTable beams;
-  std::vector<tracker::Block> blocks, segmented, merged;
+  tracker::PointRuns segmented, merged;  // the pipeline's compact blocks
   tracker::Classification classes;
   std::vector<tracker::Circle> circles;
   std::vector<tracker::Track> tracks;
@@ -65,10 +65,9 @@ struct StageInputs {
     r2 = tracker::range_filter(scans[12]);
     filtered = tracker::median_filter(&r0, r1, &r2);
     beams = tracker::make_beam_table(scans[11].angle_min, scans[11].angle_increment, scans[11].size());
-    blocks = tracker::find_blocks(filtered, beams);
-    segmented = tracker::segment(blocks, scans[11].angle_increment, params.segmentation);
-    merged = tracker::merge_blocks(segmented, params.segmentation);
-    classes = tracker::split_and_classify(merged, params.classification);
+    segmented = tracker::find_segmented_runs(filtered, beams, scans[11].angle_increment, params.segmentation);
+    merged = tracker::merge_runs(segmented, params.segmentation);
+    classes = tracker::split_and_classify(tracker::to_blocks(merged), params.classification);
     for (const auto& b : classes.circle_blocks) circles.push_back(tracker::circle_from_block(b, params.classification));
     tracker::Tracker warm(params);
     for (int k = 0; k <= 11; ++k) warm.process(scans[static_cast<std::size_t>(k)]);
@@ -113,13 +112,14 @@ const std::vector<StageCase>& stage_cases() {
   static const std::vector<StageCase> cases{
       {"range_filter", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::range_filter(in.scans[11])); }},
       {"median_filter", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::median_filter(&in.r0, in.r1, &in.r2)); }},
-      {"find_blocks", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::find_blocks(in.filtered, in.beams)); }},
-      {"segment_incl_copy", [](StageInputs& in) {
-         benchmark::DoNotOptimize(tracker::segment(in.blocks, in.scans[11].angle_increment, in.params.segmentation));
+      // The stages as the pipeline runs them (tracker.cpp detect_obstacles): blocks are runs.
+      {"find_segmented_runs_eq3_4", [](StageInputs& in) {
+         benchmark::DoNotOptimize(
+             tracker::find_segmented_runs(in.filtered, in.beams, in.scans[11].angle_increment, in.params.segmentation));
        }},
-      {"merge_blocks_incl_copy", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::merge_blocks(in.segmented, in.params.segmentation)); }},
-      {"split_and_classify", [](StageInputs& in) {
-         benchmark::DoNotOptimize(tracker::split_and_classify(in.merged, in.params.classification));
+      {"merge_runs_eq5", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::merge_runs(in.segmented, in.params.segmentation)); }},
+      {"classify_runs_alg1", [](StageInputs& in) {
+         benchmark::DoNotOptimize(tracker::classify_runs(in.merged, in.params.classification));
        }},
       {"circle_chord_midpoint", [](StageInputs& in) {
          for (const auto& b : in.classes.circle_blocks) benchmark::DoNotOptimize(tracker::circle_chord_midpoint(b, in.params.classification));
