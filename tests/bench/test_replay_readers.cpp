@@ -196,3 +196,35 @@ TEST_CASE("replay_readers: sidestep track exits 2 on a garbled log") {
   const std::string msg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(msg.find("bad.log:1") != std::string::npos);
 }
+
+TEST_CASE("replay_readers: sidestep track --preset picks the tracker, per-variant flags override it") {
+  const fs::path bin = fs::path(SIDESTEP_BINARY_DIR) / "sidestep";
+  if (!fs::exists(bin)) {
+    WARN("skipped: " << bin << " not built");
+    return;
+  }
+  const fs::path d = scratch("cli_preset");
+  write(d / "meta.json", kMeta);
+  write(d / "scans_000.csv",
+        "scan_index,bag_time,stamp,r0,r1,r2,r3\n0,1,1.0,1000,1000,1000,1000\n1,1,1.1,1000,1000,1000,1000\n");
+  const auto run = [&](const std::string& flags, std::string& text) {
+    const std::string cmd = bin.string() + " track " + d.string() + " " + flags + " > " + (d / "out.txt").string() + " 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(d / "out.txt");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return WEXITSTATUS(status);
+  };
+  std::string text;
+  // Default: the experiments' tracker (least-squares circles, growing eq. (4)).
+  CHECK(run("", text) == 0);
+  CHECK(text.find("preset=experiments circle=lsq segmentation=growing median=centered") != std::string::npos);
+  // The paper as printed, then one variant swapped back.
+  CHECK(run("--preset paper", text) == 0);
+  CHECK(text.find("preset=paper circle=chord segmentation=printed") != std::string::npos);
+  CHECK(run("--preset paper --circle lsq", text) == 0);
+  CHECK(text.find("preset=paper circle=lsq segmentation=printed") != std::string::npos);
+  // A bad value names the flag and the value, exit 2.
+  CHECK(run("--preset tuned", text) == 2);
+  CHECK(text.find("--preset") != std::string::npos);
+  CHECK(text.find("tuned") != std::string::npos);
+}
