@@ -74,7 +74,9 @@ planner::RobotLimits robot_limits(const StackContext& ctx) {
 }
 
 TebLocalPlanner::TebLocalPlanner(const planner::PlannerParams& params, const StackContext& ctx)
-    : teb_(params, robot_limits(ctx)) {}
+    : teb_(params, robot_limits(ctx)) {
+  if (ctx.known_map) teb_.set_static_map(*ctx.known_map);  // the static layer upstream TEB sees (planner params)
+}
 
 planner::LocalPlan TebLocalPlanner::plan(const planner::RobotState& state, const std::vector<planner::Vec2>& global_path,
                                          const planner::ObstacleSet& obstacles) {

@@ -65,4 +65,30 @@ double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obst
   return best - robot_radius;
 }
 
+std::vector<float> capped_distance_field(const OccupancyGrid& map, double cap) {
+  const int w = map.width, h = map.height;
+  const double res = map.resolution;
+  std::vector<float> dist(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), static_cast<float>(cap));
+  const int rc = static_cast<int>(std::ceil(cap / res));
+  for (int iy = 0; iy < h; ++iy) {
+    for (int ix = 0; ix < w; ++ix) {
+      if (!map.is_occupied(ix, iy)) continue;
+      dist[static_cast<std::size_t>(iy) * w + ix] = 0.0f;
+      const bool boundary = !map.is_occupied(ix + 1, iy) || !map.is_occupied(ix - 1, iy) ||
+                            !map.is_occupied(ix, iy + 1) || !map.is_occupied(ix, iy - 1);
+      if (!boundary) continue;
+      for (int dy = -rc; dy <= rc; ++dy) {
+        for (int dx = -rc; dx <= rc; ++dx) {
+          const int jx = ix + dx, jy = iy + dy;
+          if (!map.in_bounds(jx, jy)) continue;
+          const float d = static_cast<float>(std::sqrt(double(dx * dx + dy * dy)) * res);
+          float& cell = dist[static_cast<std::size_t>(jy) * w + jx];
+          if (d < cell) cell = d;
+        }
+      }
+    }
+  }
+  return dist;
+}
+
 }  // namespace sidestep::planner

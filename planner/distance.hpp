@@ -19,6 +19,11 @@ PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radiu
 /// (Upstream TEB reports 0 inside a polygon; a signed depth keeps a gradient there.)
 PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& vertices);
 
+/// Per cell of `map` (row-major), the distance [m] from its centre to the nearest occupied
+/// cell's centre, capped at `cap` (0 on occupied cells): a disc of exact distances stamped
+/// around every boundary occupied cell (one with a free 4-neighbour).
+std::vector<float> capped_distance_field(const OccupancyGrid& map, double cap);
+
 /// Smallest footprint clearance of a circular robot at `p` to every obstacle in the set,
 /// dynamic circles predicted at c + v t when predict_dynamic is true. [m]
 double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obstacles, double t,

@@ -1,5 +1,7 @@
 #include "planner/global_planner.hpp"
 
+#include "planner/distance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,28 +30,7 @@ GlobalPlanner::GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams
   const int w = map_.width, h = map_.height;
   const double res = map_.resolution;
   cap_ = params_.inflation_radius + std::max(params_.cost_decay_dist, params_.shortcut_clearance) + res;
-  dist_.assign(static_cast<std::size_t>(w) * h, static_cast<float>(cap_));
-  // Stamp a disc of exact distances around every boundary occupied cell (an occupied
-  // cell with a free 4-neighbour); interior occupied cells are distance 0.
-  const int rc = static_cast<int>(std::ceil(cap_ / res));
-  for (int iy = 0; iy < h; ++iy) {
-    for (int ix = 0; ix < w; ++ix) {
-      if (!map_.is_occupied(ix, iy)) continue;
-      dist_[static_cast<std::size_t>(iy) * w + ix] = 0.0f;
-      const bool boundary = !map_.is_occupied(ix + 1, iy) || !map_.is_occupied(ix - 1, iy) ||
-                            !map_.is_occupied(ix, iy + 1) || !map_.is_occupied(ix, iy - 1);
-      if (!boundary) continue;
-      for (int dy = -rc; dy <= rc; ++dy) {
-        for (int dx = -rc; dx <= rc; ++dx) {
-          const int jx = ix + dx, jy = iy + dy;
-          if (!map_.in_bounds(jx, jy)) continue;
-          const float d = static_cast<float>(std::sqrt(double(dx * dx + dy * dy)) * res);
-          float& cell = dist_[static_cast<std::size_t>(jy) * w + jx];
-          if (d < cell) cell = d;
-        }
-      }
-    }
-  }
+  dist_ = capped_distance_field(map_, cap_);
   const std::size_t n = static_cast<std::size_t>(w) * h;
   known_occupied_ = map_.occupied;
   known_dist_ = dist_;

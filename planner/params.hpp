@@ -135,6 +135,15 @@ struct TebParams {
                                                ///< polygons too it regressed the baseline (headon 41 -> 35 of 90,
                                                ///< zshape3 20 -> 17 of 20: hulls of people and of boxes on the
                                                ///< global path block every band). false = upstream
+  bool reject_static_map_crossing_bands = true;  ///< ours: with a static map given (TebPlanner::set_static_map,
+                                                ///< the known map; in ROS the local costmap's static layer, which
+                                                ///< upstream TEB always sees), candidates whose edges come within
+                                                ///< radius - 1 cell of a known-occupied cell (and closer than the
+                                                ///< robot is now) are dropped while another candidate stays clear.
+                                                ///< The tracker shows walls only where the lidar sees them: in the
+                                                ///< first 6 forest trials `proposed` commanded a band through a wall
+                                                ///< in 6..27 % of its control ticks (timeouts the most), `baseline`
+                                                ///< (static layer in its costmap) in none of 3. false = no such check
   double xy_goal_tolerance = 0.2;   ///< [m] upstream 0.2: stop when this close to the final goal
   double control_period = 0.1;      ///< [s] command period (sidestep's 10 Hz loop); the command's change from
                                     ///< the current (v, omega) is limited to acc * control_period (the Kobuki's

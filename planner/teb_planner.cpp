@@ -160,6 +160,36 @@ void TebPlanner::reset() {
   selected_ = -1;
 }
 
+void TebPlanner::set_static_map(const OccupancyGrid& map) {
+  static_dist_ = capped_distance_field(map, params_.robot.radius + map.resolution);
+  static_map_ = map;
+  static_map_.occupied.clear();
+}
+
+double TebPlanner::static_distance(const Vec2& p) const {
+  if (static_map_.width <= 0) return std::numeric_limits<double>::infinity();
+  const double fx = (p.x() - static_map_.origin.x()) / static_map_.resolution;
+  const double fy = (p.y() - static_map_.origin.y()) / static_map_.resolution;
+  if (!(fx >= 0.0 && fy >= 0.0 && fx < static_map_.width && fy < static_map_.height)) return 0.0;
+  const std::size_t i = static_cast<std::size_t>(std::floor(fy)) * static_cast<std::size_t>(static_map_.width) +
+                        static_cast<std::size_t>(std::floor(fx));
+  return static_dist_[i];
+}
+
+bool TebPlanner::enters_static_map(const Band& band) const {
+  if (static_map_.width <= 0 || band.size() < 2) return false;
+  const double limit =
+      std::min(params_.robot.radius - static_map_.resolution, static_distance(band.poses.front().position()));
+  const double step = 0.5 * static_map_.resolution;
+  for (std::size_t k = 0; k + 1 < band.size(); ++k) {
+    const Vec2 a = band.poses[k].position(), b = band.poses[k + 1].position();
+    const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int j = 1; j <= n; ++j)
+      if (static_distance(a + (b - a) * (static_cast<double>(j) / n)) < limit) return true;
+  }
+  return false;
+}
+
 std::vector<Band> TebPlanner::candidate_bands() const {
   std::vector<Band> out;
   for (const Candidate& c : candidates_) out.push_back(c.band);
@@ -453,6 +483,28 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
     }
     candidates_ = std::move(kept);
     selected_ = new_selected;
+  }
+  if (teb.reject_static_map_crossing_bands && static_map_.width > 0 && !candidates_.empty()) {
+    // Bands through the known walls (which the perception may not show: occluded or
+    // beyond its range) are dropped, unless every candidate does that (then keep them all:
+    // no new stall from this check alone).
+    std::vector<char> enters(candidates_.size(), 0);
+    bool any_clear = false;
+    for (std::size_t i = 0; i < candidates_.size(); ++i) {
+      enters[i] = enters_static_map(candidates_[i].band) ? 1 : 0;
+      any_clear = any_clear || !enters[i];
+    }
+    if (any_clear) {
+      std::vector<Candidate> kept;
+      int new_selected = -1;
+      for (std::size_t i = 0; i < candidates_.size(); ++i) {
+        if (enters[i]) continue;
+        if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
+        kept.push_back(std::move(candidates_[i]));
+      }
+      candidates_ = std::move(kept);
+      selected_ = new_selected;
+    }
   }
   for (const Candidate& c : candidates_)
     if (c.from_global_path) stats_.single_band_cost = c.cost;

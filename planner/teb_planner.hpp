@@ -50,6 +50,10 @@ class TebPlanner {
   LocalPlan plan(const RobotState& state, const std::vector<Vec2>& global_path, const ObstacleSet& obstacles);
   /// Forgets every band (next plan() starts cold).
   void reset();
+  /// The known static map (the local costmap's static layer in ROS, which upstream TEB
+  /// always sees): with reject_static_map_crossing_bands, candidates whose poses or edges
+  /// enter its walls are dropped whenever some candidate stays clear of them. Copied.
+  void set_static_map(const OccupancyGrid& map);
 
   const TebPlanStats& last_stats() const { return stats_; }
   /// Candidate bands after the last plan(), for rendering and tests.
@@ -68,9 +72,18 @@ class TebPlanner {
   std::vector<double> signature(const Band& band, const std::vector<HomotopyPoint>& points) const;
   bool feasible(const Band& band, const ObstacleSet& obstacles) const;
   VelocityCommand command_from(const Band& band) const;
+  /// [m] distance from p to the static map's nearest occupied cell centre (capped; +inf
+  /// without a map, 0 off the map).
+  double static_distance(const Vec2& p) const;
+  /// True when the band, sampled along its edges, comes closer to a static-map cell than
+  /// the footprint allows (radius minus one cell for the rasterization) and closer than
+  /// the robot is now.
+  bool enters_static_map(const Band& band) const;
 
   PlannerParams params_;
   TebOptimizer optimizer_;
+  OccupancyGrid static_map_;          ///< geometry of the known map (occupied left empty), width 0 = none
+  std::vector<float> static_dist_;    ///< capped_distance_field of the known map
   std::vector<Candidate> candidates_;
   int selected_ = -1;  ///< index into candidates_ of last cycle's choice
   Vec2 last_goal_ = Vec2::Zero();

@@ -116,3 +116,72 @@ TEST_CASE("teb_crossing a candidate passing behind a wall is rejected") {
   upstream.plan(state, path, obstacles);
   CHECK(any_candidate_crosses(upstream, obstacles));
 }
+
+namespace {
+/// A static map (-1..4 x -3..3 m at 0.05 m) holding one wall: the cell row centred at
+/// y = 0.525 for x in [0.3, 2.7].
+OccupancyGrid static_wall_map() {
+  OccupancyGrid g;
+  g.origin = Vec2(-1.0, -3.0);
+  g.resolution = 0.05;
+  g.width = 100;
+  g.height = 120;
+  g.occupied.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  for (int ix = 26; ix < 74; ++ix) g.occupied[static_cast<std::size_t>(70) * g.width + ix] = 1;
+  return g;
+}
+/// Some candidate has a pose beyond the wall (y > 0.55 within its x extent).
+bool any_candidate_behind_static_wall(const TebPlanner& planner) {
+  for (const Band& band : planner.candidate_bands())
+    for (const BandPose& p : band.poses)
+      if (p.y > 0.55 && p.x > 0.3 && p.x < 2.7) return true;
+  return false;
+}
+}  // namespace
+
+TEST_CASE("teb_crossing a candidate through a wall only the static map holds is rejected") {
+  // As above, but the wall y = 0.5 is NOT in the obstacle set (the lidar has not seen it):
+  // only the static map knows it. The left detour (shifted 0.727 m) passes behind it. Without
+  // a static map that candidate is kept; with set_static_map no kept candidate gets there
+  // and the plan stays ok (the right detour remains).
+  ObstacleSet obstacles;
+  CircleObstacle c;
+  c.center = Vec2(1.5, 0.0);
+  c.radius = 0.2;
+  obstacles.circles.push_back(c);
+  const RobotState state{Vec2(0.0, 0.0), 0.0, 0.0, 0.0};
+  const std::vector<Vec2> path{Vec2(0.0, 0.0), Vec2(3.0, 0.0)};
+  TebPlanner blind;
+  blind.plan(state, path, obstacles);
+  CHECK(any_candidate_behind_static_wall(blind));
+  TebPlanner planner;
+  planner.set_static_map(static_wall_map());
+  for (int cycle = 0; cycle < 3; ++cycle) {
+    const LocalPlan plan = planner.plan(state, path, obstacles);
+    INFO("cycle " << cycle);
+    CHECK(plan.status == PlanStatus::ok);
+    CHECK_FALSE(any_candidate_behind_static_wall(planner));
+  }
+  // Switched off, the static map changes nothing.
+  PlannerParams off;
+  off.teb.reject_static_map_crossing_bands = false;
+  TebPlanner ignoring(off);
+  ignoring.set_static_map(static_wall_map());
+  ignoring.plan(state, path, obstacles);
+  CHECK(any_candidate_behind_static_wall(ignoring));
+}
+
+TEST_CASE("teb_crossing a static wall across every candidate drops none (no stall from the check)") {
+  // A static-map wall x = 1.5 (cells ix = 50, all y) cuts every candidate from (0, 0) to
+  // (3, 0). Since no candidate stays clear, the check keeps them all: the planner still
+  // commands the band (status ok, v > 0), as without a static map.
+  OccupancyGrid g = static_wall_map();
+  std::fill(g.occupied.begin(), g.occupied.end(), 0);
+  for (int iy = 0; iy < g.height; ++iy) g.occupied[static_cast<std::size_t>(iy) * g.width + 50] = 1;
+  TebPlanner planner;
+  planner.set_static_map(g);
+  const LocalPlan plan = planner.plan({Vec2(0.0, 0.0), 0.0, 0.0, 0.0}, {Vec2(0.0, 0.0), Vec2(3.0, 0.0)}, {});
+  CHECK(plan.status == PlanStatus::ok);
+  CHECK(plan.command.v > 0.0);
+  CHECK_FALSE(planner.candidate_bands().empty());
+}
