@@ -89,18 +89,14 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
     return;
   }
   OwnedSnapshot owned{snapshot, std::nullopt, std::nullopt};
-  if (snapshot.map) owned.snapshot.map = &owned.map.emplace(*snapshot.map);
-  if (snapshot.scan) owned.snapshot.scan = &owned.scan.emplace(*snapshot.scan);
+  if (snapshot.map) owned.map.emplace(*snapshot.map);
+  if (snapshot.scan) owned.scan.emplace(*snapshot.scan);
   std::unique_lock<std::mutex> lock(mutex_);
   if (!render_thread_.joinable()) render_thread_ = std::thread([this] { render_loop(); });
   const auto max_pending = static_cast<std::size_t>(std::max(1, options_.max_pending_snapshots));
   changed_.wait(lock, [&] { return pending_.size() < max_pending || !error_.empty(); });
   if (!error_.empty()) throw std::runtime_error(error_);
   pending_.push_back(std::move(owned));
-  // The copies moved with their optionals: point the snapshot at them again.
-  OwnedSnapshot& queued = pending_.back();
-  if (queued.map) queued.snapshot.map = &*queued.map;
-  if (queued.scan) queued.snapshot.scan = &*queued.scan;
   lock.unlock();
   changed_.notify_all();
 }
@@ -112,9 +108,9 @@ void FrameSink::render_loop() {
     if (pending_.empty()) return;  // stopping and drained
     OwnedSnapshot job = std::move(pending_.front());
     pending_.pop_front();
+    // Point the snapshot at its own copies (where they are now, after the moves).
     if (job.map) job.snapshot.map = &*job.map;
     if (job.scan) job.snapshot.scan = &*job.scan;
-    rendering_ = true;
     const bool failed = !error_.empty();
     lock.unlock();
     std::string failure;
@@ -126,7 +122,6 @@ void FrameSink::render_loop() {
       }
     }
     lock.lock();
-    rendering_ = false;
     if (!failure.empty() && error_.empty()) error_ = failure;
     changed_.notify_all();
   }

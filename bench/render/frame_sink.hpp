@@ -94,7 +94,6 @@ class FrameSink {
   std::condition_variable changed_;
   FrameSinkStats stats_;
   std::deque<OwnedSnapshot> pending_;
-  bool rendering_ = false;                  // the render thread is drawing a frame
   bool stopping_ = false;
   std::string error_;                       // the first failure on the render thread
   std::thread render_thread_;               // background_render, started at the first due frame
