@@ -91,6 +91,17 @@ struct TebParams {
   double dynamic_obstacle_inflation_dist = 0.6;  ///< [m] upstream 0.6
   bool include_dynamic_obstacles = true;  ///< predict circles at c + v t_i; upstream default false (experimental),
                                           ///< CHANGED: the paper's method is exactly this
+  double dynamic_obstacle_uncertainty_growth = 0.3;  ///< [m/s] ours (upstream predicts a fixed radius): in the
+                                                    ///< optimizer a dynamic circle predicted t s ahead has radius
+                                                    ///< r + this * t, the position error a velocity error of this
+                                                    ///< size makes (a person turning, the tracker's lag). 0 = upstream.
+                                                    ///< person study (walker turns head-on 1 m before the robot; the
+                                                    ///< KF velocity lags the turn and the TEB tucked in 0.25 m beside
+                                                    ///< the walker's new line, then waited and was walked into):
+                                                    ///< proposed 40 % -> 95 % (20 trials, HEAD 6cda498 + this); headon
+                                                    ///< 100 % -> 100 % (10 x 5 speeds, time to goal 14.9 -> 15.9 s);
+                                                    ///< forest 100 -> 95 %, zshape6 and zshape3 100 %. Baseline has no
+                                                    ///< dynamic obstacles: unchanged
   double obstacle_association_force_inclusion_factor = 1.5;  ///< [1] upstream 1.5
   double obstacle_association_cutoff_factor = 5.0;           ///< [1] upstream 5
   // --- optimization ---

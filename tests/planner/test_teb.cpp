@@ -61,6 +61,9 @@ TEST_CASE("teb_optimizer analytic Jacobian matches finite differences") {
   // A bent band near a circle, a segment and a polygon, with the robot moving: every
   // term family is active somewhere. Central differences with h = 1e-6 agree to 1e-4.
   TebParams teb;
+  // The predicted radius grows with t_i like the position moves with it: frozen per outer
+  // loop by design (see the dynamic circle below), so switched off here.
+  teb.dynamic_obstacle_uncertainty_growth = 0.0;
   RobotLimits robot;
   TebOptimizer opt(teb, robot);
   Band band;
@@ -386,4 +389,34 @@ TEST_CASE("teb_optimizer narrow_passage_min_dist keeps poses in a doorway instea
   CHECK(door_upstream > 0.25);
   CHECK(edge_rule <= 0.3);
   CHECK(door_rule < 0.15);
+}
+
+TEST_CASE("teb_optimizer dynamic_obstacle_uncertainty_growth widens a predicted obstacle with its lead time") {
+  // Band (0,0) -> (1,0) -> (2,0), dT = 1 s each; one dynamic circle r 0.1 at (1, 0.9), still
+  // (v = 0), so the middle pose meets it at t = 1 s. Footprint clearance without growth:
+  // 0.9 - 0.1 - 0.177 = 0.623 m, beyond dynamic_obstacle_inflation_dist 0.6 and min_obstacle_dist
+  // + eps 0.30: obstacle cost 0. With growth 0.3 m/s the radius at t = 1 s is 0.4, clearance
+  // 0.323 m: no min-distance term, inflation term 0.1 * (0.6 - 0.323)^2 = 0.0076729.
+  Band band;
+  band.poses = {{0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}, {2.0, 0.0, 0.0}};
+  band.dts = {1.0, 1.0};
+  ObstacleSet obs;
+  CircleObstacle c;
+  c.center = Vec2(1.0, 0.9);
+  c.radius = 0.1;
+  c.dynamic = true;
+  obs.circles.push_back(c);
+  TebProblem problem;
+  problem.obstacles = &obs;
+  const RobotLimits robot;
+  TebParams fixed;
+  fixed.dynamic_obstacle_uncertainty_growth = 0.0;
+  TebParams growing;
+  growing.dynamic_obstacle_uncertainty_growth = 0.3;
+  TebOptimizer a(fixed, robot), b(growing, robot);
+  CHECK(a.evaluate_cost(band, problem).obstacle == Approx(0.0).margin(1e-12));
+  CHECK(b.evaluate_cost(band, problem).obstacle == Approx(0.1 * 0.277 * 0.277).epsilon(1e-9));
+  // A static circle is not widened.
+  obs.circles[0].dynamic = false;
+  CHECK(b.evaluate_cost(band, problem).obstacle == Approx(0.0).margin(1e-12));
 }
