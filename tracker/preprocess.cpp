@@ -94,7 +94,6 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
   }
   out[n - 1] = median_with_gaps(rows, n - 1, n);
   return out;
-  return out;
 }
 
 BeamTable make_beam_table(double angle_min, double angle_increment, std::size_t n) {
