@@ -3,8 +3,8 @@
 // trial (zshape6, proposed, seed 1: 300 control ticks, a timeout) with and without a PNG
 // frame of every tick, exactly what `sidestep run scenarios/zshape6.yaml --method proposed
 // --set time_limit_s=30 [--frames DIR]` does (the PNG queue drained inside the timing).
-// Run: build/sidestep_bench --benchmark_filter='BM_Render|BM_Trial' \
-//          --benchmark_enable_random_interleaving=true
+// Run: build/sidestep_bench --benchmark_filter='BM_Render|BM_Trial'
+//          --benchmark_enable_random_interleaving=true   (one command line)
 // (interleaving spreads a shared machine's changing load over both trial cases). The
 // ratio is BM_TrialWithFramesEveryTick / BM_Trial, goal < 3 at 800x600.
 #include <benchmark/benchmark.h>
