@@ -98,10 +98,14 @@ struct TebParams {
                                                     ///< person study (walker turns head-on 1 m before the robot; the
                                                     ///< KF velocity lags the turn and the TEB tucked in 0.25 m beside
                                                     ///< the walker's new line, then waited and was walked into):
-                                                    ///< proposed 40 % -> 95 % (20 trials, HEAD 6cda498 + this); headon
-                                                    ///< 100 % -> 100 % (10 x 5 speeds, time to goal 14.9 -> 15.9 s);
-                                                    ///< forest 100 -> 95 %, zshape6 and zshape3 100 %. Baseline has no
-                                                    ///< dynamic obstacles: unchanged
+                                                    ///< proposed 40 % -> 95 % (20 trials, HEAD 6cda498 + this, capped
+                                                    ///< at dynamic_obstacle_uncertainty_max); headon 100 % -> 100 %
+                                                    ///< (10 x 5 speeds, time to goal 14.9 -> 15.3 s); forest, zshape6,
+                                                    ///< zshape3 100 %. Baseline has no dynamic obstacles: unchanged
+  double dynamic_obstacle_uncertainty_max = 0.3;  ///< [m] ours: the growth above stops at this; unbounded, three
+                                                 ///< people in BM_TebCycle's 3 m corridor grew over its whole width
+                                                 ///< within 2 s of prediction and the robot froze (recovery every
+                                                 ///< cycle, 1.9 ms per cycle instead of 0.7)
   double obstacle_association_force_inclusion_factor = 1.5;  ///< [1] upstream 1.5
   double obstacle_association_cutoff_factor = 5.0;           ///< [1] upstream 5
   // --- optimization ---

@@ -63,15 +63,16 @@ bool is_dynamic_circle(const ObstacleSet& o, int idx, bool include_dynamic) {
 }
 
 /// Distance from the robot centre p to flat obstacle idx at time t (dynamic circles moved).
-/// growth: [m/s] a dynamic circle's radius grows by growth * t (dynamic_obstacle_uncertainty_growth).
+/// growth: [m/s] a dynamic circle's radius grows by growth * t, at most by max_growth [m]
+/// (dynamic_obstacle_uncertainty_growth, dynamic_obstacle_uncertainty_max).
 PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
-                                     double growth = 0.0) {
+                                     double growth = 0.0, double max_growth = 0.0) {
   const int nc = static_cast<int>(o.circles.size());
   const int ns = static_cast<int>(o.segments.size());
   if (idx < nc) {
     const CircleObstacle& c = o.circles[idx];
     if (!dynamic) return distance_to_circle(p, c.center, c.radius);
-    return distance_to_circle(p, c.center + c.velocity * t, c.radius + growth * std::max(t, 0.0));
+    return distance_to_circle(p, c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth));
   }
   if (idx < nc + ns) {
     const SegmentObstacle& s = o.segments[idx - nc];
@@ -141,7 +142,8 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
           // EdgeDynamicObstacle: every pose against every dynamic obstacle at t_i
           // (skipped only when far beyond any penalty's reach).
           const double t = times[static_cast<std::size_t>(i)];
-          const double d = flat_obstacle_distance(o, k, p, t, true, teb_.dynamic_obstacle_uncertainty_growth).distance -
+          const double d = flat_obstacle_distance(o, k, p, t, true, teb_.dynamic_obstacle_uncertainty_growth,
+                                                      teb_.dynamic_obstacle_uncertainty_max).distance -
                            robot_.radius;
           if (d < std::max(cutoff_d, teb_.dynamic_obstacle_inflation_dist) + 1.0)
             links_.push_back({i, k, t, true, min_d});
@@ -328,7 +330,8 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
     for (const ObstacleLink& l : links_) {
       const BandPose& pose = band.poses[static_cast<std::size_t>(l.pose)];
       const PointDistance pd = flat_obstacle_distance(o, l.obstacle, pose.position(), l.t, l.dynamic,
-                                                      teb_.dynamic_obstacle_uncertainty_growth);
+                                                      teb_.dynamic_obstacle_uncertainty_growth,
+                                                      teb_.dynamic_obstacle_uncertainty_max);
       const double d = pd.distance - robot_.radius;
       const double w_min = (l.dynamic ? teb_.weight_dynamic_obstacle : teb_.weight_obstacle) * multiplier;
       const double w_infl = l.dynamic ? teb_.weight_dynamic_obstacle_inflation : teb_.weight_inflation;

@@ -416,6 +416,16 @@ TEST_CASE("teb_optimizer dynamic_obstacle_uncertainty_growth widens a predicted 
   TebOptimizer a(fixed, robot), b(growing, robot);
   CHECK(a.evaluate_cost(band, problem).obstacle == Approx(0.0).margin(1e-12));
   CHECK(b.evaluate_cost(band, problem).obstacle == Approx(0.1 * 0.277 * 0.277).epsilon(1e-9));
+  // At t = 2 s (dT = 2 s) the growth 0.6 m is capped at dynamic_obstacle_uncertainty_max 0.3 m:
+  // the same cost as at 1 s. With the cap at 1 m the radius is 0.7: clearance 0.023 m, min-distance
+  // term 50 * (0.30 - 0.023)^2 = 3.83645 plus inflation 0.1 * (0.6 - 0.023)^2 = 0.0332929.
+  REQUIRE(growing.dynamic_obstacle_uncertainty_max == 0.3);
+  band.dts = {2.0, 2.0};
+  CHECK(b.evaluate_cost(band, problem).obstacle == Approx(0.1 * 0.277 * 0.277).epsilon(1e-9));
+  TebParams wide = growing;
+  wide.dynamic_obstacle_uncertainty_max = 1.0;
+  TebOptimizer w(wide, robot);
+  CHECK(w.evaluate_cost(band, problem).obstacle == Approx(50.0 * 0.277 * 0.277 + 0.1 * 0.577 * 0.577).epsilon(1e-9));
   // A static circle is not widened.
   obs.circles[0].dynamic = false;
   CHECK(b.evaluate_cost(band, problem).obstacle == Approx(0.0).margin(1e-12));
