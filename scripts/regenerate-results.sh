@@ -3,6 +3,7 @@
 #   results/summary.md, summary.csv, <study>/, *.svg  sidestep reproduce (the paper's 3,800 trials)
 #   results/variants/zshape3/                         proposed vs proposed-paper on zshape3
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
+#                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
 #   results/frame_headon.png                          one rendered frame of a head-on trial
 # Needs ../shared for the real-data part (skipped with a message when absent).
@@ -24,6 +25,9 @@ if [ -d "$shared" ]; then
         $B track "$shared" --odom "$shared/odom.csv" --gt "$shared/gt_people.csv" --circle "$circle" --background "$background"
         echo
       done
+      echo "\$ $B track $shared --odom $shared/odom.csv --gt $shared/gt_people.csv --preset paper --background $background"
+      $B track "$shared" --odom "$shared/odom.csv" --gt "$shared/gt_people.csv" --preset paper --background "$background"
+      echo
     done
   } > results/tracking_moving1.txt 2>&1
 else
