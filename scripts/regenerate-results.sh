@@ -2,6 +2,7 @@
 # Regenerates everything under results/ from the code (each file names its command):
 #   results/summary.md, summary.csv, <study>/, *.svg  sidestep reproduce (the paper's 3,800 trials)
 #   results/variants/zshape3/                         proposed vs proposed-paper on zshape3
+#   results/baseline/<study>/                         the baseline on the four Z-map studies
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
 #                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
@@ -15,6 +16,11 @@ B=build/sidestep
 $B reproduce --out results
 
 $B experiment zshape3 --methods proposed,proposed-paper --out results/variants/zshape3 > /dev/null
+
+# The paper runs its baseline on head-on only; the Z-map studies with it, for comparison.
+for study in zshape3 zshape6 forest person; do
+  $B experiment "$study" --methods baseline --out "results/baseline/$study" > /dev/null
+done
 
 shared=../shared/data/real/leg-tracker/general_tracking_moving_1
 if [ -d "$shared" ]; then
