@@ -18,6 +18,18 @@ double amplification_factor(double r_i, double r_next, const TrackerParams::Segm
   return p.k_near * mean / p.t_d;
 }
 
+namespace {
+
+/// Eq. (3)-(4): split between returns r_i and r_next (cos_da = cos of the beam spacing)
+/// when their distance exceeds k W; compared squared (no sqrt per beam).
+bool splits(double r_i, double r_next, double cos_da, const TrackerParams::Segmentation& p) {
+  const double d2 = r_i * r_i + r_next * r_next - 2.0 * r_i * r_next * cos_da;  // eq. (3), squared
+  const double threshold = amplification_factor(r_i, r_next, p) * p.robot_width;
+  return d2 > threshold * threshold;
+}
+
+}  // namespace
+
 std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
                            const TrackerParams::Segmentation& p) {
   std::vector<Block> out;
@@ -27,11 +39,7 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
   for (Block& b : blocks) {
     cuts.clear();
     for (std::size_t i = 0; i + 1 < b.points.size(); ++i) {
-      const double ri = b.points[i].range;
-      const double rn = b.points[i + 1].range;
-      const double d2 = ri * ri + rn * rn - 2.0 * ri * rn * cos_da;  // eq. (3), squared
-      const double threshold = amplification_factor(ri, rn, p) * p.robot_width;
-      if (d2 > threshold * threshold) cuts.push_back(i);
+      if (splits(b.points[i].range, b.points[i + 1].range, cos_da, p)) cuts.push_back(i);
     }
     if (cuts.empty()) {
       out.push_back(std::move(b));
@@ -67,14 +75,7 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
     }
     // [i, end): a run of valid beams cut where eq. (3) exceeds k W, exactly as segment().
     std::size_t end = i + 1;
-    while (end < n && ranges[end] > 0.0) {
-      const double ri = ranges[end - 1];
-      const double rn = ranges[end];
-      const double d2 = ri * ri + rn * rn - 2.0 * ri * rn * cos_da;  // eq. (3), squared
-      const double threshold = amplification_factor(ri, rn, p) * p.robot_width;
-      if (d2 > threshold * threshold) break;
-      ++end;
-    }
+    while (end < n && ranges[end] > 0.0 && !splits(ranges[end - 1], ranges[end], cos_da, p)) ++end;
     const std::size_t begin = out.points.size();
     out.runs.push_back(PointRun{begin, begin + (end - i), i, end - 1});
     out.points.resize(begin + (end - i));  // within the reserved n: no reallocation

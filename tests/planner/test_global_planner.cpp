@@ -4,28 +4,12 @@
 #include <cmath>
 
 #include "planner/global_planner.hpp"
+#include "tests/planner/grid_fixtures.hpp"
 
 using namespace sidestep::planner;
 
 namespace {
-/// 10 m x 6 m at 0.05 m, border walls one cell thick.
-OccupancyGrid box_map() {
-  OccupancyGrid g;
-  g.origin = {0.0, 0.0};
-  g.resolution = 0.05;
-  g.width = 200;
-  g.height = 120;
-  g.occupied.assign(static_cast<std::size_t>(g.width) * g.height, 0);
-  for (int ix = 0; ix < g.width; ++ix) {
-    g.occupied[static_cast<std::size_t>(ix)] = 1;
-    g.occupied[static_cast<std::size_t>(g.height - 1) * g.width + ix] = 1;
-  }
-  for (int iy = 0; iy < g.height; ++iy) {
-    g.occupied[static_cast<std::size_t>(iy) * g.width] = 1;
-    g.occupied[static_cast<std::size_t>(iy) * g.width + g.width - 1] = 1;
-  }
-  return g;
-}
+OccupancyGrid box_map() { return sidestep::testing::bordered_box_map(); }
 void wall_x(OccupancyGrid& g, double x, double y0, double y1) {  // vertical wall one cell wide
   const int ix = static_cast<int>(x / g.resolution);
   for (int iy = static_cast<int>(y0 / g.resolution); iy < static_cast<int>(y1 / g.resolution); ++iy)

@@ -5,28 +5,12 @@
 
 #include "planner/global_planner.hpp"
 #include "planner/obstacle_layer.hpp"
+#include "tests/planner/grid_fixtures.hpp"
 
 using namespace sidestep::planner;
 
 namespace {
-/// 10 m x 6 m at 0.05 m, border walls one cell thick (as in test_global_planner.cpp).
-OccupancyGrid open_map() {
-  OccupancyGrid g;
-  g.origin = {0.0, 0.0};
-  g.resolution = 0.05;
-  g.width = 200;
-  g.height = 120;
-  g.occupied.assign(static_cast<std::size_t>(g.width) * g.height, 0);
-  for (int ix = 0; ix < g.width; ++ix) {
-    g.occupied[static_cast<std::size_t>(ix)] = 1;
-    g.occupied[static_cast<std::size_t>(g.height - 1) * g.width + ix] = 1;
-  }
-  for (int iy = 0; iy < g.height; ++iy) {
-    g.occupied[static_cast<std::size_t>(iy) * g.width] = 1;
-    g.occupied[static_cast<std::size_t>(iy) * g.width + g.width - 1] = 1;
-  }
-  return g;
-}
+OccupancyGrid open_map() { return sidestep::testing::bordered_box_map(); }
 int cell(const OccupancyGrid& g, double x, double y) {
   return static_cast<int>(std::floor(y / g.resolution)) * g.width + static_cast<int>(std::floor(x / g.resolution));
 }
