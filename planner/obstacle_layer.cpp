@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "planner/raytrace.hpp"
+
 namespace sidestep::planner {
 
 ObstacleLayer::ObstacleLayer(const OccupancyGrid& frame, const GlobalPlannerParams& params)
@@ -35,29 +37,7 @@ std::vector<int> ObstacleLayer::marked_cells() const {
 }
 
 void ObstacleLayer::raytrace_clear(const Vec2& from, const Vec2& to) {
-  // Bresenham from the sensor's cell toward the hit, clipped at raytrace_range; the hit's
-  // own cell is kept (a clipped ray clears its last cell too), as RollingCostmap does.
-  Vec2 end = to;
-  const double len = (to - from).norm();
-  const bool clip = len > raytrace_range_;
-  if (clip && len > 0.0) end = from + (to - from) * (raytrace_range_ / len);
-  int x0 = static_cast<int>(std::floor((from.x() - origin_.x()) / resolution_));
-  int y0 = static_cast<int>(std::floor((from.y() - origin_.y()) / resolution_));
-  const int x1 = static_cast<int>(std::floor((end.x() - origin_.x()) / resolution_));
-  const int y1 = static_cast<int>(std::floor((end.y() - origin_.y()) / resolution_));
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int step_x = x0 < x1 ? 1 : -1, step_y = y0 < y1 ? 1 : -1;
-  int err = dx + dy;
-  while (true) {
-    const bool last = (x0 == x1 && y0 == y1);
-    if (last && !clip) break;
-    if (x0 < 0 || y0 < 0 || x0 >= width_ || y0 >= height_) break;
-    marks_[static_cast<std::size_t>(y0) * width_ + x0] = 0;
-    if (last) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x0 += step_x; }
-    if (e2 <= dx) { err += dx; y0 += step_y; }
-  }
+  clear_ray(marks_, width_, height_, origin_, resolution_, from, to, raytrace_range_);
 }
 
 void ObstacleLayer::update(const Vec2& sensor_origin, const std::vector<Vec2>& hit_points) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "planner/raytrace.hpp"
+
 namespace sidestep::planner {
 
 void scan_end_points(const Vec2& origin, double heading, double angle_min, double angle_increment,
@@ -98,29 +100,7 @@ void RollingCostmap::recenter(const Vec2& center) {
 }
 
 void RollingCostmap::raytrace_clear(const Vec2& from, const Vec2& to, double max_len) {
-  // Clear the cells on the ray from `from`, stopping before the end cell and at max_len.
-  Vec2 end = to;
-  const double len = (to - from).norm();
-  if (len > max_len && len > 0.0) end = from + (to - from) * (max_len / len);
-  const double res = params_.resolution;
-  int x0 = static_cast<int>(std::floor((from.x() - origin_.x()) / res));
-  int y0 = static_cast<int>(std::floor((from.y() - origin_.y()) / res));
-  const int x1 = static_cast<int>(std::floor((end.x() - origin_.x()) / res));
-  const int y1 = static_cast<int>(std::floor((end.y() - origin_.y()) / res));
-  const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
-  const int step_x = x0 < x1 ? 1 : -1, step_y = y0 < y1 ? 1 : -1;
-  int err = dx + dy;
-  const bool clip = len > max_len;  // clipped rays clear their last cell too
-  while (true) {
-    const bool last = (x0 == x1 && y0 == y1);
-    if (last && !clip) break;
-    if (x0 < 0 || y0 < 0 || x0 >= nx_ || y0 >= ny_) break;  // left the window (the sensor is inside it)
-    obstacle_[static_cast<std::size_t>(y0) * nx_ + x0] = 0;
-    if (last) break;
-    const int e2 = 2 * err;
-    if (e2 >= dy) { err += dy; x0 += step_x; }
-    if (e2 <= dx) { err += dx; y0 += step_y; }
-  }
+  clear_ray(obstacle_, nx_, ny_, origin_, params_.resolution, from, to, max_len);
 }
 
 void RollingCostmap::update(const Vec2& sensor_origin, const std::vector<Vec2>& hit_points,
