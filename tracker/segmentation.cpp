@@ -90,11 +90,6 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
   return out;
 }
 
-std::vector<Block> find_segmented_blocks(const std::vector<double>& ranges, const BeamTable& beams,
-                                         double angle_increment, const TrackerParams::Segmentation& p) {
-  return to_blocks(find_segmented_runs(ranges, beams, angle_increment, p));
-}
-
 namespace {
 
 /// Sum of adjacent-point distances of points [begin, end) and their count.

@@ -25,12 +25,10 @@ double amplification_factor(double r_i, double r_next, const TrackerParams::Segm
 std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
                            const TrackerParams::Segmentation& p);
 
-/// find_blocks followed by segment in one pass over the beams, without building and then
-/// copying the unsplit blocks: equal to segment(find_blocks(ranges, beams), angle_increment, p)
-/// (tested). The pipeline's path; the two stages stay separate functions for their tests.
-std::vector<Block> find_segmented_blocks(const std::vector<double>& ranges, const BeamTable& beams,
-                                         double angle_increment, const TrackerParams::Segmentation& p);
-/// find_segmented_blocks in the compact form (the pipeline's path).
+/// find_blocks followed by segment in one pass over the beams, in the compact form, without
+/// building and then copying the unsplit blocks: to_blocks of it equals
+/// segment(find_blocks(ranges, beams), angle_increment, p) (tested). The pipeline's path; the
+/// two stages stay separate functions for their own tests.
 PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                               const TrackerParams::Segmentation& p);
 

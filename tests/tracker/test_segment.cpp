@@ -62,7 +62,7 @@ TEST_CASE("segment: the printed variant fragments a far wall, the growing one ke
   CHECK(segment({b}, 0.004, p).size() == 1);
 }
 
-TEST_CASE("segment: find_segmented_blocks equals find_blocks then segment") {
+TEST_CASE("segment: find_segmented_runs equals find_blocks then segment") {
   // A scene with every case: discs in front of walls (range jumps), a far wall beyond
   // T_d = 10 m (the printed and growing k differ there), open sky (invalid beams), and a
   // single-beam gap made by a NaN return.
@@ -76,7 +76,7 @@ TEST_CASE("segment: find_segmented_blocks equals find_blocks then segment") {
     TrackerParams::Segmentation p;
     p.variant = variant;
     const auto two_pass = segment(find_blocks(ranges, beams), scan.angle_increment, p);
-    const auto one_pass = find_segmented_blocks(ranges, beams, scan.angle_increment, p);
+    const auto one_pass = to_blocks(find_segmented_runs(ranges, beams, scan.angle_increment, p));
     REQUIRE(two_pass.size() > 5);  // the scene is not trivially one block
     REQUIRE(one_pass.size() == two_pass.size());
     for (std::size_t k = 0; k < one_pass.size(); ++k) {
@@ -90,5 +90,5 @@ TEST_CASE("segment: find_segmented_blocks equals find_blocks then segment") {
       }
     }
   }
-  CHECK(find_segmented_blocks({}, beams, scan.angle_increment, TrackerParams::Segmentation{}).empty());
+  CHECK(find_segmented_runs({}, beams, scan.angle_increment, TrackerParams::Segmentation{}).runs.empty());
 }
