@@ -6,6 +6,7 @@
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
 #                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
+#   README.md tables                                  scripts/readme-tables.sh (from the files above)
 #   results/frame_headon.png                          one rendered frame of a head-on trial
 # Needs ../shared for the real-data part (skipped with a message when absent).
 set -euo pipefail
@@ -49,4 +50,5 @@ cp /tmp/sidestep-frames/frame_000060.png results/frame_headon.png
   echo "# $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%Y-%m-%d), git $(git rev-parse --short HEAD)"
   build/sidestep_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 | grep -E "_median|^Benchmark|^-"
 } > results/benchmarks.txt
+bash scripts/readme-tables.sh
 echo "regenerate-results: done"

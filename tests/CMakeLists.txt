@@ -23,3 +23,7 @@ foreach(module sim tracker planner render bench)
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endif()
 endforeach()
+
+# The README's tables are generated from results/ (scripts/readme-tables.sh); this fails when
+# a result changed and the README was not regenerated.
+add_test(NAME readme/tables_match_results COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/readme-tables.sh --check)

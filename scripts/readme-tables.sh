@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Regenerates the README's tables from results/ (never edit them by hand):
+#   headline  results/summary.csv (sidestep reproduce) + results/baseline/*/summary.csv
+#   speed     results/benchmarks.txt (build/sidestep_bench medians), goals listed below
+# Each table sits between "<!-- generated:NAME -->" and "<!-- /generated:NAME -->".
+# Usage: scripts/readme-tables.sh [--check]   (--check: exit 1 when README.md is stale)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+readme=README.md
+
+# study|label: the rows of the headline table, in order.
+studies=(
+  "zshape3|Z map, 3 new obstacles"
+  "zshape6|Z map, 6 new obstacles"
+  "forest|obstacle forest, 6 in each of 3 areas"
+  "person|1 walker at 0.5 m/s + standing people"
+  "headon|head-on mover, 0.4-1.2 m/s, all speeds"
+)
+# benchmark (as in benchmarks.txt, before _median)|goal [us] (empty: none)|what it measures
+benchmarks=(
+  "BM_TrackerScan|12|tracker, one 751-beam scan, 10 obstacles"
+  "BM_TebCycle|600|TEB cycle, 10 obstacles (3 dynamic), alternatives"
+  "BM_BaselineCycle||costmap, converter and TEB cycle"
+  "BM_LidarScan/20|150|lidar scan, 20 walking people"
+  "BM_Trial/zshape6_30s||a 30 s trial of proposed, no rendering"
+)
+
+# overall_rate STUDY METHOD FILE...: "100.0 % [92.9, 100.0]|trials|paper rate" from the first
+# file holding the study's overall row for the method (condition empty or "all").
+overall_rate() {
+  local study=$1 method=$2
+  shift 2
+  for f in "$@"; do
+    [ -f "$f" ] || continue
+    local row
+    row=$(awk -F, -v s="$study" -v m="$method" '
+      NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+      $col["experiment"] == s && $col["method"] == m && ($col["condition"] == "" || $col["condition"] == "all") {
+        paper = $col["paper_success_rate"]
+        printf "%.1f %% [%.1f, %.1f]|%d|%s\n", 100 * $col["success_rate"], 100 * $col["wilson_low"],
+               100 * $col["wilson_high"], $col["trials"], (paper == "" ? "" : sprintf("%.2f %%", 100 * paper))
+        exit
+      }' "$f")
+    if [ -n "$row" ]; then echo "$row"; return; fi
+  done
+}
+
+headline_table() {
+  echo "| study | trials per method | \`proposed\` | \`baseline\` | the paper (\`proposed\`) |"
+  echo "|---|---:|---|---|---|"
+  local row study label p b
+  for row in "${studies[@]}"; do
+    study=${row%%|*}
+    label=${row#*|}
+    p=$(overall_rate "$study" proposed results/summary.csv)
+    [ -n "$p" ] || continue
+    b=$(overall_rate "$study" baseline results/summary.csv "results/baseline/$study/summary.csv")
+    IFS='|' read -r p_rate p_trials p_paper <<<"$p"
+    local b_rate="not run"
+    [ -n "$b" ] && b_rate=${b%%|*}
+    echo "| $study: $label | $p_trials | $p_rate | $b_rate | ${p_paper:-no rate given} |"
+  done
+}
+
+speed_table() {
+  echo "| benchmark | what | median | goal |"
+  echo "|---|---|---:|---|"
+  local row name goal what
+  for row in "${benchmarks[@]}"; do
+    IFS='|' read -r name goal what <<<"$row"
+    awk -v n="$name" -v goal="$goal" -v what="$what" '
+      # "BM_X/repeats:5_median  18.9 us  18.8 us  5 ..." or "BM_X/.../real_time_median 187 ms ..."
+      {
+        base = $1; sub(/_median$/, "", base); gsub(/\/(repeats|iterations):[0-9]+|\/real_time/, "", base)
+        if ($1 !~ /_median$/ || base != n) next
+        t = $2; unit = $3
+        us = (unit == "ns") ? t / 1000 : (unit == "ms") ? t * 1000 : (unit == "s") ? t * 1e6 : t
+        verdict = (goal == "") ? "" : (us <= goal + 0 ? sprintf("<= %s us: met", goal) : sprintf("<= %s us: not met", goal))
+        printf "| %s | %s | %s %s | %s |\n", n, what, t, unit, verdict
+        exit
+      }' results/benchmarks.txt
+  done
+}
+
+# splice NAME: replace the lines between the NAME markers of $readme by the table.
+splice() {
+  local name=$1 table=$2 out=$3
+  awk -v begin="<!-- generated:$name" -v end="<!-- /generated:$name -->" -v table="$table" '
+    index($0, begin) == 1 { print; print table; skipping = 1; next }
+    index($0, end) == 1 { skipping = 0 }
+    !skipping { print }' "$out" > "$out.tmp"
+  mv "$out.tmp" "$out"
+}
+
+work=$(mktemp)
+trap 'rm -f "$work" "$work.tmp"' EXIT
+cp "$readme" "$work"
+splice headline "$(headline_table)" "$work"
+splice speed "$(speed_table)" "$work"
+if [ "${1:-}" = "--check" ]; then
+  if ! diff -u "$readme" "$work"; then
+    echo "readme-tables: $readme is stale; run scripts/readme-tables.sh" >&2
+    exit 1
+  fi
+  exit 0
+fi
+cp "$work" "$readme"
