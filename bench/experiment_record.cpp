@@ -92,6 +92,7 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
               {"false_positives", t.mot.false_positives}, {"id_switches", t.mot.id_switches},
               {"matches", t.mot.matches},             {"mota", number_or_null(t.mot.mota)},
               {"motp", number_or_null(t.mot.motp)},   {"velocity_rmse", number_or_null(t.mot.velocity_rmse)}};
+  if (std::isfinite(t.phantom_dynamic_per_scan)) j["phantom_dynamic_per_scan"] = t.phantom_dynamic_per_scan;
   j["sim_time_s"] = number_or_null(t.sim_time_s);
   j["wall_time_s"] = number_or_null(t.wall_time_s);
   return j;
@@ -138,6 +139,7 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   t.mot.mota = f.real(mot, "mota");
   t.mot.motp = f.real(mot, "motp");
   t.mot.velocity_rmse = f.real(mot, "velocity_rmse");
+  if (j.contains("phantom_dynamic_per_scan")) t.phantom_dynamic_per_scan = f.real(j, "phantom_dynamic_per_scan");
   t.sim_time_s = f.real(j, "sim_time_s");
   t.wall_time_s = f.real(j, "wall_time_s");
   return r;
@@ -159,7 +161,7 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
          x.mot.false_positives == y.mot.false_positives && x.mot.id_switches == y.mot.id_switches &&
          x.mot.matches == y.mot.matches && same_bits(x.mot.mota, y.mot.mota) &&
          same_bits(x.mot.motp, y.mot.motp) && same_bits(x.mot.velocity_rmse, y.mot.velocity_rmse) &&
-         same_bits(x.sim_time_s, y.sim_time_s);
+         same_bits(x.phantom_dynamic_per_scan, y.phantom_dynamic_per_scan) && same_bits(x.sim_time_s, y.sim_time_s);
 }
 
 TrialsFile read_trials_file(const std::filesystem::path& path) {

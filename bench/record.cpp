@@ -78,6 +78,7 @@ nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string
     j["perception_us_median"] = r.perception_us_median;
     j["planning_us_median"] = r.planning_us_median;
   }
+  if (std::isfinite(r.phantom_dynamic_per_scan)) j["phantom_dynamic_per_scan"] = r.phantom_dynamic_per_scan;
   if (r.mot.gt_objects > 0)
     j["mot"] = {{"gt_objects", r.mot.gt_objects}, {"misses", r.mot.misses}, {"false_positives", r.mot.false_positives},
                 {"id_switches", r.mot.id_switches}, {"matches", r.mot.matches}, {"mota", r.mot.mota},

@@ -123,6 +123,11 @@ tracker::TrackerParams experiment_tracker_params() {
   // headon (10 x 9 speeds) 100 % -> 100 %. Margin 0.1 alone: zshape3 85 %; lsq alone 65 %.
   p.classification.circle_variant = tracker::CircleVariant::least_squares;
   p.classification.safety_margin = 0.1;  // [m] see above; library default stays obstacle_detector's 0.25
+  // Motion from evidence: dynamic only where free space was violated (DATMO), so posts, boxes
+  // and walls whose fitted centres slide with the viewpoint stay static.
+  p.motion_evidence.variant = tracker::MotionEvidenceVariant::free_space;
+  // A walker hidden for 1 s behind another keeps its track and id (test_motion_evidence.cpp).
+  p.management.deletion_time = 1.5;  // [s]
   return p;
 }
 

@@ -32,6 +32,20 @@ struct Mean {
   double value() const { return n > 0 ? sum / static_cast<double>(n) : kNaN; }
 };
 
+/// Median of the finite values (mean of the middle two for an even count); NaN when none.
+struct Median {
+  std::vector<double> values;
+  void add(double v) {
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  double value() {
+    if (values.empty()) return kNaN;
+    std::sort(values.begin(), values.end());
+    const std::size_t n = values.size();
+    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+  }
+};
+
 SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
   SummaryRow row;
   const TrialRecord& first = *group.front();
@@ -41,6 +55,7 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
   row.condition_index = first.condition_index;
   row.condition_value = first.condition_value;
   Mean ttg, path, clearance, jerk, angvar, intimate, personal, perception, planning, mota;
+  Median mota_median, phantom_median;
   for (const TrialRecord* r : group) {
     const TrialResult& t = r->result;
     ++row.trials;
@@ -56,7 +71,8 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
     personal.add(t.time_personal_s);
     perception.add(t.perception_us_median);
     planning.add(t.planning_us_median);
-    if (t.mot.gt_objects > 0) mota.add(t.mot.mota);
+    if (t.mot.gt_objects > 0) mota.add(t.mot.mota), mota_median.add(t.mot.mota);
+    phantom_median.add(t.phantom_dynamic_per_scan);
     if (std::isfinite(t.sim_time_s)) row.sim_time_s += t.sim_time_s;
     if (std::isfinite(t.wall_time_s)) row.wall_time_s += t.wall_time_s;
   }
@@ -72,6 +88,8 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
   row.mean_perception_us = perception.value();
   row.mean_planning_us = planning.value();
   row.mean_mota = mota.value();
+  row.median_mota = mota_median.value();
+  row.median_phantom_dynamic_per_scan = phantom_median.value();
   row.real_time_factor = row.wall_time_s > 0.0 ? row.sim_time_s / row.wall_time_s : kNaN;
   return row;
 }

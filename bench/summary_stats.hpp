@@ -41,6 +41,8 @@ struct SummaryRow {
   double mean_perception_us = 0.0;    ///< of the per-trial medians
   double mean_planning_us = 0.0;
   double mean_mota = 0.0;             ///< over trials with ground-truth objects; NaN when none
+  double median_mota = 0.0;           ///< the same trials' median; NaN when none
+  double median_phantom_dynamic_per_scan = 0.0;  ///< over trials of stacks with tracks; NaN when none
   double sim_time_s = 0.0;            ///< summed
   double wall_time_s = 0.0;           ///< summed
   double real_time_factor = 0.0;      ///< sim_time_s / wall_time_s

@@ -248,7 +248,10 @@ TrialResult run_trial(const TrialRequest& request) {
   }
 
   result.sim_time_s = world.time_s();
-  if (score_tracks) result.mot = mot.result();
+  if (score_tracks) {
+    result.mot = mot.result();
+    result.phantom_dynamic_per_scan = mot.phantom_dynamic_per_scan();
+  }
   result.mean_abs_jerk = motion.mean_abs_jerk(period);
   result.angular_velocity_variation = motion.angular_variation();
   result.time_intimate_s = static_cast<double>(motion.intimate_ticks) * period;

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -48,6 +49,8 @@ struct TrialResult {
   double perception_us_median = 0.0; ///< [us] median wall time of Perception::perceive
   double planning_us_median = 0.0;   ///< [us] median wall time of LocalPlanner::plan
   TrialMot mot;
+  /// Confirmed dynamic tracks that match no mover, per scan (TrialMotScorer); NaN for stacks without tracks.
+  double phantom_dynamic_per_scan = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Per-tick observer for recording and rendering; reads a const snapshot.

@@ -1,5 +1,6 @@
 #include "tracker/classify.hpp"
 
+#include "tracker/motion_evidence.hpp"
 #include "tracker/segmentation.hpp"
 
 #include <Eigen/Dense>
@@ -158,6 +159,7 @@ std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const Track
         a.true_radius = r;
         a.radius = r + p.safety_margin;
         a.num_points += b.num_points;
+        a.surface = combine_surfaces(a.surface, b.surface);
         circles.erase(circles.begin() + static_cast<std::ptrdiff_t>(j));
         merged_any = true;
         break;

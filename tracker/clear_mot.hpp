@@ -35,7 +35,8 @@ double rms_norm(const std::vector<double>& ex, const std::vector<double>& ey);
 
 class ClearMot {
  public:
-  explicit ClearMot(double gate_m = 0.75) : gate_(gate_m) {}
+  static constexpr double kDefaultGate = 0.75;  ///< [m] leg_tracker's CLEAR MOT match gate
+  explicit ClearMot(double gate_m = kDefaultGate) : gate_(gate_m) {}
 
   /// Scores one frame. Duplicate ids within a frame are allowed but make matching arbitrary.
   void add_frame(const std::vector<MotObject>& ground_truth, const std::vector<MotObject>& hypotheses);

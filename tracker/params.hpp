@@ -52,6 +52,12 @@ enum class GateVariant {
                 ///< under the Kalman prediction, e^T (P_xy + R_xy)^-1 e, is <= innovation_gate
 };
 
+/// What turns a confirmed track dynamic (III-B leaves it open).
+enum class MotionEvidenceVariant {
+  speed_gate,  ///< ours, the paper's reading: the Kalman speed alone (Management gates, with hysteresis)
+  free_space,  ///< the speed gate AND free-space violation (DATMO, IJRR 2007): tracker/motion_evidence.hpp
+};
+
 struct TrackerParams {
   struct Preprocess {
     MedianMode median_mode = MedianMode::centered;  ///< eq. (2); centered is the paper's
@@ -130,6 +136,19 @@ struct TrackerParams {
     double dynamic_speed = 0.3;  ///< [m/s] ours: speed gate, static -> dynamic above (KF speed noise of a still object ~0.1)
     double static_speed = 0.15;  ///< [m/s] ours: dynamic -> static below (hysteresis)
   } management;
+
+  /// Free-space violation (tracker/motion_evidence.hpp); all values ours.
+  struct MotionEvidence {
+    MotionEvidenceVariant variant = MotionEvidenceVariant::speed_gate;  ///< speed_gate: today's rule
+    double min_age = 0.25;  ///< [s] youngest earlier scan compared (a walker moves > margin by then)
+    double max_age = 1.0;   ///< [s] oldest earlier scan compared
+    int max_scans = 3;      ///< [scans] earlier scans compared, spread over [min_age, max_age]
+    double margin = 0.1;    ///< [m] a beam must reach this far beyond a point (Hokuyo +-30 mm, leg swing)
+    int beam_window = 1;    ///< [beams] neighbours on each side that must reach beyond too (grazing walls)
+    int min_free_points = 2;       ///< [points] of a surface sample seen free to count as violation
+    double surface_interval = 0.25;  ///< [s] a track keeps one earlier surface about this often
+    double hold_time = 1.0;  ///< [s] a dynamic track turns static when its last violation is older
+  } motion_evidence;
 };
 
 }  // namespace sidestep::tracker

@@ -36,6 +36,7 @@ Track fuse_tracks(const std::vector<const Track*>& olds) {
     out.dynamic = out.dynamic || t->dynamic;
     out.last_hit_stamp = std::max(out.last_hit_stamp, t->last_hit_stamp);
     out.first_stamp = std::min(out.first_stamp, t->first_stamp);
+    out.last_motion_evidence = std::max(out.last_motion_evidence, t->last_motion_evidence);
   }
   out.kf.x /= static_cast<double>(olds.size());
   out.kf.P /= static_cast<double>(olds.size());

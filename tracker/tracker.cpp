@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tracker/association.hpp"
 #include "tracker/background.hpp"
@@ -31,10 +32,29 @@ struct Rigid {
   Vec2 operator()(const Vec2& p) const { return Vec2(c * p.x() - s * p.y() + x, s * p.x() + c * p.y() + y); }
 };
 
+/// With the free_space variant the speed gate's dynamic flag holds only while the track
+/// violated free space within hold_time; its surface is kept for later tests.
+void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSpaceHistory* history,
+                           const TrackerParams& p) {
+  if (p.motion_evidence.variant != MotionEvidenceVariant::free_space || history == nullptr) return;
+  if (t.dynamic) {
+    if (violates_free_space(t, c, stamp, *history, p.motion_evidence)) t.last_motion_evidence = stamp;
+    if (stamp - t.last_motion_evidence > p.motion_evidence.hold_time + 1e-9) t.dynamic = false;
+  }
+  remember_surface(t, c, stamp, p.motion_evidence);
+}
+
+/// record_hit, then the motion evidence.
+void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const FreeSpaceHistory* history) {
+  record_hit(t, c, stamp, p);
+  apply_motion_evidence(t, c, stamp, history, p);
+}
+
 }  // namespace
 
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
-                            const TrackerParams& p, const BackgroundMap* background) {
+                            const TrackerParams& p, const BackgroundMap* background,
+                            const std::vector<double>* unfiltered_ranges) {
   const PointRuns segmented = find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation);
   const PointRuns merged = merge_runs(segmented, p.segmentation);
   const RunClassification classes = classify_runs(merged, p.classification);
@@ -49,6 +69,8 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
     const std::span<const ScanPoint> points(merged.points.data() + r.begin, r.size());
     Circle c = circle_from_points(points, p.classification);
     c.center = to_world(c.center);
+    if (p.motion_evidence.variant == MotionEvidenceVariant::free_space && unfiltered_ranges != nullptr)
+      c.surface = sample_surface(points, scan, *unfiltered_ranges, p.motion_evidence.margin);
     if (background != nullptr) {
       world_points.clear();
       for (const ScanPoint& q : points) world_points.push_back(to_world(q.p));
@@ -61,7 +83,7 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
 }
 
 void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
-                   const TrackerParams& p, std::int64_t& next_id) {
+                   const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space) {
   for (Track& t : tracks) {
     kalman_predict(t.kf, stamp - t.stamp, p.kalman);
     t.stamp = stamp;
@@ -79,14 +101,14 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
   next.reserve(tracks.size() + news.size());
   for (const Correspondence& c : fine.one_to_one) {
     Track t = tracks[static_cast<std::size_t>(c.old_index)];
-    record_hit(t, news[static_cast<std::size_t>(c.new_index)], stamp, p);
+    hit(t, news[static_cast<std::size_t>(c.new_index)], stamp, p, free_space);
     next.push_back(std::move(t));
   }
   for (const Fusion& f : fine.fusions) {
     std::vector<const Track*> olds;
     for (int i : f.olds) olds.push_back(&tracks[static_cast<std::size_t>(i)]);
     Track t = fuse_tracks(olds);
-    record_hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p);
+    hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p, free_space);
     next.push_back(std::move(t));
   }
   for (const Fission& f : fine.fissions) {
@@ -99,8 +121,10 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
         t.hits = 0;
         t.consecutive_hits = 0;
         t.confirmed = false;
+        t.past_surfaces = {};
+        t.last_motion_evidence = -std::numeric_limits<double>::infinity();
       }
-      record_hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p);
+      hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p, free_space);
       next.push_back(std::move(t));
     }
   }
@@ -109,7 +133,11 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
     record_miss(t);
     if (!should_delete(t, stamp, p.management)) next.push_back(std::move(t));
   }
-  for (int j : fine.unmatched_new) next.push_back(start_track(news[static_cast<std::size_t>(j)], next_id++, stamp, p));
+  for (int j : fine.unmatched_new) {
+    const Circle& c = news[static_cast<std::size_t>(j)];
+    next.push_back(start_track(c, next_id++, stamp, p));
+    if (free_space != nullptr) remember_surface(next.back(), c, stamp, p.motion_evidence);
+  }
   std::sort(next.begin(), next.end(), [](const Track& a, const Track& b) { return a.id < b.id; });
   tracks = std::move(next);
 }
@@ -140,6 +168,10 @@ TrackerOutput Tracker::process(const Scan& scan) {
   row.geometry = Scan{scan.stamp, scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max, {},
                       scan.sensor_pose};
   row.ranges = range_filter(scan);
+  if (params_.motion_evidence.variant == MotionEvidenceVariant::free_space)  // the median's latency on top
+    free_space_.push(FreeSpaceScan{scan.stamp, scan.sensor_pose, scan.angle_min, scan.angle_increment, scan.range_max,
+                                   scan.ranges},
+                     params_.motion_evidence.max_age + 0.5);
   if (!history_.empty() && history_.back().ranges.size() != row.ranges.size()) history_.clear();
   history_.push_back(std::move(row));
   while (history_.size() > 3) history_.pop_front();
@@ -171,8 +203,10 @@ TrackerOutput Tracker::process(const Scan& scan) {
   if (!beams_.matches(geometry.angle_min, geometry.angle_increment, filtered.size()))
     beams_ = make_beam_table(geometry.angle_min, geometry.angle_increment, filtered.size());
 
-  Detections d = detect_obstacles(filtered, geometry, beams_, params_, background_ ? &*background_ : nullptr);
-  update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_);
+  Detections d = detect_obstacles(filtered, geometry, beams_, params_, background_ ? &*background_ : nullptr,
+                                  &target->ranges);
+  const bool free_space = params_.motion_evidence.variant == MotionEvidenceVariant::free_space;
+  update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_, free_space ? &free_space_ : nullptr);
 
   out.status = ScanStatus::processed;
   out.stamp = geometry.stamp;

@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "tracker/motion_evidence.hpp"
 #include "tracker/params.hpp"
 #include "tracker/preprocess.hpp"
 #include "tracker/scan.hpp"
@@ -24,14 +25,18 @@ struct Detections {
 
 /// Detection (III-A) of one range-filtered, median-filtered scan whose geometry and sensor
 /// pose are in `scan` (its ranges are not read). `beams` must match the scan geometry.
+/// `unfiltered_ranges` (the same scan before the median; may be null) give each circle its
+/// surface sample for the free-space test: the median mixes scans taken from other poses.
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
-                            const TrackerParams& p, const BackgroundMap* background);
+                            const TrackerParams& p, const BackgroundMap* background,
+                            const std::vector<double>* unfiltered_ranges = nullptr);
 
 /// Tracking (III-B) of one scan's detections at `stamp`: predicts every track, associates,
 /// updates, starts and deletes tracks. Background circles are not associated. `next_id`
 /// hands out persistent ids. Tracks stay ordered by id.
+/// `free_space` holds the recent scans for MotionEvidenceVariant::free_space (null: speed gate only).
 void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
-                   const TrackerParams& p, std::int64_t& next_id);
+                   const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space = nullptr);
 
 class Tracker {
  public:
@@ -55,6 +60,7 @@ class Tracker {
   TrackerParams params_;
   std::optional<BackgroundMap> background_;
   std::deque<FilteredRow> history_;  ///< at most 3, oldest first
+  FreeSpaceHistory free_space_;      ///< raw scans for the free-space test (free_space variant only)
   BeamTable beams_;
   std::vector<Track> tracks_;
   std::int64_t next_id_ = 0;

@@ -1,7 +1,9 @@
 #pragma once
 /// Value types passed between the tracker's stages and handed to the user.
 #include <Eigen/Core>
+#include <array>
 #include <cstddef>
+#include <limits>
 #include <cstdint>
 #include <vector>
 
@@ -45,6 +47,14 @@ struct Segment {
   Vec2 last_point = Vec2::Zero();   ///< [m]
 };
 
+/// A few surface points of one detection, world frame: the free-space test's sample
+/// (tracker/motion_evidence.hpp).
+struct SurfacePoints {
+  static constexpr int kCapacity = 6;
+  std::array<Vec2, kCapacity> p{};
+  int n = 0;  ///< points in use
+};
+
 /// A circle detected in one scan.
 struct Circle {
   Vec2 center = Vec2::Zero();  ///< [m]
@@ -53,6 +63,7 @@ struct Circle {
   bool convex = false;         ///< Algorithm 2: block bulges toward the lidar
   bool background = false;     ///< lies on the known static map (not tracked)
   int num_points = 0;          ///< returns in the block (compensated ones included)
+  SurfacePoints surface;       ///< [m] world: up to kCapacity of the block's returns, evenly spread
 };
 
 /// A known static map; cell (ix, iy) covers [origin + ix*res, origin + (ix+1)*res).
@@ -83,6 +94,13 @@ struct Track {
   bool confirmed = false;
   bool dynamic = false;
   bool matched = false;      ///< updated in the last scan
+  /// Earlier surfaces, about one per MotionEvidence::surface_interval, newest last (free-space test).
+  struct StampedSurface {
+    double stamp = -std::numeric_limits<double>::infinity();  ///< [s]
+    SurfacePoints surface;
+  };
+  std::array<StampedSurface, 4> past_surfaces{};
+  double last_motion_evidence = -std::numeric_limits<double>::infinity();  ///< [s] last free-space violation
 };
 
 /// A track as handed out (mirrors obstacle_detector CircleObstacle, plus id and state).

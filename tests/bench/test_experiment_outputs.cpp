@@ -100,5 +100,5 @@ TEST_CASE("summary: the paper stands beside the overall row, the margin read two
   CHECK_THAT(md, Contains("real-time factor"));
   const std::string csv = read_text(dir / "summary.csv");
   CHECK_THAT(csv, Contains("headon,proposed,all,,20,18,0.9,"));
-  CHECK(count_of(csv, ",0.9112\n") == 1);
+  CHECK(count_of(csv, ",0.9112,") == 1);  // paper_success_rate, then the medians
 }

@@ -1,0 +1,130 @@
+// Free-space violation (tracker/motion_evidence.hpp): motion from evidence, not from a
+// fitted centre that slides with the viewpoint.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "tests/tracker/synthetic_scan.hpp"
+#include "tracker/motion_evidence.hpp"
+#include "tracker/tracker.hpp"
+
+using namespace sidestep;
+using sidestep::testing::cast_scan;
+using sidestep::testing::Disc;
+using sidestep::testing::Wall;
+
+namespace {
+
+tracker::FreeSpaceScan free_space_scan(const Scan& s) {
+  return {s.stamp, s.sensor_pose, s.angle_min, s.angle_increment, s.range_max, s.ranges};
+}
+
+/// The experiments' detection and association forms (short-chord circles, merged legs,
+/// Mahalanobis gate) with the paper's chord-midpoint centre, whose slide along a static arc is
+/// what the speed gate mistakes for motion; `variant` decides what turns a track dynamic.
+tracker::TrackerParams evidence_params(tracker::MotionEvidenceVariant variant) {
+  tracker::TrackerParams p;
+  p.segmentation.variant = tracker::SegmentationVariant::growing;
+  p.classification.circle_rule = tracker::CircleRule::point_count_or_chord;
+  p.classification.split_criterion = tracker::SplitCriterion::absolute;
+  p.classification.circle_merge_distance = 0.45;
+  p.association.gate = tracker::GateVariant::mahalanobis;
+  p.kalman.accel_std = 0.5;
+  p.motion_evidence.variant = variant;
+  return p;
+}
+
+/// The confirmed track nearest to (x, y) within 0.5 m, or null.
+const tracker::TrackedCircle* track_near(const tracker::TrackerOutput& out, double x, double y) {
+  const tracker::TrackedCircle* best = nullptr;
+  double best_d = 0.5;
+  for (const auto& t : out.tracks) {
+    const double d = std::hypot(t.center.x() - x, t.center.y() - y);
+    if (t.confirmed && d < best_d) best = &t, best_d = d;
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("motion_evidence seen_free: free before the return, not on or behind it, outside the view or on a bad beam") {
+  // Sensor at the origin facing +x, a wall along x = 5: the beam at bearing 0 reads 5 m.
+  const Scan s = cast_scan(Pose2{}, {}, {Wall{5.0, -10.0, 5.0, 10.0}}, 0.0);
+  tracker::FreeSpaceScan f = free_space_scan(s);
+  const double margin = 0.1;
+  CHECK(tracker::seen_free({3.0, 0.0}, f, margin, 1));    // 5 > 3 + 0.1
+  CHECK_FALSE(tracker::seen_free({4.95, 0.0}, f, margin, 1));  // 5 < 4.95 + 0.1: on the surface
+  CHECK_FALSE(tracker::seen_free({6.0, 0.0}, f, margin, 1));   // behind the wall: never seen
+  CHECK_FALSE(tracker::seen_free({-3.0, 0.1}, f, margin, 1));  // bearing 178 deg, outside +-120 deg
+  // An invalid reading on a neighbour of the nearest beam gives no evidence.
+  const long nearest = std::lround((0.0 - s.angle_min) / s.angle_increment);
+  f.ranges[static_cast<std::size_t>(nearest + 1)] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(tracker::seen_free({3.0, 0.0}, f, margin, 1));
+  CHECK(tracker::seen_free({3.0, 0.0}, f, margin, 0));  // the nearest beam alone still reads 5 m
+  // With nothing in range every beam is a no-return: free out to range_max (20 m).
+  const tracker::FreeSpaceScan open = free_space_scan(cast_scan(Pose2{}, {}, {}, 0.0));
+  CHECK(tracker::seen_free({19.0, 1.0}, open, margin, 1));
+  CHECK_FALSE(tracker::seen_free({21.0, 0.0}, open, margin, 1));
+}
+
+TEST_CASE("motion_evidence static structure seen from a driving, turning robot stays static; a walker turns dynamic") {
+  // The robot drives +x at 0.6 m/s from (0, 0) while its heading swings +-0.3 rad; a 0.2 m
+  // post stands at (4, 1.2), walls make an inner corner at (10, 4), and a 0.15 m disc walks
+  // from (9, -1) toward -x at 0.8 m/s. With the speed gate alone the corner's fitted circle
+  // slides as the view turns and becomes a dynamic track; with the evidence nothing but the
+  // walker ever does.
+  auto scene = [](int k) {
+    const double t = 0.1 * k;
+    const Pose2 robot{0.6 * t, 0.0, 0.3 * std::sin(1.5 * t)};
+    return cast_scan(robot, {Disc{4.0, 1.2, 0.2}, Disc{9.0 - 0.8 * t, -1.0, 0.15}},
+                     {Wall{10.0, -6.0, 10.0, 4.0}, Wall{10.0, 4.0, -2.0, 4.0}}, t);
+  };
+  tracker::Tracker with_evidence(evidence_params(tracker::MotionEvidenceVariant::free_space));
+  tracker::Tracker speed_only(evidence_params(tracker::MotionEvidenceVariant::speed_gate));
+  auto phantoms = [](const tracker::TrackerOutput& out) {
+    const double walker_x = 9.0 - 0.8 * out.stamp;
+    int n = 0;
+    for (const auto& t : out.tracks)
+      n += t.confirmed && t.dynamic && std::hypot(t.center.x() - walker_x, t.center.y() + 1.0) > 0.5;
+    return n;
+  };
+  int phantoms_evidence = 0, phantoms_speed = 0, walker_dynamic_scans = 0;
+  for (int k = 0; k <= 40; ++k) {
+    const Scan s = scene(k);
+    const tracker::TrackerOutput a = with_evidence.process(s);
+    phantoms_evidence += phantoms(a);
+    phantoms_speed += phantoms(speed_only.process(s));
+    if (const auto* w = track_near(a, 9.0 - 0.8 * a.stamp, -1.0); w && w->dynamic) ++walker_dynamic_scans;
+  }
+  CHECK(phantoms_evidence == 0);
+  CHECK(phantoms_speed > 0);  // the phantom the evidence removes
+  // The walker's front was free 0.25 s earlier (it moved 0.2 m > margin 0.1 m): dynamic from
+  // scan 10 (confirmation, the Kalman speed passing 0.3 m/s, min_age) to the end, 31 scans.
+  CHECK(walker_dynamic_scans >= 25);
+}
+
+TEST_CASE("motion_evidence a walker keeps its track id through a 1 s occlusion") {
+  // Sensor still at the origin; a 0.15 m disc walks +y at 0.6 m/s along x = 2.4 from y = -1.8;
+  // a wall from (2, -0.1) to (2, 0.7) (a line: its chord is over 0.7 m) shadows y in
+  // [-0.12, 0.84] at x = 2.4, so the disc is wholly hidden while its centre is in
+  // [0.03, 0.69]: 0.66 m / 0.6 m/s = 1.1 s without a return.
+  tracker::TrackerParams p = evidence_params(tracker::MotionEvidenceVariant::free_space);
+  p.management.deletion_time = 1.5;  // [s] longer than the occlusion
+  tracker::Tracker trk(p);
+  auto walker_y = [](double t) { return -1.8 + 0.6 * t; };
+  auto scan_at = [&](int k) {
+    const double t = 0.1 * k;
+    return cast_scan(Pose2{}, {Disc{2.4, walker_y(t), 0.15}}, {Wall{2.0, -0.1, 2.0, 0.7}}, t);
+  };
+  std::int64_t id_before = -1, id_after = -1;
+  for (int k = 0; k <= 60; ++k) {
+    const tracker::TrackerOutput out = trk.process(scan_at(k));
+    const auto* t = track_near(out, 2.4, walker_y(out.stamp));
+    if (out.stamp < 2.5 && t && t->dynamic) id_before = t->id;  // centre y < -0.3: wholly in view
+    if (out.stamp > 4.7 && t) id_after = t->id;                 // centre y > 1.0: wholly in view again
+  }
+  REQUIRE(id_before >= 0);
+  CHECK(id_after == id_before);
+}

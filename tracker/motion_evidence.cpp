@@ -1,0 +1,123 @@
+#include "tracker/motion_evidence.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace sidestep::tracker {
+
+namespace {
+
+/// How far beam i reached [m]; a no-return reached range_max; NaN when the reading is invalid.
+double reach(const FreeSpaceScan& scan, long i) {
+  const double r = scan.ranges[static_cast<std::size_t>(i)];
+  if (r == std::numeric_limits<double>::infinity()) return scan.range_max;
+  if (!std::isfinite(r) || r <= 0.0) return std::numeric_limits<double>::quiet_NaN();
+  return r;
+}
+
+}  // namespace
+
+bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, int beam_window) {
+  const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
+  const double distance = std::hypot(dx, dy);
+  if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
+  const double bearing = std::remainder(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min, 2.0 * std::numbers::pi);
+  const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
+  const long nearest = std::lround(beam);
+  const long n = static_cast<long>(scan.ranges.size());
+  if (nearest - beam_window < 0 || nearest + beam_window >= n) return false;  // outside the field of view
+  for (long i = nearest - beam_window; i <= nearest + beam_window; ++i) {
+    const double r = reach(scan, i);
+    if (!(r > distance + margin)) return false;  // ended before p, or invalid: no evidence
+  }
+  return true;
+}
+
+int count_seen_free(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p) {
+  int count = 0;
+  for (int k = 0; k < surface.n; ++k) count += seen_free(surface.p[static_cast<std::size_t>(k)], scan, p.margin, p.beam_window);
+  return count;
+}
+
+SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan,
+                             const std::vector<double>& unfiltered_ranges, double max_median_change) {
+  // eq. (5)'s compensated points are interpolated and the median mixes scans from other poses,
+  // so both may lie in free space: the sample is the scan's own returns at the block's beams.
+  std::vector<Vec2> measured;
+  measured.reserve(points.size());
+  for (const ScanPoint& q : points) {
+    if (q.compensated) continue;
+    const long beam = std::lround((q.angle - scan.angle_min) / scan.angle_increment);
+    if (beam < 0 || beam >= static_cast<long>(unfiltered_ranges.size())) continue;
+    const double r = unfiltered_ranges[static_cast<std::size_t>(beam)];
+    if (r > 0.0 && std::abs(r - q.range) <= max_median_change)  // else the median made this point up
+      measured.emplace_back(r * std::cos(q.angle), r * std::sin(q.angle));
+  }
+  SurfacePoints s;
+  const std::size_t n = measured.size(), take = std::min<std::size_t>(n, SurfacePoints::kCapacity);
+  const double c = std::cos(scan.sensor_pose.theta), sn = std::sin(scan.sensor_pose.theta);
+  for (std::size_t k = 0; k < take; ++k) {
+    const Vec2& q = measured[take == 1 ? 0 : k * (n - 1) / (take - 1)];  // evenly spread, both ends
+    s.p[k] = Vec2(c * q.x() - sn * q.y() + scan.sensor_pose.x, sn * q.x() + c * q.y() + scan.sensor_pose.y);
+  }
+  s.n = static_cast<int>(take);
+  return s;
+}
+
+SurfacePoints combine_surfaces(const SurfacePoints& a, const SurfacePoints& b) {
+  SurfacePoints out;
+  for (int k = 0; out.n < SurfacePoints::kCapacity && (k < a.n || k < b.n); ++k) {
+    if (k < a.n) out.p[static_cast<std::size_t>(out.n++)] = a.p[static_cast<std::size_t>(k)];
+    if (k < b.n && out.n < SurfacePoints::kCapacity) out.p[static_cast<std::size_t>(out.n++)] = b.p[static_cast<std::size_t>(k)];
+  }
+  return out;
+}
+
+void FreeSpaceHistory::push(FreeSpaceScan scan, double max_age) {
+  const double stamp = scan.stamp;
+  scans_.push_back(std::move(scan));
+  while (!scans_.empty() && stamp - scans_.front().stamp > max_age + 1e-9) scans_.pop_front();
+}
+
+std::vector<const FreeSpaceScan*> FreeSpaceHistory::window(double stamp, const TrackerParams::MotionEvidence& p) const {
+  std::vector<const FreeSpaceScan*> in_window;
+  for (const FreeSpaceScan& s : scans_) {
+    const double age = stamp - s.stamp;
+    if (age >= p.min_age - 1e-9 && age <= p.max_age + 1e-9) in_window.push_back(&s);
+  }
+  if (static_cast<int>(in_window.size()) <= p.max_scans) return in_window;
+  std::vector<const FreeSpaceScan*> spread;
+  const std::size_t n = in_window.size(), m = static_cast<std::size_t>(std::max(1, p.max_scans));
+  for (std::size_t k = 0; k < m; ++k) spread.push_back(in_window[m == 1 ? 0 : k * (n - 1) / (m - 1)]);
+  return spread;
+}
+
+const FreeSpaceScan* FreeSpaceHistory::at(double stamp) const {
+  for (auto it = scans_.rbegin(); it != scans_.rend(); ++it)
+    if (it->stamp == stamp) return &*it;
+  return nullptr;
+}
+
+bool violates_free_space(const Track& t, const Circle& c, double stamp, const FreeSpaceHistory& history,
+                         const TrackerParams::MotionEvidence& p) {
+  for (const FreeSpaceScan* earlier : history.window(stamp, p))  // it came: now where it was free
+    if (count_seen_free(c.surface, *earlier, p) >= p.min_free_points) return true;
+  const FreeSpaceScan* now = history.at(stamp);
+  if (now == nullptr) return false;
+  for (const Track::StampedSurface& past : t.past_surfaces) {  // it left: was where it is free now
+    const double age = stamp - past.stamp;
+    if (age < p.min_age - 1e-9 || age > p.max_age + 1e-9) continue;
+    if (count_seen_free(past.surface, *now, p) >= p.min_free_points) return true;
+  }
+  return false;
+}
+
+void remember_surface(Track& t, const Circle& c, double stamp, const TrackerParams::MotionEvidence& p) {
+  if (c.surface.n == 0) return;
+  if (stamp - t.past_surfaces.back().stamp < p.surface_interval - 1e-9) return;
+  std::rotate(t.past_surfaces.begin(), t.past_surfaces.begin() + 1, t.past_surfaces.end());
+  t.past_surfaces.back() = Track::StampedSurface{stamp, c.surface};
+}
+
+}  // namespace sidestep::tracker
