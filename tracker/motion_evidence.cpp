@@ -18,7 +18,7 @@ double reach(const FreeSpaceScan& scan, long i) {
 
 }  // namespace
 
-bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, int beam_window) {
+bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance) {
   const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
   const double distance = std::hypot(dx, dy);
   if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
@@ -26,6 +26,8 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, int beam
   const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
   const long nearest = std::lround(beam);
   const long n = static_cast<long>(scan.ranges.size());
+  // Beams whose rays pass within lateral_clearance of p: at least the nearest one's neighbours.
+  const long beam_window = std::max(1L, std::lround(std::ceil(lateral_clearance / (distance * scan.angle_increment))));
   if (nearest - beam_window < 0 || nearest + beam_window >= n) return false;  // outside the field of view
   for (long i = nearest - beam_window; i <= nearest + beam_window; ++i) {
     const double r = reach(scan, i);
@@ -36,7 +38,7 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, int beam
 
 int count_seen_free(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p) {
   int count = 0;
-  for (int k = 0; k < surface.n; ++k) count += seen_free(surface.p[static_cast<std::size_t>(k)], scan, p.margin, p.beam_window);
+  for (int k = 0; k < surface.n; ++k) count += seen_free(surface.p[static_cast<std::size_t>(k)], scan, p.margin, p.lateral_clearance);
   return count;
 }
 

@@ -26,10 +26,11 @@ struct FreeSpaceScan {
   std::vector<double> ranges;    ///< [m] raw; NaN, 0 or below range_min: unknown
 };
 
-/// True when the beam nearest the bearing of world point `p`, and each of its `beam_window`
-/// neighbours on either side, reached beyond p by more than `margin` [m]: the scan saw p free.
-/// A beam that is invalid, or that ended before p, gives no evidence.
-bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, int beam_window);
+/// True when every beam whose ray passes within `lateral_clearance` [m] of world point `p` (at
+/// least the nearest beam and one neighbour on each side) reached beyond p by more than
+/// `margin` [m]: the scan saw p, and the space beside it, free. A beam that is invalid, or
+/// that ended before p, gives no evidence.
+bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance);
 
 /// Points of `surface` that `scan` saw free.
 int count_seen_free(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p);

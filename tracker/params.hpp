@@ -141,13 +141,15 @@ struct TrackerParams {
   struct MotionEvidence {
     MotionEvidenceVariant variant = MotionEvidenceVariant::speed_gate;  ///< speed_gate: today's rule
     double min_age = 0.25;  ///< [s] youngest earlier scan compared (a walker moves > margin by then)
-    double max_age = 1.0;   ///< [s] oldest earlier scan compared
+    double max_age = 0.6;   ///< [s] oldest earlier scan compared
     int max_scans = 3;      ///< [scans] earlier scans compared, spread over [min_age, max_age]
     double margin = 0.1;    ///< [m] a beam must reach this far beyond a point (Hokuyo +-30 mm, leg swing)
-    int beam_window = 1;    ///< [beams] neighbours on each side that must reach beyond too (grazing walls)
+    /// [m] beams passing this close beside a point must reach beyond it too: a leg radius plus
+    /// a beam gap, so the edge of a leg or a wall seen at a grazing angle is not "free"
+    double lateral_clearance = 0.1;
     int min_free_points = 2;       ///< [points] of a surface sample seen free to count as violation
     double surface_interval = 0.25;  ///< [s] a track keeps one earlier surface about this often
-    double hold_time = 1.0;  ///< [s] a dynamic track turns static when its last violation is older
+    double hold_time = 0.5;  ///< [s] a dynamic track turns static when its last violation is older
   } motion_evidence;
 };
 

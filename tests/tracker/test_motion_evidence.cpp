@@ -54,19 +54,29 @@ TEST_CASE("motion_evidence seen_free: free before the return, not on or behind i
   const Scan s = cast_scan(Pose2{}, {}, {Wall{5.0, -10.0, 5.0, 10.0}}, 0.0);
   tracker::FreeSpaceScan f = free_space_scan(s);
   const double margin = 0.1;
-  CHECK(tracker::seen_free({3.0, 0.0}, f, margin, 1));    // 5 > 3 + 0.1
-  CHECK_FALSE(tracker::seen_free({4.95, 0.0}, f, margin, 1));  // 5 < 4.95 + 0.1: on the surface
-  CHECK_FALSE(tracker::seen_free({6.0, 0.0}, f, margin, 1));   // behind the wall: never seen
-  CHECK_FALSE(tracker::seen_free({-3.0, 0.1}, f, margin, 1));  // bearing 178 deg, outside +-120 deg
-  // An invalid reading on a neighbour of the nearest beam gives no evidence.
+  const double lateral = 0.1;  // at 3 m the beams 0.0063 rad apart pass 0.019 m apart: 6 each side
+  CHECK(tracker::seen_free({3.0, 0.0}, f, margin, lateral));        // 5 > 3 + 0.1
+  CHECK_FALSE(tracker::seen_free({4.95, 0.0}, f, margin, lateral));  // 5 < 4.95 + 0.1: on the surface
+  CHECK_FALSE(tracker::seen_free({6.0, 0.0}, f, margin, lateral));   // behind the wall: never seen
+  CHECK_FALSE(tracker::seen_free({-3.0, 0.1}, f, margin, lateral));  // bearing 178 deg, outside +-120 deg
+  // An invalid reading on a beam passing 0.1 m beside the point (5 beams off at 3 m: 0.094 m)
+  // gives no evidence; 8 beams off (0.15 m) it is outside the clearance and does not matter.
   const long nearest = std::lround((0.0 - s.angle_min) / s.angle_increment);
-  f.ranges[static_cast<std::size_t>(nearest + 1)] = std::numeric_limits<double>::quiet_NaN();
-  CHECK_FALSE(tracker::seen_free({3.0, 0.0}, f, margin, 1));
-  CHECK(tracker::seen_free({3.0, 0.0}, f, margin, 0));  // the nearest beam alone still reads 5 m
+  tracker::FreeSpaceScan g = f;
+  f.ranges[static_cast<std::size_t>(nearest + 5)] = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(tracker::seen_free({3.0, 0.0}, f, margin, lateral));
+  g.ranges[static_cast<std::size_t>(nearest + 8)] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(tracker::seen_free({3.0, 0.0}, g, margin, lateral));
+  // A leg (r 0.06 m) at (3.02, 0.09), beside the point: the ray at bearing 0 and its neighbours
+  // miss it (its edge is 0.03 m off the ray) and read the wall, but rays 0.03..0.1 m beside the
+  // point end on the leg, within the margin of it.
+  const tracker::FreeSpaceScan leg = free_space_scan(cast_scan(Pose2{}, {Disc{3.02, 0.09, 0.06}}, {Wall{5.0, -10.0, 5.0, 10.0}}, 0.0));
+  CHECK_FALSE(tracker::seen_free({3.0, 0.0}, leg, margin, lateral));
+  CHECK(tracker::seen_free({3.0, 0.0}, leg, margin, 0.0));  // the nearest beam and its neighbours miss it
   // With nothing in range every beam is a no-return: free out to range_max (20 m).
   const tracker::FreeSpaceScan open = free_space_scan(cast_scan(Pose2{}, {}, {}, 0.0));
-  CHECK(tracker::seen_free({19.0, 1.0}, open, margin, 1));
-  CHECK_FALSE(tracker::seen_free({21.0, 0.0}, open, margin, 1));
+  CHECK(tracker::seen_free({19.0, 1.0}, open, margin, lateral));
+  CHECK_FALSE(tracker::seen_free({21.0, 0.0}, open, margin, lateral));
 }
 
 TEST_CASE("motion_evidence static structure seen from a driving, turning robot stays static; a walker turns dynamic") {
