@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "bench/record.hpp"
 #include "sim/input_error.hpp"
 
 namespace sidestep::bench {
@@ -54,6 +55,12 @@ struct FieldReader {
       throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", v.dump()));
     return v.get<std::string>();
   }
+  bool boolean(const json& obj, const char* key) const {
+    const json& v = at(obj, key);
+    if (!v.is_boolean())
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected true or false", v.dump()));
+    return v.get<bool>();
+  }
 };
 
 bool same_bits(double a, double b) {
@@ -79,6 +86,7 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
   j["seed"] = r.seed;
   j["outcome"] = to_string(t.outcome);
   j["collision_with"] = t.collision_with;
+  j["collision_kind"] = t.collision_kind;
   j["time_to_goal_s"] = number_or_null(t.time_to_goal_s);
   j["path_length_m"] = number_or_null(t.path_length_m);
   j["min_clearance_m"] = number_or_null(t.min_clearance_m);
@@ -94,6 +102,8 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
               {"motp", number_or_null(t.mot.motp)},   {"velocity_rmse", number_or_null(t.mot.velocity_rmse)}};
   j["sim_time_s"] = number_or_null(t.sim_time_s);
   j["wall_time_s"] = number_or_null(t.wall_time_s);
+  j["delays"] = delays_json(t.delays);
+  j["deterministic"] = t.deterministic;
   return j;
 }
 
@@ -119,6 +129,12 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   t.method = r.key.method;
   t.outcome = outcome_from_text(f.text(j, "outcome"), file, line);
   if (j.contains("collision_with")) t.collision_with = f.text(j, "collision_with");
+  if (j.contains("collision_kind")) t.collision_kind = f.text(j, "collision_kind");
+  if (j.contains("delays")) {  // records written before issue 11 have none: all 0
+    const json& d = f.at(j, "delays");
+    t.delays = {f.real(d, "perception_s"), f.real(d, "actuation_s"), f.real(d, "jitter_s"), f.real(d, "compute_scale")};
+  }
+  if (j.contains("deterministic")) t.deterministic = f.boolean(j, "deterministic");
   t.time_to_goal_s = f.real(j, "time_to_goal_s");
   t.path_length_m = f.real(j, "path_length_m");
   t.min_clearance_m = f.real(j, "min_clearance_m");
@@ -149,7 +165,7 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
   const TrialResult &x = a.result, &y = b.result;
   const bool cond_same = a.condition_value.has_value() == b.condition_value.has_value() &&
                          (!a.condition_value || same_bits(*a.condition_value, *b.condition_value));
-  return a.key == b.key && x.collision_with == y.collision_with && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
+  return a.key == b.key && x.collision_with == y.collision_with && x.collision_kind == y.collision_kind && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
          x.outcome == y.outcome && same_bits(x.time_to_goal_s, y.time_to_goal_s) &&
          same_bits(x.path_length_m, y.path_length_m) && same_bits(x.min_clearance_m, y.min_clearance_m) &&
          same_bits(x.mean_abs_jerk, y.mean_abs_jerk) &&

@@ -57,6 +57,11 @@ void TrialRecorder::write(const FrameSnapshot& f) {
   if (!out_) throw InputError(describe_input_error(path_.string(), 0, "--record", "write failed"));
 }
 
+nlohmann::ordered_json delays_json(const sim::DelaySpec& d) {
+  return {{"perception_s", d.perception_s}, {"actuation_s", d.actuation_s}, {"jitter_s", d.jitter_s},
+          {"compute_scale", d.compute_scale}};
+}
+
 nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string& scenario, bool with_timing) {
   auto number_or_null = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
   nlohmann::ordered_json j;
@@ -70,6 +75,7 @@ nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string
   j["method"] = r.method;
   j["scenario"] = scenario;
   if (!r.collision_with.empty()) j["collision_with"] = r.collision_with;
+  if (!r.collision_kind.empty()) j["collision_kind"] = r.collision_kind;
   j["mean_abs_jerk"] = r.mean_abs_jerk;
   j["angular_velocity_variation"] = r.angular_velocity_variation;
   j["time_intimate_s"] = r.time_intimate_s;
@@ -78,6 +84,8 @@ nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string
     j["perception_us_median"] = r.perception_us_median;
     j["planning_us_median"] = r.planning_us_median;
   }
+  j["delays"] = delays_json(r.delays);
+  j["deterministic"] = r.deterministic;
   if (r.mot.gt_objects > 0)
     j["mot"] = {{"gt_objects", r.mot.gt_objects}, {"misses", r.mot.misses}, {"false_positives", r.mot.false_positives},
                 {"id_switches", r.mot.id_switches}, {"matches", r.mot.matches}, {"mota", r.mot.mota},

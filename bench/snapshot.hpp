@@ -2,6 +2,7 @@
 /// A const, self-contained picture of one trial instant: what the renderer and the
 /// recorder read. Filled by the trial loop; sim, tracker and planner never see it.
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,7 @@ struct FrameSnapshot {
   planner::ObstacleSet perceived;    ///< what the local planner received
   std::vector<Vec2> global_path;     ///< [m]
   std::vector<planner::TimedPose> local_plan;  ///< the chosen band, with times
-  std::vector<Vec2> robot_trail;     ///< [m] past robot positions
+  std::span<const Vec2> robot_trail; ///< [m] past robot positions, owned by the trial (copy to keep)
   std::vector<Vec2> goals;           ///< [m]
 };
 

@@ -46,6 +46,8 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
     ++row.trials;
     row.successes += t.outcome == Outcome::success;
     row.collisions += t.outcome == Outcome::collision;
+    row.collisions_passive += t.outcome == Outcome::collision && t.collision_kind == "passive";
+    row.collisions_active += t.outcome == Outcome::collision && t.collision_kind != "passive";
     row.timeouts += t.outcome == Outcome::timeout;
     if (t.outcome == Outcome::success) ttg.add(t.time_to_goal_s);
     path.add(t.path_length_m);

@@ -29,6 +29,7 @@ struct SummaryRow {
   int condition_index = 0;        ///< -1 for the overall row
   std::optional<double> condition_value;
   long trials = 0, successes = 0, collisions = 0, timeouts = 0;
+  long collisions_active = 0, collisions_passive = 0;  ///< collisions by sim::CollisionKind (both are failures)
   double success_rate = 0.0;
   WilsonInterval wilson;
   double mean_time_to_goal_s = 0.0;   ///< over successes; NaN when none

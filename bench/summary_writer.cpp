@@ -103,9 +103,9 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
     if (have != expected) md << "- **incomplete: " << have << " of " << expected << " trials**\n";
     md << "- the paper: " << (spec->paper.text.empty() ? std::string("no figure") : spec->paper.text) << "\n";
   }
-  md << "\n| method | condition | trials | successes | success rate [95 % Wilson] | collisions | timeouts "
-        "| mean time to goal [s] | real-time factor | the paper |\n"
-        "|---|---|---:|---:|---|---:|---:|---:|---:|---|\n";
+  md << "\n| method | condition | trials | successes | success rate [95 % Wilson] | collisions | active | passive "
+        "| timeouts | mean time to goal [s] | real-time factor | the paper |\n"
+        "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& r : rows) {
     if (r.experiment != name) continue;
     std::string paper = "";
@@ -114,7 +114,8 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
     const std::string cond = r.condition.empty() ? "-" : (r.is_overall() ? "**all**" : r.condition);
     md << "| " << r.method << " | " << cond << " | " << r.trials << " | " << r.successes << " | "
        << format_percent(r.success_rate) << " [" << format_percent(r.wilson.low) << ", "
-       << format_percent(r.wilson.high) << "] | " << r.collisions << " | " << r.timeouts << " | "
+       << format_percent(r.wilson.high) << "] | " << r.collisions << " | " << r.collisions_active << " | "
+       << r.collisions_passive << " | " << r.timeouts << " | "
        << fixed(r.mean_time_to_goal_s, 2) << " | " << fixed(r.real_time_factor, 1) << " | " << paper << " |\n";
   }
   if (spec && spec->paper.margin) write_margin_section(md, *spec, rows);
@@ -137,7 +138,8 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
   out << "experiment,method,condition,condition_value,trials,successes,success_rate,wilson_low,wilson_high,"
          "collisions,timeouts,mean_time_to_goal_s,mean_path_length_m,mean_min_clearance_m,mean_abs_jerk,"
          "mean_angular_velocity_variation,mean_time_intimate_s,mean_time_personal_s,mean_perception_us,"
-         "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate\n";
+         "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate,"
+         "collisions_active,collisions_passive\n";
   for (const auto& r : rows) {
     const ExperimentSpec* spec = find_spec(specs, r.experiment);
     const std::string paper = is_paper_row(r, spec) && spec->paper.success_rate
@@ -152,7 +154,8 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
         << csv_number(r.mean_angular_velocity_variation) << "," << csv_number(r.mean_time_intimate_s) << ","
         << csv_number(r.mean_time_personal_s) << "," << csv_number(r.mean_perception_us) << ","
         << csv_number(r.mean_planning_us) << "," << csv_number(r.mean_mota) << "," << csv_number(r.sim_time_s)
-        << "," << csv_number(r.wall_time_s) << "," << csv_number(r.real_time_factor) << "," << paper << "\n";
+        << "," << csv_number(r.wall_time_s) << "," << csv_number(r.real_time_factor) << "," << paper << ","
+        << r.collisions_active << "," << r.collisions_passive << "\n";
   }
 }
 

@@ -1,7 +1,8 @@
-// One closed-loop trial: scan -> perception -> local planner (with a global path) -> command
-// -> physics, at the scenario's control rate, in lockstep with the simulated world.
-// Wall-clock time is measured only around perceive() and plan() and at the ends; it goes
-// into the timing fields and never back into the simulation.
+// One closed-loop trial: sense (scan) -> perceive -> plan (with a global path) -> act
+// (command) -> step physics -> score, at the scenario's control rate, in lockstep with the
+// simulated world. Scans and commands travel through delay lines (delays:, whole physics
+// ticks). Wall-clock time is measured only around perceive() and plan() and at the ends; it
+// goes into the timing fields and, only with delays.compute_scale > 0, into the command delay.
 #include "bench/trial.hpp"
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include "bench/global_path.hpp"
 #include "bench/stack_baseline.hpp"
 #include "bench/trial_mot.hpp"
+#include "sim/delay_line.hpp"
 #include "sim/input_error.hpp"
 #include "sim/world.hpp"
 
@@ -118,12 +120,236 @@ struct MotionMetrics {
   }
 };
 
+
+/// A scan on its way to the stack, with the ground truth of its capture instant.
+struct Capture {
+  Scan scan;                            ///< stamped and posed (the estimate) at capture
+  std::int64_t control_tick = 0;
+  std::int64_t physics_tick = 0;
+  std::vector<sim::AgentTruth> agents;  ///< at capture (tracking is scored against these)
+};
+
+/// One trial's state; run() is the loop, each step a member named after it.
+class TrialLoop {
+ public:
+  TrialLoop(const TrialRequest& request, const StackRegistry& registry, std::mt19937_64& rng)
+      : request_(request),
+        scenario_(*request.scenario),
+        rng_(rng),
+        world_(scenario_, rng),
+        grid_(to_planner_grid(world_.known_grid())),
+        stack_(registry.make(request.method, context())),
+        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, global_params_),
+        score_tracks_(stack_.perception && stack_.perception->tracks_obstacles()),
+        observing_(static_cast<bool>(request.observer)) {
+    if (observing_) map_view_ = make_map_view(world_);
+  }
+
+  TrialResult run() {
+    result_.seed = request_.seed;
+    result_.method = request_.method;
+    result_.time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
+    result_.min_clearance_m = std::numeric_limits<double>::infinity();
+    result_.delays = scenario_.delays;
+    result_.deterministic = !(scenario_.delays.compute_scale > 0.0);
+    // The control loop ends on the first tick whose time reaches the limit.
+    const auto last_tick = static_cast<std::int64_t>(std::llround(scenario_.time_limit_s / world_.control_period()));
+    for (std::int64_t control_tick = 0;; ++control_tick) {
+      const sim::RobotTruth truth = world_.robot();
+      if (score_instant(truth, control_tick >= last_tick)) break;
+      sense(truth, control_tick);
+      step_control_period();
+      const sim::RobotTruth after = world_.robot();
+      result_.path_length_m += std::hypot(after.pose.x - truth.pose.x, after.pose.y - truth.pose.y);
+    }
+    finish_metrics();
+    return result_;
+  }
+
+ private:
+  StackContext context() const {
+    StackContext ctx;
+    ctx.known_map = &grid_;
+    ctx.robot_radius = scenario_.robot.radius;
+    ctx.max_v = scenario_.robot.max_v;
+    ctx.max_omega = scenario_.robot.max_omega;
+    ctx.max_acc_v = scenario_.robot.max_acc_v;
+    ctx.max_acc_omega = scenario_.robot.max_acc_omega;
+    ctx.control_period = world_.control_period();
+    return ctx;
+  }
+  Vec2 position(const sim::RobotTruth& t) const { return Vec2(t.pose.x, t.pose.y); }
+
+  /// Clearance, goals reached; true (with the outcome set) on success, collision or time out.
+  bool score_instant(const sim::RobotTruth& truth, bool out_of_time) {
+    const auto& goals = scenario_.goals.points;
+    result_.min_clearance_m = std::min(result_.min_clearance_m, world_.clearance());
+    while (goal_index_ < goals.size() && (goals[goal_index_] - position(truth)).norm() <= scenario_.goals.tolerance)
+      ++goal_index_;
+    if (goal_index_ == goals.size()) {
+      result_.outcome = Outcome::success;
+      result_.time_to_goal_s = world_.time_s();
+      return true;
+    }
+    if (world_.collided()) {
+      result_.outcome = Outcome::collision;
+      result_.collision_with = world_.collision().with;
+      result_.collision_kind = sim::to_string(world_.collision().kind);
+      return true;
+    }
+    if (out_of_time) {
+      result_.outcome = Outcome::timeout;
+      return true;
+    }
+    return false;
+  }
+
+  /// Takes this control tick's scan and sends it toward the stack; counts comfort metrics.
+  void sense(const sim::RobotTruth& truth, std::int64_t control_tick) {
+    Capture c;
+    c.scan = std::move(spare_scan_);
+    world_.scan_into(c.scan);
+    c.scan.sensor_pose = world_.estimated_pose();  // the stack sees the scan where it believes the robot is
+    c.control_tick = control_tick;
+    c.physics_tick = world_.tick();
+    c.agents = world_.agents();
+    motion_.add_people(position(truth), scenario_.robot.radius, c.agents);
+    if (observing_) trail_.push_back(position(truth));
+    const sim::DelaySpec& d = scenario_.delays;
+    scans_.push(world_.tick(), sim::jittered_delay_ticks(d.perception_s, d.jitter_s, scenario_.physics.rate_hz, rng_),
+                std::move(c));
+  }
+
+  /// The physics ticks to the next control tick; scans and commands arrive when they are due.
+  void step_control_period() {
+    for (int i = 0; i < scenario_.ticks_per_control(); ++i) {
+      while (scans_.ready(world_.tick())) {
+        Capture c = scans_.pop();
+        cycle(c);
+        spare_scan_ = std::move(c.scan);
+      }
+      while (commands_.ready(world_.tick())) {
+        const planner::VelocityCommand cmd = commands_.pop();
+        world_.set_command(cmd.v, cmd.omega);
+      }
+      world_.step_physics_tick();
+    }
+  }
+
+  /// One stack cycle on an arrived scan: perceive, plan, send the command to the wheels.
+  void cycle(const Capture& c) {
+    const planner::ObstacleSet obstacles = perceive(c.scan);
+    const planner::RobotState state = robot_state(c);
+    const std::vector<Vec2>& global_path =
+        global_planner_.path(c.control_tick, state.position, scenario_.goals.points[goal_index_]);
+    const Clock::time_point t0 = Clock::now();
+    const planner::LocalPlan plan = stack_.local_planner->plan(state, global_path, obstacles);
+    planning_us_.push_back(micros_since(t0));
+    act(plan.command);
+    motion_.add_command(plan.command);
+    if (score_tracks_) mot_.add_frame(c.scan, c.agents, obstacles);
+    if (observing_) observe(c, plan, obstacles, global_path);
+  }
+
+  planner::ObstacleSet perceive(const Scan& scan) {
+    if (global_planner_.uses_sensed_obstacles()) {  // the global costmap's obstacle layer, same for every stack
+      scan_end_points(scan, global_params_.raytrace_range, layer_hits_, layer_no_returns_);
+      global_planner_.observe(Vec2(scan.sensor_pose.x, scan.sensor_pose.y), layer_hits_);
+    }
+    if (!stack_.perception) return {};
+    const Clock::time_point t0 = Clock::now();
+    planner::ObstacleSet obstacles = stack_.perception->perceive(scan);
+    perception_us_.push_back(micros_since(t0));
+    return obstacles;
+  }
+
+  /// The robot as the stack sees it now: estimated pose (the scan's, unless the scan came
+  /// late) and odometry velocities.
+  planner::RobotState robot_state(const Capture& c) {
+    const Pose2 pose = world_.tick() == c.physics_tick ? c.scan.sensor_pose : world_.estimated_pose();
+    const sim::RobotTruth odom = world_.odometry();
+    planner::RobotState state;
+    state.position = Vec2(pose.x, pose.y);
+    state.theta = pose.theta;
+    state.v = odom.v;
+    state.omega = odom.omega;
+    return state;
+  }
+
+  /// Sends a command toward the wheels: actuation delay (jittered), plus the scaled compute time.
+  void act(const planner::VelocityCommand& command) {
+    const sim::DelaySpec& d = scenario_.delays;
+    const double rate = scenario_.physics.rate_hz;
+    std::int64_t ticks = sim::jittered_delay_ticks(d.actuation_s, d.jitter_s, rate, rng_);
+    if (d.compute_scale > 0.0) {
+      const double compute_s = 1e-6 * ((stack_.perception ? perception_us_.back() : 0.0) + planning_us_.back());
+      ticks += sim::delay_ticks(d.compute_scale * compute_s, rate);
+    }
+    commands_.push(world_.tick(), ticks, command);
+  }
+
+  void observe(const Capture& c, const planner::LocalPlan& plan, const planner::ObstacleSet& obstacles,
+               const std::vector<Vec2>& global_path) {
+    const sim::RobotTruth truth = world_.robot();
+    FrameSnapshot snap;
+    snap.tick = c.control_tick;
+    snap.time_s = world_.time_s();
+    snap.robot_pose = truth.pose;
+    snap.robot_v = truth.v;
+    snap.robot_omega = truth.omega;
+    snap.robot_radius = scenario_.robot.radius;
+    snap.command = plan.command;
+    snap.map = &*map_view_;
+    snap.agents = to_views(world_.tick() == c.physics_tick ? c.agents : world_.agents());
+    snap.scan = &c.scan;
+    snap.perceived = obstacles;
+    snap.global_path = global_path;
+    snap.local_plan = plan.trajectory;
+    snap.robot_trail = trail_;
+    snap.goals = scenario_.goals.points;
+    request_.observer(snap);
+  }
+
+  void finish_metrics() {
+    const double period = world_.control_period();
+    result_.sim_time_s = world_.time_s();
+    if (score_tracks_) result_.mot = mot_.result();
+    result_.mean_abs_jerk = motion_.mean_abs_jerk(period);
+    result_.angular_velocity_variation = motion_.angular_variation();
+    result_.time_intimate_s = static_cast<double>(motion_.intimate_ticks) * period;
+    result_.time_personal_s = static_cast<double>(motion_.personal_ticks) * period;
+    result_.perception_us_median = median_us(std::move(perception_us_));
+    result_.planning_us_median = median_us(std::move(planning_us_));
+  }
+
+  const TrialRequest& request_;
+  const sim::Scenario& scenario_;
+  std::mt19937_64& rng_;
+  sim::World world_;
+  const planner::OccupancyGrid grid_;
+  Stack stack_;
+  const planner::GlobalPlannerParams global_params_;
+  GlobalPathProvider global_planner_;
+  const bool score_tracks_;
+  const bool observing_;
+  std::optional<MapView> map_view_;
+  TrialResult result_;
+  std::size_t goal_index_ = 0;
+  MotionMetrics motion_;
+  TrialMotScorer mot_;
+  std::vector<double> perception_us_, planning_us_;
+  std::vector<Vec2> layer_hits_, layer_no_returns_;
+  std::vector<Vec2> trail_;            // [m] robot positions at each control tick (observing only)
+  Scan spare_scan_;                    // a delivered scan's buffer, reused by the next capture
+  sim::DelayLine<Capture> scans_;      // to the stack
+  sim::DelayLine<planner::VelocityCommand> commands_;  // to the wheels
+};
+
 }  // namespace
 
 TrialResult run_trial(const TrialRequest& request) {
   const Clock::time_point wall_start = Clock::now();
   if (request.scenario == nullptr) throw InputError("run_trial: no scenario given");
-  const sim::Scenario& scenario = *request.scenario;
   std::optional<StackRegistry> own_registry;
   if (request.registry == nullptr) own_registry = builtin_stacks();
   const StackRegistry& registry = request.registry != nullptr ? *request.registry : *own_registry;
@@ -132,129 +358,9 @@ TrialResult run_trial(const TrialRequest& request) {
     for (const auto& n : registry.names()) known += (known.empty() ? "" : ", ") + n;
     throw InputError(describe_input_error("", 0, "method", "unknown method; known: " + known, request.method));
   }
-
   std::mt19937_64 rng(request.seed);
-  sim::World world(scenario, rng);
-  const planner::OccupancyGrid grid = to_planner_grid(world.known_grid());
-  StackContext ctx;
-  ctx.known_map = &grid;
-  ctx.robot_radius = scenario.robot.radius;
-  ctx.max_v = scenario.robot.max_v;
-  ctx.max_omega = scenario.robot.max_omega;
-  ctx.max_acc_v = scenario.robot.max_acc_v;
-  ctx.max_acc_omega = scenario.robot.max_acc_omega;
-  ctx.control_period = world.control_period();
-  Stack stack = registry.make(request.method, ctx);
-  const planner::GlobalPlannerParams global_params;
-  GlobalPathProvider global_planner(grid, scenario.robot.radius, GlobalPathParams{}, global_params);
-  std::vector<Vec2> layer_hits, layer_no_returns;
-  const bool score_tracks = stack.perception && stack.perception->tracks_obstacles();
-  TrialMotScorer mot;
-
-  TrialResult result;
-  result.seed = request.seed;
-  result.method = request.method;
-  result.time_to_goal_s = std::numeric_limits<double>::quiet_NaN();
-  result.min_clearance_m = std::numeric_limits<double>::infinity();
-
-  const double period = world.control_period();
-  const auto& goals = scenario.goals.points;
-  std::size_t goal_index = 0;
-  MotionMetrics motion;
-  std::vector<double> perception_us, planning_us;
-  const bool observing = static_cast<bool>(request.observer);
-  std::optional<MapView> map_view;
-  if (observing) map_view = make_map_view(world);
-  std::vector<Vec2> trail;
-  Scan scan;
-  std::int64_t control_tick = 0;
-  // The control loop ends on the first tick whose time reaches the limit.
-  const auto last_tick = static_cast<std::int64_t>(std::llround(scenario.time_limit_s / period));
-
-  for (;; ++control_tick) {
-    const sim::RobotTruth truth = world.robot();
-    const Vec2 position(truth.pose.x, truth.pose.y);
-    result.min_clearance_m = std::min(result.min_clearance_m, world.clearance());
-    while (goal_index < goals.size() && (goals[goal_index] - position).norm() <= scenario.goals.tolerance) ++goal_index;
-    if (goal_index == goals.size()) {
-      result.outcome = Outcome::success;
-      result.time_to_goal_s = world.time_s();
-      break;
-    }
-    if (world.collided()) {
-      result.outcome = Outcome::collision;
-      result.collision_with = world.collision().with;
-      break;
-    }
-    if (control_tick >= last_tick) {
-      result.outcome = Outcome::timeout;
-      break;
-    }
-
-    world.scan_into(scan);
-    const Pose2 estimate = world.estimated_pose();
-    scan.sensor_pose = estimate;  // the stack sees the scan where it believes the robot is
-    if (global_planner.uses_sensed_obstacles()) {  // the global costmap's obstacle layer, same for every stack
-      scan_end_points(scan, global_params.raytrace_range, layer_hits, layer_no_returns);
-      global_planner.observe(Vec2(estimate.x, estimate.y), layer_hits);
-    }
-
-    planner::ObstacleSet obstacles;
-    if (stack.perception) {
-      const Clock::time_point t0 = Clock::now();
-      obstacles = stack.perception->perceive(scan);
-      perception_us.push_back(micros_since(t0));
-    }
-    planner::RobotState state;
-    state.position = Vec2(estimate.x, estimate.y);
-    state.theta = estimate.theta;
-    state.v = truth.v;
-    state.omega = truth.omega;
-    const std::vector<Vec2>& global_path = global_planner.path(control_tick, state.position, goals[goal_index]);
-    const Clock::time_point t1 = Clock::now();
-    const planner::LocalPlan plan = stack.local_planner->plan(state, global_path, obstacles);
-    planning_us.push_back(micros_since(t1));
-    world.set_command(plan.command.v, plan.command.omega);
-
-    const std::vector<sim::AgentTruth> agents = world.agents();
-    motion.add_command(plan.command);
-    motion.add_people(position, scenario.robot.radius, agents);
-    if (score_tracks) mot.add_frame(scan, agents, obstacles);
-
-    if (observing) {
-      trail.push_back(position);
-      FrameSnapshot snap;
-      snap.tick = control_tick;
-      snap.time_s = world.time_s();
-      snap.robot_pose = truth.pose;
-      snap.robot_v = truth.v;
-      snap.robot_omega = truth.omega;
-      snap.robot_radius = scenario.robot.radius;
-      snap.command = plan.command;
-      snap.map = &*map_view;
-      snap.agents = to_views(agents);
-      snap.scan = &scan;
-      snap.perceived = obstacles;
-      snap.global_path = global_path;
-      snap.local_plan = plan.trajectory;
-      snap.robot_trail = trail;
-      snap.goals = goals;
-      request.observer(snap);
-    }
-
-    world.step_control_period();
-    const sim::RobotTruth after = world.robot();
-    result.path_length_m += std::hypot(after.pose.x - truth.pose.x, after.pose.y - truth.pose.y);
-  }
-
-  result.sim_time_s = world.time_s();
-  if (score_tracks) result.mot = mot.result();
-  result.mean_abs_jerk = motion.mean_abs_jerk(period);
-  result.angular_velocity_variation = motion.angular_variation();
-  result.time_intimate_s = static_cast<double>(motion.intimate_ticks) * period;
-  result.time_personal_s = static_cast<double>(motion.personal_ticks) * period;
-  result.perception_us_median = median_us(std::move(perception_us));
-  result.planning_us_median = median_us(std::move(planning_us));
+  TrialLoop loop(request, registry, rng);
+  TrialResult result = loop.run();
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
   return result;
 }

@@ -41,6 +41,9 @@ struct TrialResult {
   std::uint64_t seed = 0;
   std::string method;
   std::string collision_with;        ///< what the robot touched ("wall 0", "person 1", ...); empty otherwise
+  std::string collision_kind;        ///< "active" or "passive" (sim::CollisionKind) for a collision; empty otherwise
+  sim::DelaySpec delays;             ///< the scenario's `delays:` the trial ran with
+  bool deterministic = true;         ///< false when delays.compute_scale > 0 (wall time feeds the command delay)
   double mean_abs_jerk = 0.0;            ///< [m/s^3] of the commanded linear velocity
   double angular_velocity_variation = 0.0;  ///< [rad/s] mean |omega_k - omega_{k-1}|
   double time_intimate_s = 0.0;      ///< [s] a person closer than 0.45 m (centre gap minus radii)

@@ -181,6 +181,26 @@ class MapReader {
   std::set<std::string> used_;
 };
 
+MotionSpec read_motion(MapReader m) {
+  MotionSpec motion;
+  const std::string profile = m.word("profile", "constant", {"constant", "stop_and_go", "weave", "random_turns"});
+  motion.profile = profile == "stop_and_go" ? MotionProfile::stop_and_go
+                   : profile == "weave"     ? MotionProfile::weave
+                   : profile == "random_turns" ? MotionProfile::random_turns
+                                               : MotionProfile::constant;
+  motion.walk_s = m.positive("walk_s", motion.walk_s);
+  motion.stop_s = m.non_negative("stop_s", motion.stop_s);
+  motion.amplitude = m.non_negative("amplitude", motion.amplitude);
+  motion.period_s = m.positive("period_s", motion.period_s);
+  motion.turn_interval_s = m.positive("turn_interval_s", motion.turn_interval_s);
+  motion.turn_max = m.non_negative("turn_max", motion.turn_max);
+  if (motion.turn_max >= 0.5 * std::numbers::pi)
+    m.source().fail(m.node("turn_max"), m.key_path("turn_max"), "must be below pi/2 (the mover keeps heading along its route)");
+  motion.speed_jitter = m.non_negative("speed_jitter", motion.speed_jitter);
+  m.finish();
+  return motion;
+}
+
 RouteSpec read_route(MapReader& r, const std::string& points_key, double default_speed) {
   RouteSpec route;
   route.points = r.points(points_key, 1);
@@ -188,6 +208,7 @@ RouteSpec read_route(MapReader& r, const std::string& points_key, double default
   route.at_end = r.word("at_end", "stop", {"stop", "loop"}) == "loop" ? PathEnd::loop : PathEnd::stop;
   route.start_delay_s = r.non_negative("start_delay_s", 0.0);
   route.trigger_distance = r.non_negative("trigger_distance", 0.0);
+  if (r.has("motion")) route.motion = read_motion(r.child("motion"));
   return route;
 }
 
@@ -241,6 +262,11 @@ void read_robot(MapReader r, RobotSpec& robot) {
   robot.max_acc_omega = r.positive("max_acc_omega", robot.max_acc_omega);
   robot.pose_noise_xy = r.non_negative("pose_noise_xy", robot.pose_noise_xy);
   robot.pose_noise_theta = r.non_negative("pose_noise_theta", robot.pose_noise_theta);
+  robot.odometry_noise_v = r.non_negative("odometry_noise_v", robot.odometry_noise_v);
+  robot.odometry_noise_omega = r.non_negative("odometry_noise_omega", robot.odometry_noise_omega);
+  robot.localization_error_sigma_xy = r.non_negative("localization_error_sigma_xy", robot.localization_error_sigma_xy);
+  robot.localization_error_sigma_theta = r.non_negative("localization_error_sigma_theta", robot.localization_error_sigma_theta);
+  robot.localization_error_tau_s = r.positive("localization_error_tau_s", robot.localization_error_tau_s);
   r.finish();
 }
 
@@ -256,6 +282,32 @@ void read_lidar(MapReader l, LidarSpec& lidar) {
   lidar.dropout_prob = l.non_negative("dropout_prob", lidar.dropout_prob);
   if (lidar.dropout_prob >= 1.0) l.source().fail(l.node("dropout_prob"), l.key_path("dropout_prob"), "must be below 1");
   l.finish();
+}
+
+void read_delays(MapReader d, DelaySpec& delays) {
+  delays.perception_s = d.non_negative("perception_s", delays.perception_s);
+  delays.actuation_s = d.non_negative("actuation_s", delays.actuation_s);
+  delays.jitter_s = d.non_negative("jitter_s", delays.jitter_s);
+  delays.compute_scale = d.non_negative("compute_scale", delays.compute_scale);
+  d.finish();
+}
+
+void read_social_force(MapReader f, SocialForceSpec& sf) {
+  sf.force_factor_desired = f.non_negative("force_factor_desired", sf.force_factor_desired);
+  sf.force_factor_obstacle = f.non_negative("force_factor_obstacle", sf.force_factor_obstacle);
+  sf.force_factor_social = f.non_negative("force_factor_social", sf.force_factor_social);
+  sf.force_factor_robot = f.non_negative("force_factor_robot", sf.force_factor_robot);
+  sf.relaxation_time = f.positive("relaxation_time", sf.relaxation_time);
+  sf.force_sigma_obstacle = f.positive("force_sigma_obstacle", sf.force_sigma_obstacle);
+  sf.lambda_importance = f.non_negative("lambda_importance", sf.lambda_importance);
+  sf.gamma = f.positive("gamma", sf.gamma);
+  sf.n = f.non_negative("n", sf.n);
+  sf.n_prime = f.non_negative("n_prime", sf.n_prime);
+  sf.neighbourhood_range = f.positive("neighbourhood_range", sf.neighbourhood_range);
+  sf.max_speed_ratio = f.number("max_speed_ratio", sf.max_speed_ratio);
+  if (sf.max_speed_ratio < 1.0) f.source().fail(f.node("max_speed_ratio"), f.key_path("max_speed_ratio"), "must be at least 1");
+  sf.waypoint_radius = f.positive("waypoint_radius", sf.waypoint_radius);
+  f.finish();
 }
 
 void read_randomization(MapReader r, RandomizationSpec& rnd) {
@@ -412,9 +464,18 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
     person.step_time = p.positive("step_time", person.step_time);
     person.body_radius = p.positive("body_radius", person.body_radius);
     person.heading = p.number("heading", person.heading);
+    person.behaviour = p.word("behaviour", "scripted", {"scripted", "social_force"}) == "social_force"
+                           ? PersonBehaviour::social_force
+                           : PersonBehaviour::scripted;
+    person.robot_awareness = p.non_negative("robot_awareness", person.robot_awareness);
+    if (person.behaviour == PersonBehaviour::social_force && person.route.motion.profile != MotionProfile::constant)
+      p.source().fail(p.node("motion")["profile"], p.key_path("motion.profile"),
+                      "social_force people steer themselves; only the constant profile applies");
     s.people.push_back(person);
   });
   if (top.has("randomization")) read_randomization(top.child("randomization"), s.randomization);
+  if (top.has("delays")) read_delays(top.child("delays"), s.delays);
+  if (top.has("social_force")) read_social_force(top.child("social_force"), s.social_force);
   if (top.has("experiment")) {
     s.experiment = YAML::Clone(top.node("experiment"));
     s.experiment_line = top.key_line("experiment");

@@ -51,6 +51,14 @@ struct RobotSpec {
   double max_acc_omega = 2.0;     ///< `robot.max_acc_omega` [rad/s^2] chosen
   double pose_noise_xy = 0.0;     ///< `robot.pose_noise_xy` [m] sigma of the estimated pose (paper: AMCL)
   double pose_noise_theta = 0.0;  ///< `robot.pose_noise_theta` [rad] sigma
+  double odometry_noise_v = 0.0;      ///< `robot.odometry_noise_v` [m/s] sigma of the velocity the stack reads
+                                      ///< (ours: wheel odometry; 0 = ground truth)
+  double odometry_noise_omega = 0.0;  ///< `robot.odometry_noise_omega` [rad/s] sigma, likewise
+  double localization_error_sigma_xy = 0.0;     ///< `robot.localization_error_sigma_xy` [m] stationary sigma of a
+                                                ///< first-order Gauss-Markov pose error per axis (AMCL-like drift; 0 = off)
+  double localization_error_sigma_theta = 0.0;  ///< `robot.localization_error_sigma_theta` [rad] likewise for heading
+  double localization_error_tau_s = 5.0;        ///< `robot.localization_error_tau_s` [s] its correlation time (ours:
+                                                ///< AMCL corrects over seconds)
 };
 
 struct GoalSpec {
@@ -80,6 +88,21 @@ struct PhysicsSpec {
 
 enum class PathEnd { stop, loop };  ///< after the last waypoint: stay, or drive back to the first
 
+/// How a mover walks its route (sim/motion_profile.hpp); random parts come from the trial's generator.
+enum class MotionProfile { constant, stop_and_go, weave, random_turns };
+
+/// `motion:` of an obstacle or person. Offsets are taken across the current route segment.
+struct MotionSpec {
+  MotionProfile profile = MotionProfile::constant;  ///< `profile: constant|stop_and_go|weave|random_turns`
+  double walk_s = 2.0;           ///< `walk_s` [s] stop_and_go: walk this long (T1), ours
+  double stop_s = 1.0;           ///< `stop_s` [s] stop_and_go: then stand this long (T2), ours
+  double amplitude = 0.3;        ///< `amplitude` [m] weave: peak lateral offset, ours
+  double period_s = 4.0;         ///< `period_s` [s] weave: one full sway, ours
+  double turn_interval_s = 2.0;  ///< `turn_interval_s` [s] random_turns: mean time between turns (Poisson), ours
+  double turn_max = 0.5;         ///< `turn_max` [rad] random_turns: heading off the route, uniform in +-, below pi/2
+  double speed_jitter = 0.0;     ///< `speed_jitter` [m/s] per-trial speed change, uniform in +-, floored at 0
+};
+
 /// A waypoint route walked at constant speed, shared by moving obstacles and people.
 struct RouteSpec {
   std::vector<Vec2> points;       ///< `path` / `route` [m]; one point = standing still
@@ -87,6 +110,7 @@ struct RouteSpec {
   PathEnd at_end = PathEnd::stop; ///< `at_end: stop|loop`
   double start_delay_s = 0.0;     ///< `start_delay_s` [s] after t = 0 (or after the trigger)
   double trigger_distance = 0.0;  ///< `trigger_distance` [m] start when the robot is this close; 0 = off
+  MotionSpec motion;              ///< `motion`
 };
 
 enum class ObstacleShape { cylinder, box };
@@ -100,6 +124,8 @@ struct MovingObstacleSpec {
 };
 
 enum class PersonModel { legs, cylinder };
+/// scripted: walks its route (and motion profile) blind; social_force: reacts (sim/social_force.hpp).
+enum class PersonBehaviour { scripted, social_force };
 
 /// A walking (or standing) person. Legs model: two discs that alternate with a stride that
 /// follows the walking speed (step length = speed * step_time), like arena-rosnav's
@@ -112,6 +138,37 @@ struct PersonSpec {
   double step_time = 0.6;         ///< `step_time` [s] one step (arena-rosnav)
   double body_radius = 0.25;      ///< `body_radius` [m] cylinder model, and the metric radius
   double heading = 0.0;           ///< `heading` [rad] facing direction while standing with one route point
+  PersonBehaviour behaviour = PersonBehaviour::scripted;  ///< `behaviour: scripted|social_force`
+  double robot_awareness = 1.0;   ///< `robot_awareness` [-] social_force: scales the robot's repulsion, 0 = ignores
+                                  ///< the robot (ours; arena-rosnav varies force_factor_robot per scene)
+};
+
+/// `social_force:` parameters of every social_force person: Helbing & Molnar 1995 with the
+/// pedsim names and the defaults arena-rosnav spawns its pedestrians with.
+struct SocialForceSpec {
+  double force_factor_desired = 1.0;   ///< `force_factor_desired` [-] goal attraction (arena-rosnav)
+  double force_factor_obstacle = 1.0;  ///< `force_factor_obstacle` [-] walls and static shapes (arena-rosnav)
+  double force_factor_social = 5.0;    ///< `force_factor_social` [-] other people (arena-rosnav)
+  double force_factor_robot = 1.0;     ///< `force_factor_robot` [-] the robot (arena-rosnav's spawn message)
+  double relaxation_time = 0.5;        ///< `relaxation_time` [s] tau of the goal attraction (pedsim)
+  double force_sigma_obstacle = 0.8;   ///< `force_sigma_obstacle` [m] decay length of the obstacle force (pedsim)
+  double lambda_importance = 2.0;      ///< `lambda_importance` [-] velocity vs position in the interaction (pedsim)
+  double gamma = 0.35;                 ///< `gamma` [-] interaction range per interaction length (pedsim)
+  double n = 2.0;                      ///< `n` [-] angular width of the sideways force (pedsim)
+  double n_prime = 3.0;                ///< `n_prime` [-] angular width of the braking force (pedsim)
+  double neighbourhood_range = 10.0;   ///< `neighbourhood_range` [m] others farther away are ignored (ours)
+  double max_speed_ratio = 1.3;        ///< `max_speed_ratio` [-] speed cap over the route speed (Helbing & Molnar 1995)
+  double waypoint_radius = 0.3;        ///< `waypoint_radius` [m] a route point counts as reached (ours)
+};
+
+/// `delays:` what the stack sees and commands arrives late. Whole physics ticks: a delay of
+/// d seconds is round(d * physics.rate_hz) ticks, halves away from zero (sim/delay_line.hpp).
+struct DelaySpec {
+  double perception_s = 0.0;   ///< `perception_s` [s] a scan reaches the stack this late (keeps its capture stamp)
+  double actuation_s = 0.0;    ///< `actuation_s` [s] a command reaches the wheels this late
+  double jitter_s = 0.0;       ///< `jitter_s` [s] each delay varies uniformly by +- this, per scan and per command
+  double compute_scale = 0.0;  ///< `compute_scale` [-] commands also wait this times the measured perceive + plan
+                               ///< wall time; > 0 makes the trial non-deterministic (ours, issue 11)
 };
 
 /// New static obstacles NOT in the known map, spawned at random in a named region.
@@ -148,6 +205,8 @@ struct Scenario {
   std::vector<MovingObstacleSpec> obstacles;  ///< `obstacles`
   std::vector<PersonSpec> people;             ///< `people`
   RandomizationSpec randomization;            ///< `randomization`
+  DelaySpec delays;                           ///< `delays`
+  SocialForceSpec social_force;               ///< `social_force`
   YAML::Node experiment;         ///< `experiment:` kept verbatim for the experiment runner (null if absent)
   int experiment_line = 0;       ///< its 1-based line, 0 if absent
 

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "sim/localization_error.hpp"
 #include "sim/scenario.hpp"
+#include "sim/social_force.hpp"
 #include "tracker/scan.hpp"
 
 class b2World;
@@ -54,10 +56,18 @@ struct AgentTruth {
 /// cylinders, circles) touch at a zero gap; walls and boxes carry Box2D 2.4's collision skin
 /// b2_polygonRadius = 0.01 m, so their contact begins at a gap of up to 1 cm (the lidar and
 /// clearance() use the exact geometry).
+/// active: the robot drove faster than kPassiveSpeed at contact (or touched static geometry);
+/// passive: a mover walked into a robot that had (nearly) stopped.
+enum class CollisionKind { active, passive };
+const char* to_string(CollisionKind k);
+inline constexpr double kPassiveSpeed = 0.05;  ///< [m/s] issue 11: at or below this the robot counts as stopped
+
 struct CollisionInfo {
   bool happened = false;
   std::string with;     ///< "wall 2", "box 0", "circle 1", "spawned 3", "obstacle 0", "person 1"
   std::int64_t tick = 0;  ///< physics tick of the first contact
+  double robot_speed = 0.0;  ///< [m/s] |v| of the robot during that tick
+  CollisionKind kind = CollisionKind::active;
 };
 
 class World {
@@ -87,8 +97,12 @@ class World {
   void scan_into(Scan& out);
 
   RobotTruth robot() const;
-  /// The pose handed to the stack: ground truth plus Gaussian noise of robot.pose_noise_*
-  /// (0 by default). The paper localized with AMCL on the SLAM map; we model it as noise.
+  /// What the stack reads as the robot's velocity: ground truth plus Gaussian noise of
+  /// robot.odometry_noise_v / _omega (drawn only when above 0); the pose is ground truth.
+  RobotTruth odometry();
+  /// The pose handed to the stack: ground truth plus the slowly varying localization error
+  /// (robot.localization_error_*, a Gauss-Markov process per axis) plus white Gaussian noise
+  /// (robot.pose_noise_*); both 0 by default. The paper localized with AMCL on the SLAM map.
   Pose2 estimated_pose();
   std::vector<AgentTruth> agents() const;
 
@@ -119,12 +133,15 @@ class World {
   void spawn_random_obstacles();
   void build_agents();
   void drive_agents_to(double t_next);
+  void step_social_agents(double t_next);
+  void prepare_agent_motion(Agent& a);
   void drive_robot();
   void prepare_lidar();
 
   const Scenario& scenario_;
   std::mt19937_64& rng_;
   std::normal_distribution<double> unit_normal_{0.0, 1.0};
+  GaussMarkovError localization_x_, localization_y_, localization_theta_;
   std::uniform_real_distribution<double> unit_uniform_{0.0, 1.0};
   std::unique_ptr<b2World> world_;
   std::unique_ptr<ContactLog> contacts_;
@@ -134,6 +151,7 @@ class World {
   std::vector<CircleShape> spawned_circles_;
   std::vector<BoxShape> spawned_boxes_;
   std::vector<RouteSpec> obstacle_routes_;
+  StaticGeometry social_geometry_;  // what social_force people keep off (known map and spawned shapes)
   KnownMapGrid grid_;
   std::vector<Vec2> beam_directions_;  // unit vectors of the beams in the sensor frame
   Vec2 reach_min_ = Vec2::Zero();      // box holding every shape that can ever be hit

@@ -3,12 +3,23 @@
 #include <box2d/box2d.h>
 
 #include <limits>
+#include <optional>
 
+#include "sim/motion_profile.hpp"
 #include "sim/world.hpp"
 
 namespace sidestep::sim {
 
-/// One scripted agent: its route (after randomization) and its kinematic bodies.
+/// A social_force person's state, advanced one physics tick at a time.
+struct SocialState {
+  Vec2 position = Vec2::Zero();   ///< [m] body centre
+  Vec2 velocity = Vec2::Zero();   ///< [m/s]
+  Vec2 heading = Vec2(1, 0);      ///< unit facing direction (kept while standing)
+  double walked = 0.0;            ///< [m] distance walked (drives the gait)
+  std::size_t target = 0;         ///< index of the route point it heads for
+};
+
+/// One agent: its route (after randomization) and its kinematic bodies.
 struct World::Agent {
   AgentKind kind = AgentKind::person;
   std::int64_t id = 0;
@@ -19,6 +30,10 @@ struct World::Agent {
   double start_time = std::numeric_limits<double>::infinity();  ///< [s] +inf while waiting for the trigger
   bool waiting_for_trigger = false;
   double box_angle = 0.0;                                ///< [rad] box obstacles keep their initial heading
+  double extent = 0.0;                                   ///< [m] bounding radius (people: with the trial's speed)
+  std::optional<ProfiledMotion> profile;                 ///< non-constant motion profiles only
+  double finish_tau = std::numeric_limits<double>::infinity();  ///< [s] walk time to a `stop` route's end (profiles)
+  std::optional<SocialState> social;                     ///< social_force people only
 };
 
 /// An agent's analytic state at time t.

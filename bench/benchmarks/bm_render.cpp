@@ -62,6 +62,7 @@ double ray_circle(const Vec2& p, const Vec2& d, const Vec2& c, double r) {
 struct Scene {
   bench::MapView map = z_map();
   sidestep::Scan scan;
+  std::vector<Vec2> trail;
   bench::FrameSnapshot snapshot;
 };
 
@@ -127,7 +128,8 @@ void build_scene(Scene& s) {
     const double t = 0.15 * k;
     f.local_plan.push_back({Vec2(6.0 + 0.6 * t, 12.5 - 0.3 * std::sin(t)), 0.1, t});
   }
-  for (int k = 0; k < 120; ++k) f.robot_trail.push_back(Vec2(1.0 + 0.04 * k, 12.5));
+  for (int k = 0; k < 120; ++k) s.trail.push_back(Vec2(1.0 + 0.04 * k, 12.5));
+  f.robot_trail = s.trail;
   f.goals = {Vec2(14.0, 12.5), Vec2(2.0, 1.5), Vec2(15.0, 1.5)};
 }
 

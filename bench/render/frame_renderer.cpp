@@ -135,7 +135,7 @@ Vec2 beam_end(const Scan& scan, std::size_t i, double r) {
 /// Indices of the points to keep so that dropping the others moves the outline by at most
 /// `tolerance` (Douglas-Peucker, distances to the kept segment). Keeps the first and last
 /// point.
-std::vector<std::size_t> simplify_outline(const std::vector<Vec2>& pts, double tolerance) {
+std::vector<std::size_t> simplify_outline(std::span<const Vec2> pts, double tolerance) {
   std::vector<std::size_t> keep;
   if (pts.size() <= 2) {
     for (std::size_t i = 0; i < pts.size(); ++i) keep.push_back(i);
@@ -227,7 +227,7 @@ void draw_scan_hits(const Painter& p, const Scan& scan, const Vec2& view_min) {
 
 /// `pts` without the points that move the line by at most half a pixel: a trail or a
 /// path of hundreds of points draws as a few dozen wide-line segments.
-std::vector<Vec2> simplified_polyline(const std::vector<Vec2>& pts, double m_per_px) {
+std::vector<Vec2> simplified_polyline(std::span<const Vec2> pts, double m_per_px) {
   std::vector<Vec2> out;
   const std::vector<std::size_t> keep = simplify_outline(pts, 0.5 * m_per_px);
   out.reserve(keep.size());

@@ -88,7 +88,7 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
     draw_and_write(snapshot);
     return;
   }
-  OwnedSnapshot owned{snapshot, std::nullopt, std::nullopt};
+  OwnedSnapshot owned{snapshot, std::nullopt, std::nullopt, {snapshot.robot_trail.begin(), snapshot.robot_trail.end()}};
   if (snapshot.map) owned.map.emplace(*snapshot.map);
   if (snapshot.scan) owned.scan.emplace(*snapshot.scan);
   std::unique_lock<std::mutex> lock(mutex_);
@@ -111,6 +111,7 @@ void FrameSink::render_loop() {
     // Point the snapshot at its own copies (where they are now, after the moves).
     if (job.map) job.snapshot.map = &*job.map;
     if (job.scan) job.snapshot.scan = &*job.scan;
+    job.snapshot.robot_trail = job.robot_trail;
     const bool failed = !error_.empty();
     lock.unlock();
     std::string failure;

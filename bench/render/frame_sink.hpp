@@ -75,6 +75,7 @@ class FrameSink {
     bench::FrameSnapshot snapshot;
     std::optional<bench::MapView> map;
     std::optional<Scan> scan;
+    std::vector<bench::Vec2> robot_trail;
   };
   /// Renders `snapshot` and hands the frame to the PNG writer and the video.
   void draw_and_write(const bench::FrameSnapshot& snapshot);

@@ -142,7 +142,8 @@ TEST_CASE("frame_renderer draws a realistic snapshot with every layer") {
   s.local_plan = {{Vec2(7.05, 2.05), 1.57, 0.0}, {Vec2(7.05, 2.6), 1.57, 0.5},
                   {Vec2(7.05, 3.2), 1.57, 1.0}};
   s.global_path = {Vec2(7.05, 2.05), Vec2(7.05, 9.0)};
-  s.robot_trail = {Vec2(8.0, 1.0), Vec2(7.05, 2.05)};
+  const std::vector<Vec2> trail = {Vec2(8.0, 1.0), Vec2(7.05, 2.05)};
+  s.robot_trail = trail;
   s.goals = {Vec2(8.5, 8.5)};
   s.perceived.segments = {{Vec2(1.0, 4.9), Vec2(9.0, 4.9)}};
   FrameRenderer r(testing::small_view_options());
@@ -178,8 +179,10 @@ TEST_CASE("frame_renderer simplifies long polylines but keeps a trail's turning 
   // pixel of (8.85, 1.05): column 88, row 10 - 1.05 -> 89 from the top (0.1 m per pixel).
   const bench::MapView map = testing::wall_map();
   bench::FrameSnapshot s = testing::wall_and_robot_scene(map);
-  for (int k = 0; k <= 100; ++k) s.robot_trail.push_back(Vec2(1.0 + 0.08 * k, 1.05));
-  for (int k = 1; k <= 100; ++k) s.robot_trail.push_back(Vec2(9.0 - 0.04 * k, 1.05));
+  std::vector<Vec2> trail;
+  for (int k = 0; k <= 100; ++k) trail.push_back(Vec2(1.0 + 0.08 * k, 1.05));
+  for (int k = 1; k <= 100; ++k) trail.push_back(Vec2(9.0 - 0.04 * k, 1.05));
+  s.robot_trail = trail;
   FrameRenderer r(testing::small_view_options());
   r.render(s);
   CHECK(r.pixel(88, 89) == colors::robot_trail);
