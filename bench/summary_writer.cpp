@@ -136,10 +136,9 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
                        const std::vector<ExperimentSpec>& specs) {
   std::ofstream out = open_or_throw(path);
   out << "experiment,method,condition,condition_value,trials,successes,success_rate,wilson_low,wilson_high,"
-         "collisions,timeouts,mean_time_to_goal_s,mean_path_length_m,mean_min_clearance_m,mean_abs_jerk,"
+         "collisions,collisions_active,collisions_passive,timeouts,mean_time_to_goal_s,mean_path_length_m,mean_min_clearance_m,mean_abs_jerk,"
          "mean_angular_velocity_variation,mean_time_intimate_s,mean_time_personal_s,mean_perception_us,"
-         "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate,"
-         "collisions_active,collisions_passive\n";
+         "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate\n";
   for (const auto& r : rows) {
     const ExperimentSpec* spec = find_spec(specs, r.experiment);
     const std::string paper = is_paper_row(r, spec) && spec->paper.success_rate
@@ -148,14 +147,14 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
     out << r.experiment << "," << r.method << "," << r.condition << ","
         << (r.condition_value ? csv_number(*r.condition_value) : std::string()) << "," << r.trials << ","
         << r.successes << "," << csv_number(r.success_rate) << "," << csv_number(r.wilson.low) << ","
-        << csv_number(r.wilson.high) << "," << r.collisions << "," << r.timeouts << ","
+        << csv_number(r.wilson.high) << "," << r.collisions << "," << r.collisions_active << ","
+        << r.collisions_passive << "," << r.timeouts << ","
         << csv_number(r.mean_time_to_goal_s) << "," << csv_number(r.mean_path_length_m) << ","
         << csv_number(r.mean_min_clearance_m) << "," << csv_number(r.mean_abs_jerk) << ","
         << csv_number(r.mean_angular_velocity_variation) << "," << csv_number(r.mean_time_intimate_s) << ","
         << csv_number(r.mean_time_personal_s) << "," << csv_number(r.mean_perception_us) << ","
         << csv_number(r.mean_planning_us) << "," << csv_number(r.mean_mota) << "," << csv_number(r.sim_time_s)
-        << "," << csv_number(r.wall_time_s) << "," << csv_number(r.real_time_factor) << "," << paper << ","
-        << r.collisions_active << "," << r.collisions_passive << "\n";
+        << "," << csv_number(r.wall_time_s) << "," << csv_number(r.real_time_factor) << "," << paper << "\n";
   }
 }
 
