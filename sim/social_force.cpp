@@ -51,9 +51,11 @@ Vec2 obstacle_force(const SocialForceSpec& p, const Vec2& position, const Vec2& 
 
 Vec2 interaction_force(const SocialForceSpec& p, const SocialBody& self, const SocialBody& other) {
   const Vec2 diff = other.position - self.position;
-  const double d = diff.norm();
-  if (!(d > 0.0) || d > p.neighbourhood_range) return Vec2::Zero();
-  const Vec2 e = diff / d;
+  const double centres = diff.norm();
+  if (!(centres > 0.0) || centres > p.neighbourhood_range) return Vec2::Zero();
+  const Vec2 e = diff / centres;
+  const double gap = centres - self.radius - other.radius;
+  const double d = gap > 0.0 ? gap : 0.01;  // overlapping: pedsim's near-zero gap
   const Vec2 interaction = p.lambda_importance * (self.velocity - other.velocity) + e;
   const double length = interaction.norm();
   if (!(length > 0.0)) return Vec2::Zero();
@@ -70,7 +72,7 @@ Vec2 social_acceleration(const SocialForceSpec& p, const SocialAgentInput& agent
                          const std::optional<SocialBody>& robot, const StaticGeometry& geometry) {
   Vec2 a = p.force_factor_desired * desired_force(p, agent.self.velocity, agent.goal_direction, agent.desired_speed);
   if (const auto nearest = closest_obstacle_point(geometry, agent.self.position))
-    a += p.force_factor_obstacle * obstacle_force(p, agent.self.position, *nearest, agent.radius);
+    a += p.force_factor_obstacle * obstacle_force(p, agent.self.position, *nearest, agent.self.radius);
   for (const SocialBody& o : others) a += p.force_factor_social * interaction_force(p, agent.self, o);
   if (robot) a += p.force_factor_robot * agent.robot_awareness * interaction_force(p, agent.self, *robot);
   return a;

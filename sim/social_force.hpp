@@ -15,6 +15,7 @@ namespace sidestep::sim {
 struct SocialBody {
   Vec2 position = Vec2::Zero();  ///< [m]
   Vec2 velocity = Vec2::Zero();  ///< [m/s]
+  double radius = 0.0;           ///< [m] body radius (pedsim's agentRadius)
 };
 
 /// The static shapes pedestrians keep off: segments (walls, box edges) and discs.
@@ -31,20 +32,21 @@ Vec2 desired_force(const SocialForceSpec& p, const Vec2& velocity, const Vec2& d
 /// [m/s^2] exp(-(|p - q| - radius) / sigma) along (p - q) / |p - q|, q the nearest obstacle point.
 Vec2 obstacle_force(const SocialForceSpec& p, const Vec2& position, const Vec2& nearest, double radius);
 /// [m/s^2] pedsim's social force on `self` from `other`: with D = lambda (v_self - v_other) + e
-/// (e the unit vector to the other), B = gamma |D|, theta the angle from D to e, it is
+/// (e the unit vector to the other), B = gamma |D|, theta the angle from D to e and d the gap
+/// between the two bodies (centre distance minus both radii, 0.01 m when they overlap), it is
 /// -exp(-d/B - (n' B theta)^2) D/|D| - sign(theta) exp(-d/B - (n B theta)^2) left(D/|D|).
 /// An exact head-on (theta = 0) steps to the right (ours: pedsim would only brake).
 Vec2 interaction_force(const SocialForceSpec& p, const SocialBody& self, const SocialBody& other);
 
 /// One pedestrian's inputs for a step.
 struct SocialAgentInput {
-  SocialBody self;
+  SocialBody self;                     ///< its radius also sets the obstacle gap
   Vec2 goal_direction = Vec2::Zero();  ///< unit, or zero to stand
   double desired_speed = 0.0;          ///< [m/s]
-  double radius = 0.2;                 ///< [m] for the obstacle gap
   double robot_awareness = 1.0;        ///< [-] scales force_factor_robot
 };
-/// [m/s^2] the weighted sum of the forces on one pedestrian.
+/// [m/s^2] the weighted sum of the forces on one pedestrian; the robot acts through the same
+/// interaction as a pedestrian, weighted force_factor_robot * robot_awareness.
 Vec2 social_acceleration(const SocialForceSpec& p, const SocialAgentInput& agent, const std::vector<SocialBody>& others,
                          const std::optional<SocialBody>& robot, const StaticGeometry& geometry);
 /// The velocity after dt: v + a dt, capped at max_speed.

@@ -332,10 +332,10 @@ void World::step_social_agents(double t_next) {
   std::vector<SocialBody> bodies;  // every agent now, before any social step
   for (const auto& ap : agents_) {
     const AgentPose pose = evaluate_agent(*ap, t);
-    bodies.push_back({pose.center, pose.velocity});
+    bodies.push_back({pose.center, pose.velocity, ap->extent});
   }
   const SocialForceSpec& sf = scenario_.social_force;
-  const SocialBody robot{from_b2(robot_->GetPosition()), from_b2(robot_->GetLinearVelocity())};
+  const SocialBody robot{from_b2(robot_->GetPosition()), from_b2(robot_->GetLinearVelocity()), scenario_.robot.radius};
   std::vector<Vec2> accelerations(agents_.size(), Vec2::Zero());
   std::vector<SocialBody> others;
   for (std::size_t i = 0; i < agents_.size(); ++i) {
@@ -351,7 +351,6 @@ void World::step_social_agents(double t_next) {
     const bool last = st.target + 1 == a.route.points.size() && a.route.at_end == PathEnd::stop;
     if (!(last && to_goal.norm() <= sf.waypoint_radius) && to_goal.norm() > 0.0) in.goal_direction = to_goal.normalized();
     in.desired_speed = a.route.speed;
-    in.radius = a.extent;
     in.robot_awareness = a.person->robot_awareness;
     accelerations[i] = social_acceleration(sf, in, others, robot, social_geometry_);
   }
