@@ -68,6 +68,8 @@ AgentPose evaluate_profiled(const World::Agent& a, double t) {
   if (moving) out.velocity = pp.along_rate * rp.direction + pp.lateral_rate * normal;
   const double speed = out.velocity.norm();
   out.direction = speed > 1e-9 ? Vec2(out.velocity / speed) : rp.direction;
+  if (a.route.points.size() == 1 && a.person != nullptr)
+    out.direction = Vec2(std::cos(a.person->heading), std::sin(a.person->heading));
   place_legs(a, pp.along, out);
   return out;
 }
@@ -259,7 +261,9 @@ void World::build_agents() {
       a->bodies.push_back(make_body(pose.center, 0.0, c, name));
     } else {
       a->kind = AgentKind::box;
-      a->box_angle = std::atan2(pose.direction.y(), pose.direction.x());
+      // Along the route, not the profile's first velocity (a weaving box does not start askew).
+      const Vec2 d = a->profile ? route_point(a->route.points, a->route.at_end, 0.0).direction : pose.direction;
+      a->box_angle = std::atan2(d.y(), d.x());
       b2PolygonShape poly;
       poly.SetAsBox(static_cast<float>(0.5 * o.size.x()), static_cast<float>(0.5 * o.size.y()));
       a->bodies.push_back(make_body(pose.center, a->box_angle, poly, name));
