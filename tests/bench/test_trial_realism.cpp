@@ -146,3 +146,21 @@ TEST_CASE("trial_realism collision kinds: driving into a wall is active, being r
   CHECK(rows[0].collisions_passive == 2);
   CHECK(rows[0].successes == 0);
 }
+
+TEST_CASE("trial_realism the snapshot's trail is the trial's, one position per control tick so far") {
+  // Without delays the snapshot of control tick k sees k + 1 trail points, the last one the
+  // robot's ground-truth position at that tick; the span points into the trial's own buffer.
+  const sim::Scenario s = open_floor({});
+  bench::TrialRequest req;
+  req.scenario = &s;
+  std::size_t frames = 0;
+  bool all_match = true;
+  req.observer = [&](const bench::FrameSnapshot& f) {
+    ++frames;
+    all_match = all_match && f.robot_trail.size() == static_cast<std::size_t>(f.tick) + 1 &&
+                f.robot_trail.back().x() == f.robot_pose.x && f.robot_trail.back().y() == f.robot_pose.y;
+  };
+  bench::run_trial(req);
+  CHECK(frames == 30);  // 3 s at 10 Hz
+  CHECK(all_match);
+}
