@@ -148,7 +148,8 @@ void World::step_social_agents(double t_next) {
     st.position += st.velocity * dt_;
     const double speed = st.velocity.norm();
     st.walked += speed * dt_;
-    if (speed > kPassiveSpeed) st.heading = st.velocity / speed;
+    constexpr double kFacingSpeed = 0.05;  // [m/s] ours: slower, the person keeps facing where it faced
+    if (speed > kFacingSpeed) st.heading = st.velocity / speed;
     const std::size_t n = a.route.points.size();
     if ((a.route.points[st.target] - st.position).norm() <= sf.waypoint_radius && (st.target + 1 < n || a.route.at_end == PathEnd::loop))
       st.target = (st.target + 1) % n;

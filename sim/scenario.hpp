@@ -148,7 +148,7 @@ struct PersonSpec {
 struct SocialForceSpec {
   double force_factor_desired = 1.0;   ///< `force_factor_desired` [-] goal attraction (arena-rosnav)
   double force_factor_obstacle = 1.0;  ///< `force_factor_obstacle` [-] walls and static shapes (arena-rosnav)
-  double force_factor_social = 5.0;    ///< `force_factor_social` [-] other people (arena-rosnav)
+  double force_factor_social = 5.0;    ///< `force_factor_social` [-] other people and movers (arena-rosnav)
   double force_factor_robot = 5.0;     ///< `force_factor_robot` [-] the robot, met like one more pedestrian: as
                                        ///< force_factor_social (srl pedsim counts the robot among the agents)
   double relaxation_time = 0.5;        ///< `relaxation_time` [s] tau of the goal attraction (pedsim)
