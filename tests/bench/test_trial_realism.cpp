@@ -164,3 +164,28 @@ TEST_CASE("trial_realism the snapshot's trail is the trial's, one position per c
   CHECK(frames == 30);  // 3 s at 10 Hz
   CHECK(all_match);
 }
+
+TEST_CASE("trial_realism every random axis on: the same seed gives the same bits, another seed others") {
+  // Jittered delays, odometry noise, localization drift, a random_turns obstacle with speed
+  // jitter and a social_force person: all draws come from the trial's generator.
+  const std::string movers =
+      "obstacles:\n  - {path: [[6, 0.5], [-4, 0.5]], speed: 0.6, motion: {profile: random_turns, speed_jitter: 0.1}}\n"
+      "people:\n  - {behaviour: social_force, route: [[6, -1], [-4, -1]], speed: 0.8}\n";
+  const sim::Scenario s = open_floor({"delays.perception_s=0.03", "delays.actuation_s=0.05", "delays.jitter_s=0.02",
+                                      "robot.odometry_noise_v=0.02", "robot.localization_error_sigma_xy=0.05",
+                                      "time_limit_s=8"},
+                                     movers);
+  auto run = [&](std::uint64_t seed) {
+    bench::TrialRequest req;
+    req.scenario = &s;
+    req.seed = seed;
+    return bench::run_trial(req);
+  };
+  const bench::TrialResult a = run(5), b = run(5), c = run(6);
+  CHECK(a.outcome == b.outcome);
+  CHECK(a.path_length_m == b.path_length_m);
+  CHECK(a.min_clearance_m == b.min_clearance_m);
+  CHECK(a.sim_time_s == b.sim_time_s);
+  CHECK(a.deterministic);
+  CHECK((c.path_length_m != a.path_length_m || c.min_clearance_m != a.min_clearance_m));
+}
