@@ -103,9 +103,9 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
     if (have != expected) md << "- **incomplete: " << have << " of " << expected << " trials**\n";
     md << "- the paper: " << (spec->paper.text.empty() ? std::string("no figure") : spec->paper.text) << "\n";
   }
-  md << "\n| method | condition | trials | successes | success rate [95 % Wilson] | collisions | timeouts "
-        "| mean time to goal [s] | median MOTA | median phantom movers / scan | real-time factor | the paper |\n"
-        "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---|\n";
+  md << "\n| method | condition | trials | successes | success rate [95 % Wilson] | collisions | active | passive "
+        "| timeouts | mean time to goal [s] | median MOTA | median phantom movers / scan | real-time factor | the paper |\n"
+        "|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const auto& r : rows) {
     if (r.experiment != name) continue;
     std::string paper = "";
@@ -114,9 +114,10 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
     const std::string cond = r.condition.empty() ? "-" : (r.is_overall() ? "**all**" : r.condition);
     md << "| " << r.method << " | " << cond << " | " << r.trials << " | " << r.successes << " | "
        << format_percent(r.success_rate) << " [" << format_percent(r.wilson.low) << ", "
-       << format_percent(r.wilson.high) << "] | " << r.collisions << " | " << r.timeouts << " | "
-       << fixed(r.mean_time_to_goal_s, 2) << " | " << fixed(r.median_mota, 2) << " | "
-       << fixed(r.median_phantom_dynamic_per_scan, 2) << " | " << fixed(r.real_time_factor, 1) << " | " << paper << " |\n";
+       << format_percent(r.wilson.high) << "] | " << r.collisions << " | " << r.collisions_active << " | "
+       << r.collisions_passive << " | " << r.timeouts << " | " << fixed(r.mean_time_to_goal_s, 2) << " | "
+       << fixed(r.median_mota, 2) << " | " << fixed(r.median_phantom_dynamic_per_scan, 2) << " | "
+       << fixed(r.real_time_factor, 1) << " | " << paper << " |\n";
   }
   if (spec && spec->paper.margin) write_margin_section(md, *spec, rows);
 }
@@ -136,7 +137,7 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
                        const std::vector<ExperimentSpec>& specs) {
   std::ofstream out = open_or_throw(path);
   out << "experiment,method,condition,condition_value,trials,successes,success_rate,wilson_low,wilson_high,"
-         "collisions,timeouts,mean_time_to_goal_s,mean_path_length_m,mean_min_clearance_m,mean_abs_jerk,"
+         "collisions,collisions_active,collisions_passive,timeouts,mean_time_to_goal_s,mean_path_length_m,mean_min_clearance_m,mean_abs_jerk,"
          "mean_angular_velocity_variation,mean_time_intimate_s,mean_time_personal_s,mean_perception_us,"
          "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate,median_mota,median_phantom_dynamic_per_scan\n";
   for (const auto& r : rows) {
@@ -147,7 +148,8 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
     out << r.experiment << "," << r.method << "," << r.condition << ","
         << (r.condition_value ? csv_number(*r.condition_value) : std::string()) << "," << r.trials << ","
         << r.successes << "," << csv_number(r.success_rate) << "," << csv_number(r.wilson.low) << ","
-        << csv_number(r.wilson.high) << "," << r.collisions << "," << r.timeouts << ","
+        << csv_number(r.wilson.high) << "," << r.collisions << "," << r.collisions_active << ","
+        << r.collisions_passive << "," << r.timeouts << ","
         << csv_number(r.mean_time_to_goal_s) << "," << csv_number(r.mean_path_length_m) << ","
         << csv_number(r.mean_min_clearance_m) << "," << csv_number(r.mean_abs_jerk) << ","
         << csv_number(r.mean_angular_velocity_variation) << "," << csv_number(r.mean_time_intimate_s) << ","
