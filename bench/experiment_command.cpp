@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bench/experiment_figures.hpp"
 #include "bench/junit.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
@@ -34,6 +35,24 @@ YAML::Node experiment_block_of(const fs::path& file) {
   }
 }
 
+/// Loads the scene with each axis value alone, so that a bad key or value is reported as
+/// that axis' (the flag, or the block's line), before the grid's conditions load.
+void check_axes_load(const ExperimentSpec& spec, const fs::path& scene) {
+  for (const Sweep& axis : spec.sweeps) {
+    for (const AxisValue& v : axis.values) {
+      std::vector<std::string> overrides = spec.overrides;
+      overrides.push_back(axis.key + "=" + v.text);
+      try {
+        (void)sim::load_scenario(scene, overrides);
+      } catch (const InputError& e) {
+        const std::string what = "the scenario with " + axis.key + "=" + v.text + " does not load: " + e.what();
+        if (axis.from_flag) throw flag_error("--sweep " + axis.key, what, v.text);
+        throw InputError(describe_input_error(spec.scenario_file.string(), axis.line, "experiment.sweep", what, v.text));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 fs::path resolve_scenario_path(const std::string& target) {
@@ -61,26 +80,21 @@ PreparedExperiment prepare_experiment(const ExperimentArgs& args, const std::vec
   p.shard = parse_shard(args.shard);
 
   const fs::path file = resolve_scenario_path(args.target);
-  const sim::Scenario base = sim::load_scenario(file, args.sets);
-  (void)base;  // loaded for its validation; the block is re-read below for its line numbers
   p.spec = parse_experiment_block(experiment_block_of(file), file, known_methods);
+  const fs::path scene = p.spec.scene_file.empty() ? file : p.spec.scene_file;
+  (void)sim::load_scenario(scene, args.sets);  // the flags' validation before the sweep's
   p.spec.overrides = args.sets;
   if (args.trials) p.spec.trials = *args.trials;
   if (args.seed) p.spec.seed = *args.seed;
   if (args.methods) p.spec.methods = parse_method_list(*args.methods, "--methods", known_methods);
-  if (args.speeds) {
-    if (!p.spec.sweep)
-      throw flag_error("--speeds", "experiment '" + p.spec.name + "' (" + file.string() + ") has no sweep", *args.speeds);
-    p.spec.sweep->values = parse_value_list(*args.speeds, "--speeds");
-  }
+  apply_sweep_flags(p.spec, args.speeds, args.sweeps);
+  check_axes_load(p.spec, scene);
   for (const Condition& c : conditions_of(p.spec)) {
     try {
-      p.scenarios.push_back(sim::load_scenario(file, c.overrides));
+      p.scenarios.push_back(sim::load_scenario(scene, c.overrides));
     } catch (const InputError& e) {
-      // Name the sweep's line: the override it applies is the experiment block's.
-      throw InputError(describe_input_error(file.string(), p.spec.sweep ? p.spec.sweep->line : 0,
-                                            "experiment.sweep", std::string("condition '") + c.label +
-                                                "' does not load: " + e.what()));
+      throw InputError(describe_input_error(file.string(), 0, "experiment.sweep",
+                                            "condition '" + c.label + "' does not load: " + e.what()));
     }
   }
 
@@ -128,6 +142,7 @@ ExperimentOutcome run_prepared_experiment(const PreparedExperiment& prepared, co
                                     std::to_string(outcome.report.resumed) + " resumed)");
   outcome.rows = write_summaries(prepared.out_dir, "sidestep experiment " + prepared.spec.name, header,
                                  {prepared.spec}, outcome.report.records);
+  write_grid_figures(prepared.out_dir, {prepared.spec}, outcome.rows);
   if (!args.junit.empty()) write_junit(args.junit, outcome.report.records);
   if (args.require_success) outcome.below_gate = rows_below(outcome.rows, *args.require_success);
   return outcome;

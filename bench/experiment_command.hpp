@@ -1,7 +1,8 @@
 #pragma once
 /// `sidestep experiment NAME|FILE ...` as a library call: resolve the scenario, parse its
 /// experiment block, narrow it with the flags, load one scenario per condition, run, write
-/// DIR/summary.csv, DIR/summary.md and optionally JUnit, and evaluate --require-success.
+/// DIR/summary.csv, DIR/summary.md (a grid also its figures) and optionally JUnit, and
+/// evaluate --require-success.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -16,7 +17,8 @@ namespace sidestep::bench {
 struct ExperimentArgs {
   std::string target;                  ///< NAME (scenarios/NAME.yaml) or a FILE path
   std::optional<long> trials;          ///< --trials
-  std::optional<std::string> speeds;   ///< --speeds LIST|A:B:STEP (the sweep's values)
+  std::optional<std::string> speeds;   ///< --speeds LIST|A:B:STEP (the values of the axis labelled "speed")
+  std::vector<std::string> sweeps;     ///< --sweep KEY=VALUES, repeatable (a grid)
   std::optional<std::string> methods;  ///< --methods a,b
   int jobs = 0;                        ///< --jobs; 0 = all cores
   std::optional<std::uint64_t> seed;   ///< --seed

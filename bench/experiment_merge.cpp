@@ -4,6 +4,7 @@
 #include <fstream>
 #include <map>
 
+#include "bench/experiment_figures.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
 
@@ -81,7 +82,8 @@ void write_merged(const MergeResult& merged, const fs::path& out_dir, const std:
   const SummaryHeader header{{"command", "`" + command + "`"},
                              {"records", std::to_string(merged.records.size()) + " (" +
                                              std::to_string(merged.duplicates) + " identical duplicates dropped)"}};
-  write_summaries(out_dir, "sidestep merged results", header, merged.specs, merged.records);
+  const auto rows = write_summaries(out_dir, "sidestep merged results", header, merged.specs, merged.records);
+  write_grid_figures(out_dir, merged.specs, rows);
 }
 
 }  // namespace sidestep::bench

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "bench/experiment_grid.hpp"
 #include "sim/input_error.hpp"
 
 namespace sidestep::bench {
@@ -56,6 +57,14 @@ struct FieldReader {
   }
 };
 
+/// {"speed": 0.8, "behaviour": "social_force"}: numbers as numbers, words as strings.
+nlohmann::ordered_json axes_to_json(const std::vector<AxisSetting>& axes) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const AxisSetting& a : axes)
+    j[a.label] = a.value.number ? nlohmann::ordered_json(*a.value.number) : nlohmann::ordered_json(a.value.text);
+  return j;
+}
+
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
 }
@@ -75,6 +84,7 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
   j["condition"] = r.key.condition;
   j["condition_index"] = r.condition_index;
   j["condition_value"] = r.condition_value ? nlohmann::ordered_json(*r.condition_value) : nlohmann::ordered_json(nullptr);
+  j["axes"] = axes_to_json(r.axes);
   j["trial"] = r.key.trial;
   j["seed"] = r.seed;
   j["outcome"] = to_string(t.outcome);
@@ -107,8 +117,12 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   r.key.condition = f.text(j, "condition");
   r.key.trial = f.integer(j, "trial");
   r.condition_index = static_cast<int>(f.integer(j, "condition_index"));
-  const auto eq = r.key.condition.find('=');
-  r.condition_name = eq == std::string::npos ? std::string() : r.key.condition.substr(0, eq);
+  try {
+    r.axes = parse_condition_label(r.key.condition);
+  } catch (const InputError&) {
+    throw InputError(describe_input_error(file, static_cast<int>(line), "condition", "malformed condition label",
+                                          r.key.condition));
+  }
   if (!f.at(j, "condition_value").is_null()) r.condition_value = f.real(j, "condition_value");
   const json& seed = f.at(j, "seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
@@ -192,6 +206,26 @@ TrialsFile read_trials_file(const std::filesystem::path& path) {
   return out;
 }
 
+namespace {
+
+json sweep_to_json(const Sweep& w) {
+  json values = json::array();
+  for (const AxisValue& v : w.values) values.push_back(v.number ? json(*v.number) : json(v.text));
+  return {{"key", w.key}, {"label", w.label}, {"unit", w.unit}, {"values", values}};
+}
+
+/// Throws json::exception on a missing field or a value that is neither number nor word.
+Sweep sweep_from_json(const json& w) {
+  Sweep s{w.at("key").get<std::string>(), w.at("label").get<std::string>(), w.at("unit").get<std::string>(), {}};
+  for (const json& v : w.at("values")) {
+    if (v.is_number()) s.values.emplace_back(v.get<double>());
+    else s.values.push_back(AxisValue::word(v.get<std::string>()));
+  }
+  return s;
+}
+
+}  // namespace
+
 json spec_to_json(const ExperimentSpec& s) {
   json j;
   j["name"] = s.name;
@@ -200,9 +234,11 @@ json spec_to_json(const ExperimentSpec& s) {
   j["methods"] = s.methods;
   j["seed"] = s.seed;
   j["overrides"] = s.overrides;
-  if (s.sweep)
-    j["sweep"] = {{"key", s.sweep->key}, {"label", s.sweep->label}, {"unit", s.sweep->unit},
-                  {"values", s.sweep->values}};
+  // One axis: today's "sweep" object; a grid: "sweeps", the axes in order.
+  if (s.sweeps.size() == 1) j["sweep"] = sweep_to_json(s.sweeps.front());
+  if (s.sweeps.size() > 1)
+    for (const Sweep& w : s.sweeps) j["sweeps"].push_back(sweep_to_json(w));
+  if (!s.scene_file.empty()) j["scene_file"] = s.scene_file.string();
   json p;
   p["text"] = s.paper.text;
   p["method"] = s.paper.method;
@@ -222,11 +258,10 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     s.methods = j.at("methods").get<std::vector<std::string>>();
     s.seed = j.at("seed").get<std::uint64_t>();
     s.overrides = j.value("overrides", std::vector<std::string>{});
-    if (j.contains("sweep")) {
-      const json& w = j.at("sweep");
-      s.sweep = Sweep{w.at("key").get<std::string>(), w.at("label").get<std::string>(),
-                      w.at("unit").get<std::string>(), w.at("values").get<std::vector<double>>()};
-    }
+    if (j.contains("sweep")) s.sweeps.push_back(sweep_from_json(j.at("sweep")));
+    if (j.contains("sweeps"))
+      for (const json& w : j.at("sweeps")) s.sweeps.push_back(sweep_from_json(w));
+    if (j.contains("scene_file")) s.scene_file = j.at("scene_file").get<std::string>();
     const json& p = j.at("paper");
     s.paper.text = p.at("text").get<std::string>();
     s.paper.method = p.at("method").get<std::string>();

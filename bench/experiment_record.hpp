@@ -27,9 +27,9 @@ struct TrialKey {
 
 struct TrialRecord {
   TrialKey key;
-  int condition_index = 0;             ///< position in the sweep (ordering only)
-  std::string condition_name;          ///< sweep label ("speed"), "" without a sweep
-  std::optional<double> condition_value;
+  int condition_index = 0;             ///< position in the grid (ordering only)
+  std::optional<double> condition_value;  ///< a single numeric axis' value; none for grids
+  std::vector<AxisSetting> axes;       ///< every axis' value (read back from the label)
   std::uint64_t seed = 0;
   TrialResult result;
 };

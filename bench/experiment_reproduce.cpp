@@ -21,6 +21,14 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> reproduce_studies() { return {"zshape3", "zshape6", "forest", "person", "headon"}; }
 
+const std::vector<ExtendedStudy>& extended_studies() {
+  static const std::vector<ExtendedStudy> table{
+      {"headon_stress", "issue 11: head-on speed x actuation delay x lidar range, both stacks"},
+      {"headon_compute", "issue 11: head-on speed x compute time as latency (delays.compute_scale), both stacks"},
+  };
+  return table;
+}
+
 long quick_trials(long full_trials) { return std::max(1L, std::lround(static_cast<double>(full_trials) / 10.0)); }
 
 namespace {
@@ -91,7 +99,10 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   std::optional<PreparedExperiment> headon;  // for Figs. 7-8
   std::vector<TrialRecord> records;
   long planned = 0;
-  for (const std::string& study : reproduce_studies()) {
+  std::vector<std::string> studies = reproduce_studies();
+  if (args.extended)
+    for (const ExtendedStudy& e : extended_studies()) studies.push_back(e.scenario);
+  for (const std::string& study : studies) {
     ExperimentArgs ea;
     ea.target = study;
     ea.jobs = args.jobs;
@@ -125,11 +136,13 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
       {"wall time", format_duration(wall) + (args.resume ? " (this invocation; resumed trials not counted)" : "")},
       {"machine", machine_description()},
       {"trials", std::to_string(records.size()) + " of " + std::to_string(planned) +
-                     (args.quick ? " (--quick: 10 % of the paper's 3,800)" : " (the paper's sizes)")},
+                     (args.quick ? " (--quick: 10 % of the paper's 3,800)" : " (the paper's sizes)") +
+                     (args.extended ? " + the extended studies (--extended)" : "")},
       {"simulated", rtf},
   };
   const std::vector<SummaryRow> rows =
-      write_summaries(out, std::string("sidestep reproduce") + (args.quick ? " --quick" : ""), header, specs, records);
+      write_summaries(out, std::string("sidestep reproduce") + (args.quick ? " --quick" : "") +
+                               (args.extended ? " --extended" : ""), header, specs, records);
   write_reproduce_plots(out, rows);
   if (headon) write_paper_trial_figures(out, *headon);
   return rows;

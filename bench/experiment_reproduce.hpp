@@ -6,6 +6,7 @@
 /// Full:   zshape3 50 + zshape6 50 + forest 50 + person 50 + headon 9 x 200 x 2 = 3,800 trials.
 /// --quick: every study at round(trials / 10) (at least 1) trials per method per condition:
 ///          5 + 5 + 5 + 5 + 9 x 20 x 2 = 380 trials, exactly 10 %.
+/// --extended: the paper's studies, then extended_studies() at their blocks' sizes.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -17,11 +18,22 @@ namespace sidestep::bench {
 /// The studies in the order reproduce runs them (scenario names under scenarios/).
 std::vector<std::string> reproduce_studies();
 
+/// A study beyond the paper's that `reproduce --extended` runs (scenarios/<scenario>.yaml,
+/// at its experiment block's trials per cell).
+struct ExtendedStudy {
+  std::string scenario;
+  std::string about;  ///< one line: what it sweeps and which issue added it
+};
+
+/// The --extended table, in the order it runs; grows with later studies.
+const std::vector<ExtendedStudy>& extended_studies();
+
 /// Trials per method per condition under --quick: max(1, round(full / 10)).
 long quick_trials(long full_trials);
 
 struct ReproduceArgs {
   bool quick = false;
+  bool extended = false;          ///< also run extended_studies()
   int jobs = 0;                   ///< 0 = all cores
   std::filesystem::path out;      ///< empty: results/ (full) or out/quick (--quick)
   bool resume = false;            ///< continue each study's trials.jsonl

@@ -46,8 +46,8 @@ std::vector<TrialJob> plan_trials(const ExperimentSpec& spec,
         TrialJob job;
         job.identity.key = TrialKey{spec.name, method, c.label, t};
         job.identity.condition_index = c.index;
-        job.identity.condition_name = spec.sweep ? spec.sweep->label : std::string();
         job.identity.condition_value = c.value;
+        job.identity.axes = c.axes;
         job.identity.seed = derive_trial_seed(spec.seed, spec.name, c.label, static_cast<std::uint64_t>(t));
         job.scenario = static_cast<std::size_t>(c.index) < scenarios.size() ? scenarios[c.index] : nullptr;
         jobs.push_back(std::move(job));

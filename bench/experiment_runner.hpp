@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/experiment_grid.hpp"
 #include "bench/experiment_record.hpp"
 #include "bench/experiment_spec.hpp"
 #include "bench/progress.hpp"

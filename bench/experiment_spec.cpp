@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 
+#include "bench/experiment_grid.hpp"
 #include "sim/input_error.hpp"
 
 namespace sidestep::bench {
@@ -80,33 +81,64 @@ struct BlockReader {
   }
 };
 
-Sweep parse_sweep(const BlockReader& r, const YAML::Node& node) {
-  r.only_keys(node, "experiment.sweep", {"key", "label", "unit", "values"});
+/// One axis at `where` ("experiment.sweep" or "experiment.sweep.N"); `label` is its default.
+Sweep parse_axis(const BlockReader& r, const YAML::Node& node, const std::string& where, const std::string& label) {
+  r.only_keys(node, where, {"key", "label", "unit", "values"});
   Sweep sweep;
-  if (!node["key"]) r.fail(node, "experiment.sweep.key", "missing (the --set key to sweep)");
-  sweep.key = r.scalar(node["key"], "experiment.sweep.key");
+  sweep.label = label;
+  if (!node["key"]) r.fail(node, where + ".key", "missing (the --set key to sweep)");
+  sweep.key = r.scalar(node["key"], where + ".key");
   sweep.line = node["key"].Mark().line + 1;
-  if (sweep.key.empty() || sweep.key.find('=') != std::string::npos)
-    r.fail(node["key"], "experiment.sweep.key", "must be a dotted key without '='", sweep.key);
-  if (node["label"]) sweep.label = r.scalar(node["label"], "experiment.sweep.label");
+  if (sweep.key.empty() || sweep.key.find_first_of("=,\" ") != std::string::npos)
+    r.fail(node["key"], where + ".key", "must be a dotted key without '=', ',', '\"' or space", sweep.key);
+  if (node["label"]) sweep.label = r.scalar(node["label"], where + ".label");
+  else if (label.empty()) sweep.label = sweep.key;
   if (sweep.label.empty() || sweep.label.find_first_of("=,\" ") != std::string::npos)
-    r.fail(node["label"], "experiment.sweep.label", "must be a plain word", sweep.label);
-  if (node["unit"]) sweep.unit = r.scalar(node["unit"], "experiment.sweep.unit");
+    r.fail(node["label"], where + ".label", "must be a plain word", sweep.label);
+  if (node["unit"]) sweep.unit = r.scalar(node["unit"], where + ".unit");
   const YAML::Node values = node["values"];
-  if (!values) r.fail(node, "experiment.sweep.values", "missing (a list or \"A:B:STEP\")");
+  if (!values) r.fail(node, where + ".values", "missing (a list or \"A:B:STEP\")");
   if (values.IsSequence()) {
-    for (std::size_t i = 0; i < values.size(); ++i)
-      sweep.values.push_back(r.number(values[i], "experiment.sweep.values." + std::to_string(i)));
-    if (sweep.values.empty()) r.fail(values, "experiment.sweep.values", "must not be empty");
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const std::string key = where + ".values." + std::to_string(i);
+      const std::string text = r.scalar(values[i], key);
+      const auto v = axis_value_of(text);
+      if (!v) r.fail(values[i], key, "expected a finite number or a plain word", text);
+      for (const AxisValue& seen : sweep.values)
+        if (seen.text == v->text) r.fail(values[i], key, "duplicate value", text);
+      sweep.values.push_back(*v);
+    }
+    if (sweep.values.empty()) r.fail(values, where + ".values", "must not be empty");
   } else {
-    const std::string text = r.scalar(values, "experiment.sweep.values");
+    const std::string text = r.scalar(values, where + ".values");
     try {
-      sweep.values = parse_value_list(text, "experiment.sweep.values");
+      sweep.values = parse_axis_values(text, where + ".values");
     } catch (const InputError& e) {
-      r.fail(values, "experiment.sweep.values", e.what(), text);
+      r.fail(values, where + ".values", e.what(), text);
     }
   }
   return sweep;
+}
+
+/// `sweep:` is one axis (a mapping; label defaults to "value") or a list of axes (each
+/// label defaults to its key). Keys and labels must be unique.
+std::vector<Sweep> parse_sweeps(const BlockReader& r, const YAML::Node& node) {
+  std::vector<Sweep> axes;
+  if (!node.IsSequence()) {
+    axes.push_back(parse_axis(r, node, "experiment.sweep", "value"));
+    return axes;
+  }
+  if (node.size() == 0) r.fail(node, "experiment.sweep", "expected at least one axis");
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string where = "experiment.sweep." + std::to_string(i);
+    Sweep axis = parse_axis(r, node[i], where, "");
+    for (const Sweep& seen : axes) {
+      if (seen.key == axis.key) r.fail(node[i]["key"], where + ".key", "duplicate axis", axis.key);
+      if (seen.label == axis.label) r.fail(node[i], where + ".label", "duplicate axis label", axis.label);
+    }
+    axes.push_back(std::move(axis));
+  }
+  return axes;
 }
 
 PaperFigure parse_paper(const BlockReader& r, const YAML::Node& node) {
@@ -129,12 +161,18 @@ ExperimentSpec parse_experiment_block(const YAML::Node& block, const std::filesy
   spec.scenario_file = file;
   spec.name = file.stem().string();
   if (!block || block.IsNull()) return spec;
-  r.only_keys(block, "experiment", {"name", "trials", "methods", "seed", "sweep", "paper"});
+  r.only_keys(block, "experiment", {"name", "scenario", "trials", "methods", "seed", "sweep", "paper"});
   if (block["name"]) {
     spec.name = r.scalar(block["name"], "experiment.name");
     if (spec.name.empty() || spec.name.find_first_of("/\\\" ") != std::string::npos)
       r.fail(block["name"], "experiment.name", "must be a non-empty word without / \\ \" or space",
              spec.name);
+  }
+  if (block["scenario"]) {
+    const std::string scene = r.scalar(block["scenario"], "experiment.scenario");
+    spec.scene_file = file.parent_path() / scene;
+    if (scene.empty() || !std::filesystem::is_regular_file(spec.scene_file))
+      r.fail(block["scenario"], "experiment.scenario", "no such scenario file beside this one", scene);
   }
   if (block["trials"]) spec.trials = r.integer(block["trials"], "experiment.trials", 1, kMaxTrials);
   if (block["seed"]) {
@@ -160,7 +198,7 @@ ExperimentSpec parse_experiment_block(const YAML::Node& block, const std::filesy
       spec.methods.push_back(name);
     }
   }
-  if (block["sweep"]) spec.sweep = parse_sweep(r, block["sweep"]);
+  if (block["sweep"]) spec.sweeps = parse_sweeps(r, block["sweep"]);
   if (block["paper"]) spec.paper = parse_paper(r, block["paper"]);
   return spec;
 }
@@ -170,21 +208,6 @@ std::string format_condition_value(double value) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.10g", rounded == 0.0 ? 0.0 : rounded);
   return buf;
-}
-
-std::vector<Condition> conditions_of(const ExperimentSpec& spec) {
-  std::vector<Condition> out;
-  if (!spec.sweep) {
-    out.push_back(Condition{0, "", std::nullopt, spec.overrides});
-    return out;
-  }
-  for (std::size_t i = 0; i < spec.sweep->values.size(); ++i) {
-    const std::string text = format_condition_value(spec.sweep->values[i]);
-    Condition c{static_cast<int>(i), spec.sweep->label + "=" + text, spec.sweep->values[i], spec.overrides};
-    c.overrides.push_back(spec.sweep->key + "=" + text);
-    out.push_back(std::move(c));
-  }
-  return out;
 }
 
 namespace {

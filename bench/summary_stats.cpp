@@ -40,6 +40,7 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
   row.condition = first.key.condition;
   row.condition_index = first.condition_index;
   row.condition_value = first.condition_value;
+  row.axes = first.axes;
   Mean ttg, path, clearance, jerk, angvar, intimate, personal, perception, planning, mota;
   for (const TrialRecord* r : group) {
     const TrialResult& t = r->result;
@@ -101,11 +102,12 @@ std::vector<SummaryRow> summarize(std::vector<TrialRecord> records) {
       ++conditions;
       j = k;
     }
-    if (conditions > 1) {
+    if (conditions > 1 && records[i].axes.size() <= 1) {
       SummaryRow overall = aggregate(all);
       overall.condition = "all";
       overall.condition_index = -1;
       overall.condition_value.reset();
+      overall.axes.clear();
       rows.push_back(overall);
     }
     i = block_end;

@@ -28,6 +28,7 @@ struct SummaryRow {
   std::string condition;          ///< label, "" without a sweep, "all" for the overall row
   int condition_index = 0;        ///< -1 for the overall row
   std::optional<double> condition_value;
+  std::vector<AxisSetting> axes;  ///< the condition's axis values; none for the overall row
   long trials = 0, successes = 0, collisions = 0, timeouts = 0;
   double success_rate = 0.0;
   WilsonInterval wilson;
@@ -48,7 +49,9 @@ struct SummaryRow {
 };
 
 /// One row per experiment x method x condition (record_order), and after each experiment x
-/// method with more than one condition an overall row (condition "all") pooling them.
+/// method of a one-axis sweep with more than one value an overall row (condition "all")
+/// pooling them (the paper's headline pools its speeds). A grid (two or more axes) has no
+/// overall row: pooling across stress levels is no finding.
 std::vector<SummaryRow> summarize(std::vector<TrialRecord> records);
 
 }  // namespace sidestep::bench

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "bench/experiment_grid.hpp"
 #include "sim/input_error.hpp"
 
 namespace sidestep::bench {
@@ -26,6 +27,15 @@ std::string csv_number(double v) {
   return buf;
 }
 
+/// RFC 4180: a field with a comma or a quote is quoted, its quotes doubled (a grid's
+/// condition label "speed=0.8,lidar.range_max=3" has commas).
+std::string csv_field(const std::string& s) {
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string out = "\"";
+  for (const char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return out + "\"";
+}
+
 const ExperimentSpec* find_spec(const std::vector<ExperimentSpec>& specs, const std::string& name) {
   for (const auto& s : specs)
     if (s.name == name) return &s;
@@ -37,7 +47,8 @@ const ExperimentSpec* find_spec(const std::vector<ExperimentSpec>& specs, const 
 /// narrowed to one value (--speeds 0.8) has no comparable row.
 bool is_paper_row(const SummaryRow& row, const ExperimentSpec* spec) {
   if (!spec || row.method != spec->paper.method) return false;
-  if (spec->sweep) return row.is_overall() && spec->sweep->values.size() > 1;
+  if (!spec->sweeps.empty())
+    return row.is_overall() && spec->sweeps.size() == 1 && spec->sweeps.front().values.size() > 1;
   return true;
 }
 
@@ -52,6 +63,26 @@ const SummaryRow* overall_row(const std::vector<SummaryRow>& rows, const std::st
     ++count;
   }
   return count == 1 ? single : nullptr;
+}
+
+/// The axis labels of the grid rows (two or more axes), in order of first appearance: the
+/// extra summary.csv columns. Empty when no row is a grid's (so one-axis summaries keep
+/// today's columns; their value is condition_value).
+std::vector<std::string> grid_axis_labels(const std::vector<SummaryRow>& rows) {
+  std::vector<std::string> labels;
+  for (const auto& r : rows) {
+    if (r.axes.size() < 2) continue;
+    for (const auto& a : r.axes)
+      if (std::find(labels.begin(), labels.end(), a.label) == labels.end()) labels.push_back(a.label);
+  }
+  return labels;
+}
+
+/// The row's value of axis `label` (a number, a word, or "" when the row has no such axis).
+std::string axis_cell(const SummaryRow& r, const std::string& label) {
+  for (const auto& a : r.axes)
+    if (a.label == label) return a.value.number ? csv_number(*a.value.number) : csv_field(a.value.text);
+  return {};
 }
 
 std::ofstream open_or_throw(const std::filesystem::path& path) {
@@ -91,15 +122,15 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
        << " trials per method per condition; methods: ";
     for (std::size_t i = 0; i < spec->methods.size(); ++i) md << (i ? ", " : "") << "`" << spec->methods[i] << "`";
     md << "; base seed " << spec->seed << "\n";
-    if (spec->sweep) {
-      md << "- sweep: `" << spec->sweep->key << "` (" << spec->sweep->label
-         << (spec->sweep->unit.empty() ? "" : ", " + spec->sweep->unit) << ") = ";
-      for (std::size_t i = 0; i < spec->sweep->values.size(); ++i)
-        md << (i ? ", " : "") << format_condition_value(spec->sweep->values[i]);
+    for (const Sweep& axis : spec->sweeps) {
+      md << "- sweep: `" << axis.key << "` (" << axis.label << (axis.unit.empty() ? "" : ", " + axis.unit) << ") = ";
+      for (std::size_t i = 0; i < axis.values.size(); ++i) md << (i ? ", " : "") << axis.values[i].text;
       md << "\n";
     }
+    if (spec->sweeps.size() > 1)
+      md << "- grid: " << condition_count(*spec) << " conditions (every combination of the axes), no pooled row\n";
     const long expected = spec->trials * static_cast<long>(spec->methods.size()) *
-                          static_cast<long>(spec->sweep ? spec->sweep->values.size() : 1);
+                          static_cast<long>(condition_count(*spec));
     if (have != expected) md << "- **incomplete: " << have << " of " << expected << " trials**\n";
     md << "- the paper: " << (spec->paper.text.empty() ? std::string("no figure") : spec->paper.text) << "\n";
   }
@@ -117,7 +148,7 @@ void write_experiment_section(std::ostream& md, const std::string& name, const E
        << format_percent(r.wilson.high) << "] | " << r.collisions << " | " << r.timeouts << " | "
        << fixed(r.mean_time_to_goal_s, 2) << " | " << fixed(r.real_time_factor, 1) << " | " << paper << " |\n";
   }
-  if (spec && spec->paper.margin) write_margin_section(md, *spec, rows);
+  if (spec && spec->paper.margin && spec->sweeps.size() <= 1) write_margin_section(md, *spec, rows);
 }
 
 }  // namespace
@@ -133,8 +164,11 @@ MarginReadings paper_margin_readings(double proposed_rate, double margin) {
 
 void write_summary_csv(const std::filesystem::path& path, const std::vector<SummaryRow>& rows,
                        const std::vector<ExperimentSpec>& specs) {
+  const std::vector<std::string> axis_columns = grid_axis_labels(rows);
   std::ofstream out = open_or_throw(path);
-  out << "experiment,method,condition,condition_value,trials,successes,success_rate,wilson_low,wilson_high,"
+  out << "experiment,method,condition,condition_value,";
+  for (const auto& label : axis_columns) out << label << ",";
+  out << "trials,successes,success_rate,wilson_low,wilson_high,"
          "collisions,timeouts,mean_time_to_goal_s,mean_path_length_m,mean_min_clearance_m,mean_abs_jerk,"
          "mean_angular_velocity_variation,mean_time_intimate_s,mean_time_personal_s,mean_perception_us,"
          "mean_planning_us,mean_mota,sim_time_s,wall_time_s,real_time_factor,paper_success_rate\n";
@@ -143,8 +177,10 @@ void write_summary_csv(const std::filesystem::path& path, const std::vector<Summ
     const std::string paper = is_paper_row(r, spec) && spec->paper.success_rate
                                   ? csv_number(*spec->paper.success_rate)
                                   : std::string();
-    out << r.experiment << "," << r.method << "," << r.condition << ","
-        << (r.condition_value ? csv_number(*r.condition_value) : std::string()) << "," << r.trials << ","
+    out << csv_field(r.experiment) << "," << csv_field(r.method) << "," << csv_field(r.condition) << ","
+        << (r.condition_value ? csv_number(*r.condition_value) : std::string()) << ",";
+    for (const auto& label : axis_columns) out << axis_cell(r, label) << ",";
+    out << r.trials << ","
         << r.successes << "," << csv_number(r.success_rate) << "," << csv_number(r.wilson.low) << ","
         << csv_number(r.wilson.high) << "," << r.collisions << "," << r.timeouts << ","
         << csv_number(r.mean_time_to_goal_s) << "," << csv_number(r.mean_path_length_m) << ","

@@ -63,7 +63,9 @@ void register_experiment(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("experiment", "run an experiment's trials in parallel: trials.jsonl, summary.csv, summary.md");
   cmd->add_option("target", flags->args.target, "NAME (scenarios/NAME.yaml) or a scenario FILE")->required();
   auto* trials = cmd->add_option("--trials", flags->trials, "trials per method per condition (default: the experiment block's)");
-  auto* speeds = cmd->add_option("--speeds", flags->speeds, "sweep values: LIST (0.4,0.8) or A:B:STEP (0.4:1.2:0.1)");
+  auto* speeds = cmd->add_option("--speeds", flags->speeds, "values of the block's speed axis: LIST (0.4,0.8) or A:B:STEP (0.4:1.2:0.1)");
+  cmd->add_option("--sweep", flags->args.sweeps,
+                  "sweep KEY=VALUES (0,0.2 | A:B:STEP | on,off) over any --set key; repeat for a grid");
   auto* methods = cmd->add_option("--methods", flags->methods, "comma-separated stacks (proposed,baseline,direct)");
   auto* jobs = cmd->add_option("--jobs", flags->args.jobs, "worker threads (default: all cores)");
   auto* seed = cmd->add_option("--seed", flags->seed, "base seed of the per-trial seeds (default: the block's, 1)");
@@ -122,6 +124,8 @@ void register_reproduce(CLI::App& app, int&) {
   CLI::App* cmd = app.add_subcommand(
       "reproduce", "run the paper's four simulation studies (3,800 trials; --quick: 380) and write summary.md");
   cmd->add_flag("--quick", args->quick, "10 % of the trials: 5+5+5+5 + 9 speeds x 20 x 2 methods = 380");
+  cmd->add_flag("--extended", args->extended,
+                "also the extended studies (headon_stress, headon_compute; 50 trials per cell)");
   auto* jobs = cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
   cmd->add_option("--out", *out, "output directory (default: results/, or out/quick with --quick)");
   cmd->add_flag("--resume", args->resume, "continue each study's trials.jsonl");

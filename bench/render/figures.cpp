@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -73,17 +74,25 @@ int tick_decimals(const std::vector<double>& ticks) {
   return std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 4);
 }
 
+/// `x_categories` (optional): x ticks at 0, 1, ... labelled by these instead of numbers.
 void draw_axes(SvgDocument& doc, const Axes& a, const std::string& x_label,
-               const std::string& y_label, bool x_tick_labels = true) {
-  const auto xt = nice_ticks(a.x.lo, a.x.hi);
+               const std::string& y_label, bool x_tick_labels = true,
+               const std::vector<std::string>& x_categories = {}) {
+  std::vector<double> xt = nice_ticks(a.x.lo, a.x.hi);
+  if (!x_categories.empty()) {
+    xt.clear();
+    for (std::size_t i = 0; i < x_categories.size(); ++i) xt.push_back(static_cast<double>(i));
+  }
   const auto yt = nice_ticks(a.y.lo, a.y.hi);
   const int xd = tick_decimals(xt), yd = tick_decimals(yt);
   SvgStyle grid{kGridColor, 1.0, "none", "", "grid"};
   SvgStyle tick{"black", 1.0, "none", "", ""};
-  for (double v : xt) {
+  for (std::size_t i = 0; i < xt.size(); ++i) {
+    const double v = xt[i];
     doc.line(a.px(v), a.top, a.px(v), a.top + a.height, grid);
     doc.line(a.px(v), a.top + a.height, a.px(v), a.top + a.height + 4, tick);
-    if (x_tick_labels) doc.text(a.px(v), a.top + a.height + 16, svg_number(v, xd), 11, "middle");
+    const std::string label = x_categories.empty() ? svg_number(v, xd) : x_categories[i];
+    if (x_tick_labels) doc.text(a.px(v), a.top + a.height + 16, label, 11, "middle");
   }
   for (double v : yt) {
     doc.line(a.left, a.py(v), a.left + a.width, a.py(v), grid);
@@ -239,15 +248,15 @@ std::string success_rate_svg(const SuccessRateFigure& fig) {
   for (const auto& s : fig.series)
     for (const auto& p : s.points) x.add(p.speed);
   const Range xr = x.empty() ? Range{0.0, 1.0}
-                             : Range{x.lo - 0.05 - 0.02 * (x.hi - x.lo),
-                                     x.hi + 0.05 + 0.02 * (x.hi - x.lo)};
+                             : Range{x.lo - fig.x_pad - 0.02 * (x.hi - x.lo),
+                                     x.hi + fig.x_pad + 0.02 * (x.hi - x.lo)};
   const Axes a{70, 40, kW - 320, kH - 100, xr, Range{0.0, 100.0}};
-  draw_axes(doc, a, fig.x_label, "success rate [%]");
+  draw_axes(doc, a, fig.x_label, "success rate [%]", true, fig.x_categories);
   const std::size_t n = fig.series.size();
   for (std::size_t i = 0; i < n; ++i) {
     const auto& s = fig.series[i];
     const char* color = kSeriesColors[i % std::size(kSeriesColors)];
-    const double dodge = (static_cast<double>(i) - 0.5 * static_cast<double>(n - 1)) * 0.012;
+    const double dodge = (static_cast<double>(i) - 0.5 * static_cast<double>(n - 1)) * fig.dodge;
     std::vector<std::pair<double, double>> line;
     long succ = 0, trials = 0;
     for (const auto& p : s.points) {
@@ -286,6 +295,54 @@ std::string success_rate_svg(const SuccessRateFigure& fig) {
                std::to_string(trials) + ")";
     }
     doc.text(lx + 28, ly, label, 12);
+  }
+  return doc.str();
+}
+
+std::string heat_color(double rate) {
+  // ColorBrewer RdYlGn end and middle stops, interpolated linearly in RGB.
+  constexpr int kStops[3][3] = {{0xd7, 0x30, 0x27}, {0xfe, 0xe0, 0x8b}, {0x1a, 0x98, 0x50}};
+  const double t = std::clamp(std::isfinite(rate) ? rate : 0.0, 0.0, 1.0) * 2.0;
+  const int k = t >= 1.0 ? 1 : 0;
+  const double f = t - k;
+  char buf[8];
+  int rgb[3];
+  for (int c = 0; c < 3; ++c)
+    rgb[c] = static_cast<int>(std::lround(kStops[k][c] + f * (kStops[k + 1][c] - kStops[k][c])));
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", rgb[0], rgb[1], rgb[2]);
+  return buf;
+}
+
+std::string heatmap_svg(const HeatMapFigure& fig) {
+  constexpr double kCellW = 76, kCellH = 44, kLeft = 110, kTop = 64, kGap = 40, kBottom = 70;
+  const double cols = static_cast<double>(fig.x_values.size()), rows = static_cast<double>(fig.y_values.size());
+  const double panel_w = kLeft + cols * kCellW;
+  const double width = std::max(420.0, static_cast<double>(fig.panels.size()) * (panel_w + kGap) + kGap);
+  SvgDocument doc(width, kTop + rows * kCellH + kBottom);
+  doc.text(width / 2, 22, fig.title, 14, "middle");
+  for (std::size_t p = 0; p < fig.panels.size(); ++p) {
+    const HeatPanel& panel = fig.panels[p];
+    const double ox = kGap + static_cast<double>(p) * (panel_w + kGap) + kLeft;
+    doc.begin_group("panel");
+    doc.text(ox + cols * kCellW / 2, kTop - 14, panel.title, 13, "middle");
+    for (std::size_t r = 0; r < fig.y_values.size(); ++r) {
+      // Row 0 at the bottom, as on a plot's y axis.
+      const double y = kTop + (rows - 1.0 - static_cast<double>(r)) * kCellH;
+      doc.text(ox - 8, y + kCellH / 2 + 4, fig.y_values[r], 11, "end");
+      for (std::size_t c = 0; c < fig.x_values.size(); ++c) {
+        const HeatCell cell = r < panel.cells.size() && c < panel.cells[r].size() ? panel.cells[r][c] : HeatCell{};
+        const double x = ox + static_cast<double>(c) * kCellW;
+        const double rate = cell.trials > 0 ? static_cast<double>(cell.successes) / static_cast<double>(cell.trials) : NAN;
+        doc.rect(x, y, kCellW, kCellH, SvgStyle{"white", 1.0, cell.trials > 0 ? heat_color(rate) : "#eeeeee", "", "cell"});
+        doc.text(x + kCellW / 2, y + kCellH / 2 - 1, cell.trials > 0 ? svg_number(100.0 * rate, 0) + " %" : "-", 12, "middle");
+        doc.text(x + kCellW / 2, y + kCellH / 2 + 13, "n=" + std::to_string(cell.trials), 9, "middle");
+      }
+    }
+    for (std::size_t c = 0; c < fig.x_values.size(); ++c)
+      doc.text(ox + (static_cast<double>(c) + 0.5) * kCellW, kTop + rows * kCellH + 16, fig.x_values[c], 11, "middle");
+    doc.text(ox + cols * kCellW / 2, kTop + rows * kCellH + 36, fig.x_label, 12, "middle");
+    doc.text(ox - kLeft + 20, kTop + rows * kCellH / 2, fig.y_label, 12, "middle", -90.0);
+    doc.end_group();
   }
   return doc.str();
 }

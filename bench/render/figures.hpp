@@ -75,11 +75,35 @@ struct SpeedSeries {
   std::vector<SpeedPoint> points; ///< in plotting order (ascending speed)
 };
 
-/// The headline figure of `reproduce`.
+/// The headline figure of `reproduce`, and a grid's success against one axis (`speed` is
+/// then that axis' value, or a category index).
 struct SuccessRateFigure {
   std::string title = "Success rate against obstacle speed (95 % Wilson intervals)";
   std::string x_label = "obstacle speed [m/s]";
   std::vector<SpeedSeries> series;
+  std::vector<std::string> x_categories;  ///< non-empty: x is an index into these tick labels
+  double dodge = 0.012;                   ///< [x units] sideways offset between series
+  double x_pad = 0.05;                    ///< [x units] margin beyond the data on each side
+};
+
+/// One cell of a heat map: a success count out of trials.
+struct HeatCell {
+  long successes = 0;
+  long trials = 0;
+};
+
+/// One method's heat map: cells[row][column], rows the y values, columns the x values.
+struct HeatPanel {
+  std::string title;
+  std::vector<std::vector<HeatCell>> cells;
+};
+
+/// Success rate over two axes, one panel per method side by side on one colour scale.
+struct HeatMapFigure {
+  std::string title;
+  std::string x_label, y_label;
+  std::vector<std::string> x_values, y_values;  ///< column and row tick labels
+  std::vector<HeatPanel> panels;
 };
 
 /// Fig. 7: the panels in a grid of `columns`, each at equal x/y scale. Marks carry
@@ -94,6 +118,13 @@ std::string motion_svg(const std::vector<MotionPanel>& panels, int columns = 3);
 /// marker (class="marker") and one error bar group (class="errorbar") per point with
 /// trials > 0; overlapping bars are dodged sideways by a few hundredths of a m/s.
 std::string success_rate_svg(const SuccessRateFigure& figure);
+
+/// Heat maps: per panel one rect (class="cell") per cell, coloured red (0 %) through yellow
+/// to green (100 %), grey without trials, labelled with the rate and n.
+std::string heatmap_svg(const HeatMapFigure& figure);
+
+/// The heat map colour of a success rate in [0, 1]: "#rrggbb".
+std::string heat_color(double rate);
 
 /// Writes `svg` to `file` (parent directories are created). Throws std::runtime_error
 /// naming the file on failure.

@@ -37,7 +37,7 @@ inline bench::ExperimentSpec fake_spec(long trials) {
   s.scenario_file = "fake.yaml";
   s.trials = trials;
   s.methods = {"proposed", "baseline"};
-  s.sweep = bench::Sweep{"obstacles.0.speed", "speed", "m/s", {0.4, 0.8}, 0};
+  s.sweeps = {bench::Sweep{"obstacles.0.speed", "speed", "m/s", {0.4, 0.8}}};
   s.seed = 7;
   return s;
 }
@@ -54,7 +54,7 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 inline bench::RunReport run_fake(const bench::ExperimentSpec& spec, const std::filesystem::path& dir,
                                  bench::RunOptions options) {
   options.trial = fake_trial;
-  const std::vector<const sim::Scenario*> scenarios(spec.sweep ? spec.sweep->values.size() : 1, nullptr);
+  const std::vector<const sim::Scenario*> scenarios(bench::condition_count(spec), nullptr);
   return bench::run_experiment(spec, scenarios, dir, options);
 }
 

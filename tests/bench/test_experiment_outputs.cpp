@@ -85,7 +85,7 @@ TEST_CASE("summary: the paper stands beside the overall row, the margin read two
   spec.name = "headon";
   spec.trials = 10;
   spec.methods = {"proposed", "baseline"};
-  spec.sweep = Sweep{"obstacles.0.speed", "speed", "m/s", {0, 1}, 0};
+  spec.sweeps = {Sweep{"obstacles.0.speed", "speed", "m/s", {0.0, 1.0}}};
   spec.paper.success_rate = 0.9112;
   spec.paper.margin = 0.405;
   const auto dir = scratch_dir("summary-paper");

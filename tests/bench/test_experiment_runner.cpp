@@ -26,7 +26,7 @@ void require_same_records(std::vector<TrialRecord> a, std::vector<TrialRecord> b
 
 TEST_CASE("experiment_runner: 6 trials with jobs 1 and jobs 2 give identical records") {
   ExperimentSpec spec = fake_spec(3);  // 2 speeds x 2 methods x 3 trials = 12; take speed 0.4 only
-  spec.sweep->values = {0.4};          // -> 2 methods x 3 trials = 6
+  spec.sweeps.front().values = {0.4};  // -> 2 methods x 3 trials = 6
   const auto dir1 = scratch_dir("runner-jobs1"), dir2 = scratch_dir("runner-jobs2");
   RunOptions one;
   one.jobs = 1;

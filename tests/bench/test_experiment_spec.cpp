@@ -29,8 +29,8 @@ TEST_CASE("experiment_spec: the headon block gives 9 speeds x 2 methods") {
   CHECK(spec.name == "headon");
   CHECK(spec.trials == 200);
   CHECK(spec.methods == std::vector<std::string>{"proposed", "baseline"});
-  REQUIRE(spec.sweep);
-  CHECK(spec.sweep->line == 6);
+  REQUIRE(spec.sweeps.size() == 1);
+  CHECK(spec.sweeps.front().line == 6);
   const auto conds = conditions_of(spec);
   REQUIRE(conds.size() == 9);  // (1.2 - 0.4) / 0.1 + 1
   CHECK(conds[0].label == "speed=0.4");
@@ -46,7 +46,7 @@ TEST_CASE("experiment_spec: no block gives the defaults named after the file") {
   CHECK(spec.name == "x");
   CHECK(spec.trials == 50);
   CHECK(spec.methods == std::vector<std::string>{"proposed"});
-  CHECK_FALSE(spec.sweep);
+  CHECK(spec.sweeps.empty());
   REQUIRE(conditions_of(spec).size() == 1);
   CHECK(conditions_of(spec)[0].label.empty());
 }
