@@ -30,11 +30,16 @@ bool is_dotted_key(const std::string& s) {
   });
 }
 
+/// The `sep`-separated items of `text`, each trimmed of surrounding spaces.
 std::vector<std::string> split(const std::string& text, char sep) {
   std::vector<std::string> parts{std::string()};
   for (const char c : text) {
     if (c == sep) parts.emplace_back();
-    else if (c != ' ') parts.back() += c;
+    else parts.back() += c;
+  }
+  for (std::string& p : parts) {
+    const auto first = p.find_first_not_of(' ');
+    p = first == std::string::npos ? std::string() : p.substr(first, p.find_last_not_of(' ') - first + 1);
   }
   return parts;
 }

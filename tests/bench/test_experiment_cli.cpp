@@ -69,6 +69,11 @@ TEST_CASE("experiment_cli: bad flags and files exit 2 with a message naming them
       {"experiment zshape3 --speeds 0.4 --trials 1", "has no sweep"},
       {"merge '" + dir.string() + "/nothing' --out '" + dir.string() + "/m'", "no trials.jsonl"},
       {"reproduce --quick --jobs 0", "--jobs"},
+      {"experiment headon --methods direct --trials 1 --sweep lidar.range_maxx=3", "lidar.range_maxx"},
+      {"experiment headon --methods direct --trials 1 --sweep lidar.range_max=", "--sweep lidar.range_max"},
+      {"experiment headon --methods direct --trials 1 --sweep lidar.range_max=3 --sweep lidar.range_max=4",
+       "duplicate axis 'lidar.range_max'"},
+      {"experiment headon --methods direct --trials 1 --sweep robot.max_v=0.5:0.1:0.1", "B must be >= A"},
   };
   for (const auto& [args, needle] : cases) {
     INFO(args);
@@ -120,4 +125,23 @@ TEST_CASE("experiment_cli: stop, resume, shard and merge reproduce the plain run
     CHECK(same_deterministic_fields(a[i], b[i]));
     CHECK(same_deterministic_fields(a[i], c[i]));
   }
+}
+
+TEST_CASE("experiment_cli: a grid run carries every axis in its records and summary rows") {
+  // 1 speed x 2 ranges x 2 robot speeds = 4 conditions, x 1 method x 1 trial = 4 records.
+  const auto dir = scratch_dir("cli-grid");
+  REQUIRE(run_cli("experiment headon --methods direct --trials 1 --speeds 0.8 --sweep lidar.range_max=3,20 "
+                  "--sweep robot.max_v=0.5,0.7 --out '" + dir.string() + "'", dir) == 0);
+  const auto records = read_trials_file(dir / "trials.jsonl").records;
+  REQUIRE(records.size() == 4);
+  const std::string line = read_text(dir / "trials.jsonl");
+  CHECK(line.find("\"axes\":{\"speed\":0.8,\"lidar.range_max\":") != std::string::npos);
+  const std::string md = read_text(dir / "summary.md");
+  CHECK(md.find("| direct | speed=0.8,lidar.range_max=3,robot.max_v=0.5 | 1 |") != std::string::npos);
+  CHECK(md.find("**all**") == std::string::npos);
+  std::ifstream csv(dir / "summary.csv");
+  long lines = 0;
+  for (std::string l; std::getline(csv, l);) ++lines;
+  CHECK(lines == 5);  // header + 4 condition rows
+  CHECK(fs::is_regular_file(dir / "headon_heatmap_lidar.range_max_robot.max_v.svg"));
 }

@@ -42,6 +42,15 @@ inline bench::ExperimentSpec fake_spec(long trials) {
   return s;
 }
 
+/// A grid of three axes, 2 x 2 x 2 = 8 conditions, x 2 methods x `trials`, experiment
+/// "fakegrid": the block's speed axis and two --sweep axes (one of words).
+inline bench::ExperimentSpec fake_grid_spec(long trials) {
+  bench::ExperimentSpec s = fake_spec(trials);
+  s.name = "fakegrid";
+  bench::apply_sweep_flags(s, std::nullopt, {"people.0.behaviour=scripted,social_force", "delays.actuation_s=0,0.2"});
+  return s;
+}
+
 /// A fresh, empty directory build-tree/test-scratch/<name>.
 inline std::filesystem::path scratch_dir(const std::string& name) {
   const auto dir = std::filesystem::path(SIDESTEP_BINARY_DIR) / "test-scratch" / name;

@@ -92,3 +92,38 @@ TEST_CASE("merge: shards of different specs or a directory without trials are er
   CHECK_THROWS_WITH(merge_outputs({empty}), Contains("no trials.jsonl"));
   CHECK_THROWS_AS(merge_outputs({}), sidestep::InputError);
 }
+
+TEST_CASE("merge: shards 1/3..3/3 of a grid merged equal the unsharded grid, spec and figures included") {
+  const ExperimentSpec spec = sidestep::testing::fake_grid_spec(3);  // 8 conditions x 2 methods x 3 = 48
+  const auto whole = scratch_dir("merge-grid-whole");
+  RunOptions o;
+  const RunReport all = run_fake(spec, whole, o);
+  std::vector<std::filesystem::path> shards;
+  long sharded = 0;
+  for (int k = 1; k <= 3; ++k) {
+    shards.push_back(scratch_dir("merge-grid-s" + std::to_string(k)));
+    o.shard = Shard{k, 3};
+    sharded += static_cast<long>(run_fake(spec, shards.back(), o).records.size());
+  }
+  CHECK(sharded == 48);  // 16 each, round robin
+  const MergeResult merged = merge_outputs(shards);
+  REQUIRE(merged.records.size() == all.records.size());
+  for (std::size_t i = 0; i < merged.records.size(); ++i) {
+    CHECK(same_deterministic_fields(merged.records[i], all.records[i]));
+    CHECK(merged.records[i].axes == all.records[i].axes);
+  }
+  // The spec's three axes survive experiment.json.
+  REQUIRE(merged.specs.size() == 1);
+  REQUIRE(merged.specs[0].sweeps.size() == 3);
+  CHECK(merged.specs[0].sweeps[2].values[1].text == "social_force");
+  CHECK_FALSE(merged.specs[0].sweeps[2].values[1].number);
+  const auto out = scratch_dir("merge-grid-out");
+  write_merged(merged, out, "test");
+  CHECK(std::filesystem::is_regular_file(out / "fakegrid_heatmap_speed_delays.actuation_s.svg"));
+  // A shard of another grid (one axis' values differ) is refused.
+  ExperimentSpec other = spec;
+  other.sweeps[1].values = {0.0, 0.3};
+  const auto odd = scratch_dir("merge-grid-odd");
+  run_fake(other, odd, RunOptions{});
+  CHECK_THROWS_WITH(merge_outputs({shards[0], odd}), Contains("disagrees"));
+}

@@ -97,3 +97,22 @@ TEST_CASE("resume: a malformed complete line is an error naming the line") {
   }
   CHECK_THROWS_WITH(read_trials_file(dir / "trials.jsonl"), Catch::Matchers::Contains("trials.jsonl:5"));
 }
+
+TEST_CASE("resume: a grid run stopped after K trials completes with the uninterrupted run's bits") {
+  const ExperimentSpec spec = sidestep::testing::fake_grid_spec(2);  // 8 conditions x 2 methods x 2 = 32
+  const auto dir = scratch_dir("resume-grid"), reference = scratch_dir("resume-grid-ref");
+  RunOptions o;
+  o.jobs = 2;
+  o.stop_after = 13;
+  CHECK(run_fake(spec, dir, o).ran == 13);
+  o.stop_after = -1;
+  o.resume = true;
+  const RunReport second = run_fake(spec, dir, o);
+  CHECK(second.resumed == 13);
+  CHECK(second.ran == 19);
+  require_complete_and_unique(dir / "trials.jsonl", spec);
+  const RunReport whole = run_fake(spec, reference, RunOptions{});
+  REQUIRE(whole.records.size() == second.records.size());
+  for (std::size_t i = 0; i < whole.records.size(); ++i)
+    CHECK(same_deterministic_fields(whole.records[i], second.records[i]));
+}

@@ -1,4 +1,4 @@
-// Stage: figures (SVG Fig. 7 trajectories, Fig. 8 motion, success rate against speed).
+// Stage: figures (SVG Fig. 7 trajectories, Fig. 8 motion, success rate against speed, heat maps).
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -42,6 +42,39 @@ TEST_CASE("figures success rate places the marker at the rate and bars at the in
   CHECK(count_of(svg, "cy=\"210\" r=\"3.5\" class=\"marker\"") == 1);
   CHECK(count_of(svg, "y1=\"295\"") >= 1);
   CHECK(count_of(svg, "y2=\"125\"") >= 1);
+}
+
+TEST_CASE("figures success rate labels categorical x ticks with the categories") {
+  SuccessRateFigure fig;
+  fig.x_categories = {"scripted", "social_force"};
+  fig.series = {{"proposed", {{0.0, 9, 10, 0.6, 0.98}, {1.0, 5, 10, 0.24, 0.76}}}};
+  const std::string svg = success_rate_svg(fig);
+  CHECK(count_of(svg, ">scripted</text>") == 1);
+  CHECK(count_of(svg, ">social_force</text>") == 1);
+  CHECK(count_of(svg, "class=\"marker\"") == 2);
+}
+
+TEST_CASE("figures heat map has one coloured cell per method per value pair") {
+  HeatMapFigure fig;
+  fig.x_values = {"0", "0.1", "0.2"};
+  fig.y_values = {"3", "20"};
+  // cells[row][column]: rows are y values. 2 panels x 2 rows x 3 columns = 12 cells.
+  HeatPanel p{"proposed", {{{0, 10}, {5, 10}, {10, 10}}, {{10, 10}, {0, 0}, {1, 4}}}};
+  fig.panels = {p, p};
+  fig.panels[1].title = "baseline";
+  const std::string svg = heatmap_svg(fig);
+  CHECK(tag_balance_error(svg).empty());
+  CHECK(count_of(svg, "class=\"cell\"") == 12);
+  // 0 % red, 50 % yellow, 100 % green (ColorBrewer RdYlGn stops); no trials grey, "-".
+  CHECK(count_of(svg, "fill=\"#d73027\"") == 2);
+  CHECK(count_of(svg, "fill=\"#fee08b\"") == 2);
+  CHECK(count_of(svg, "fill=\"#1a9850\"") == 4);
+  CHECK(count_of(svg, "fill=\"#eeeeee\"") == 2);
+  CHECK(count_of(svg, ">25 %</text>") == 2);  // 1 of 4
+  // 25 % is halfway from red to yellow: (215 + 254) / 2 = 234.5, rounded half away from zero
+  // to 235 = 0xeb; (48 + 224) / 2 = 136 = 0x88; (39 + 139) / 2 = 89 = 0x59.
+  CHECK(heat_color(0.25) == "#eb8859");
+  CHECK(heatmap_svg(fig) == svg);
 }
 
 TEST_CASE("figures trajectory draws every footprint as a circle") {
