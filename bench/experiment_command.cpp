@@ -27,12 +27,23 @@ bool looks_like_file(const std::string& target) {
 
 /// The `experiment:` node straight from the file: the sim loader keeps a clone without
 /// line marks, and the errors of the block must name its lines.
+/// An experiment file that names its scene (`experiment.scenario`) holds nothing else, so no
+/// scene key in it can be silently ignored.
 YAML::Node experiment_block_of(const fs::path& file) {
+  YAML::Node root;
   try {
-    return YAML::LoadFile(file.string())["experiment"];
+    root = YAML::LoadFile(file.string());
   } catch (const YAML::Exception& e) {
     throw InputError(describe_input_error(file.string(), e.mark.line + 1, "experiment", e.msg));
   }
+  const YAML::Node block = root["experiment"];
+  if (block.IsMap() && block["scenario"])
+    for (const auto& kv : root)
+      if (kv.first.as<std::string>() != "experiment")
+        throw InputError(describe_input_error(file.string(), kv.first.Mark().line + 1, kv.first.as<std::string>(),
+                                              "a file whose experiment names its scenario holds only the "
+                                              "experiment block (put scene keys in the scenario or use --set)"));
+  return block;
 }
 
 /// Loads the scene with each axis value alone, so that a bad key or value is reported as

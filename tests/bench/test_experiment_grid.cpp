@@ -226,3 +226,33 @@ TEST_CASE("experiment_grid: real conditions load with every axis applied, bad ke
   args.sweeps = {"robot.max_v=fast"};
   CHECK_THROWS_WITH(prepare_experiment(args, kKnown), Contains("robot.max_v") && Contains("'fast'"));
 }
+
+TEST_CASE("experiment_grid: an experiment file naming its scenario runs that scene and holds nothing else") {
+  const auto dir = scratch_dir("grid-scene");
+  std::filesystem::copy_file(std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios/headon.yaml", dir / "headon.yaml");
+  std::ofstream(dir / "stress.yaml") << "experiment:\n"
+                                        "  scenario: headon.yaml\n"
+                                        "  trials: 3\n"
+                                        "  methods: [direct]\n"
+                                        "  sweep:\n"
+                                        "    - {key: obstacles.0.speed, label: speed, values: [0.4, 1.2]}\n"
+                                        "    - {key: lidar.range_max, values: [3, 5, 20]}\n";
+  ExperimentArgs args;
+  args.target = (dir / "stress.yaml").string();
+  const PreparedExperiment p = prepare_experiment(args, kKnown);
+  CHECK(p.spec.name == "stress");
+  CHECK(p.spec.scene_file == dir / "headon.yaml");
+  REQUIRE(p.scenarios.size() == 6);  // 2 speeds x 3 ranges
+  CHECK(p.scenarios[5].obstacles.at(0).route.speed == 1.2);
+  CHECK(p.scenarios[5].lidar.range_max == 20.0);
+  CHECK(p.scenarios[0].goals.points.at(0).x() == 10.0);  // headon.yaml's goal
+  CHECK(plan_trials(p.spec, {}, Shard{}).size() == 18);
+
+  std::ofstream(dir / "mixed.yaml") << "lidar: {range_max: 3}\nexperiment:\n  scenario: headon.yaml\n";
+  args.target = (dir / "mixed.yaml").string();
+  CHECK_THROWS_WITH(prepare_experiment(args, kKnown), Contains("mixed.yaml:1") && Contains("lidar") &&
+                                                          Contains("only the experiment block"));
+  std::ofstream(dir / "missing.yaml") << "experiment:\n  scenario: nowhere.yaml\n";
+  args.target = (dir / "missing.yaml").string();
+  CHECK_THROWS_WITH(prepare_experiment(args, kKnown), Contains("experiment.scenario") && Contains("'nowhere.yaml'"));
+}

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 
+#include <yaml-cpp/yaml.h>
+
 #include "scenario_text.hpp"
 #include "sim/input_error.hpp"
 
@@ -143,6 +145,9 @@ TEST_CASE("scenario shipped files all load") {
   int loaded = 0;
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".yaml") continue;
+    // An experiment file naming its scene (experiment.scenario) is no scene itself;
+    // tests/bench prepares those.
+    if (YAML::LoadFile(entry.path().string())["experiment"]["scenario"]) continue;
     INFO(entry.path().string());
     CHECK_NOTHROW(sim::load_scenario(entry.path()));
     ++loaded;
