@@ -55,17 +55,8 @@ AxisValue AxisValue::word(const std::string& w) {
 }
 
 std::optional<AxisValue> axis_value_of(const std::string& token) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(token, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used > 0 && used == token.size()) {
-    if (!std::isfinite(v)) return std::nullopt;
-    return AxisValue(v);
-  }
+  if (const std::optional<double> v = number_of(token))
+    return std::isfinite(*v) ? std::optional<AxisValue>(AxisValue(*v)) : std::nullopt;
   if (is_plain_word(token)) return AxisValue::word(token);
   return std::nullopt;
 }

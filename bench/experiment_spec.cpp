@@ -210,19 +210,25 @@ std::string format_condition_value(double value) {
   return buf;
 }
 
-namespace {
-
-double parse_finite(const std::string& token, const std::string& what, const std::string& whole) {
+std::optional<double> number_of(const std::string& token) {
   std::size_t used = 0;
   double v = 0.0;
   try {
     v = std::stod(token, &used);
   } catch (const std::exception&) {
-    used = 0;
+    return std::nullopt;
   }
-  if (token.empty() || used != token.size() || !std::isfinite(v))
-    throw InputError(describe_input_error("<command line>", 0, what, "'" + token + "' is not a finite number", whole));
+  if (token.empty() || used != token.size()) return std::nullopt;
   return v;
+}
+
+namespace {
+
+double parse_finite(const std::string& token, const std::string& what, const std::string& whole) {
+  const std::optional<double> v = number_of(token);
+  if (!v || !std::isfinite(*v))
+    throw InputError(describe_input_error("<command line>", 0, what, "'" + token + "' is not a finite number", whole));
+  return *v;
 }
 
 }  // namespace

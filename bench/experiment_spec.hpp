@@ -79,6 +79,9 @@ ExperimentSpec parse_experiment_block(const YAML::Node& block, const std::filesy
 /// Shortest decimal text of a sweep value, rounded to 1e-9 ("0.4", not "0.40000000000000002").
 std::string format_condition_value(double value);
 
+/// `token` as a number when all of it is one (std::stod: may be inf or nan), else nullopt.
+std::optional<double> number_of(const std::string& token);
+
 /// "0.4,0.6,1" or "A:B:STEP" (inclusive of B within 1e-9). Throws InputError naming `what`.
 std::vector<double> parse_value_list(const std::string& text, const std::string& what);
 
