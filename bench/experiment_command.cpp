@@ -26,9 +26,8 @@ bool looks_like_file(const std::string& target) {
 }
 
 /// The `experiment:` node straight from the file: the sim loader keeps a clone without
-/// line marks, and the errors of the block must name its lines.
-/// An experiment file that names its scene (`experiment.scenario`) holds nothing else, so no
-/// scene key in it can be silently ignored.
+/// line marks, and the errors of the block must name its lines. A file whose block names
+/// its scene (`experiment.scenario`) may hold nothing else: no scene key is silently ignored.
 YAML::Node experiment_block_of(const fs::path& file) {
   YAML::Node root;
   try {

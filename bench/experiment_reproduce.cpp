@@ -21,12 +21,11 @@ namespace fs = std::filesystem;
 
 std::vector<std::string> reproduce_studies() { return {"zshape3", "zshape6", "forest", "person", "headon"}; }
 
-const std::vector<ExtendedStudy>& extended_studies() {
-  static const std::vector<ExtendedStudy> table{
+std::vector<ExtendedStudy> extended_studies() {
+  return {
       {"headon_stress", "issue 11: head-on speed x actuation delay x lidar range, both stacks"},
       {"headon_compute", "issue 11: head-on speed x compute time as latency (delays.compute_scale), both stacks"},
   };
-  return table;
 }
 
 long quick_trials(long full_trials) { return std::max(1L, std::lround(static_cast<double>(full_trials) / 10.0)); }

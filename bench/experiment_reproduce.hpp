@@ -26,7 +26,7 @@ struct ExtendedStudy {
 };
 
 /// The --extended table, in the order it runs; grows with later studies.
-const std::vector<ExtendedStudy>& extended_studies();
+std::vector<ExtendedStudy> extended_studies();
 
 /// Trials per method per condition under --quick: max(1, round(full / 10)).
 long quick_trials(long full_trials);
