@@ -1,9 +1,10 @@
 // reproduce's sizes come from the scenario files' experiment blocks: the paper's 3,800
-// trials in full, exactly 380 with --quick.
+// trials in full, exactly 380 with --quick; --extended adds the stress grids.
 #include <catch2/catch.hpp>
 
 #include "bench/experiment_command.hpp"
 #include "bench/experiment_reproduce.hpp"
+#include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;
 
@@ -30,4 +31,52 @@ TEST_CASE("experiment_reproduce: the studies add up to the paper's 3,800 trials,
   }
   CHECK(full == 3800);
   CHECK(quick == 380);
+}
+
+TEST_CASE("experiment_reproduce: --extended adds the stress grids at 50 trials per cell") {
+  // headon_stress: 3 speeds x 4 actuation delays x 3 lidar ranges = 36 cells x 2 methods x 50 = 3,600;
+  // headon_compute: 3 speeds x 3 compute scales = 9 cells x 2 methods x 50 = 900.
+  const std::vector<std::pair<std::string, std::size_t>> expected{{"headon_stress", 3600}, {"headon_compute", 900}};
+  const std::vector<ExtendedStudy> studies = extended_studies();
+  REQUIRE(studies.size() == expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    const ExtendedStudy& study = studies[i];
+    CHECK(study.scenario == expected[i].first);
+    ExperimentArgs args;
+    args.target = study.scenario;
+    const PreparedExperiment p = prepare_experiment(args, {"baseline", "direct", "proposed"});
+    CHECK(p.spec.trials == 50);
+    CHECK(p.spec.methods == std::vector<std::string>{"proposed", "baseline"});
+    CHECK(plan_trials(p.spec, {}, Shard{}).size() == expected[i].second);
+    CHECK(p.scenarios.size() == condition_count(p.spec));
+  }
+  ExperimentArgs stress;
+  stress.target = "headon_stress";
+  const PreparedExperiment p = prepare_experiment(stress, {"baseline", "proposed"});
+  CHECK(conditions_of(p.spec)[0].label == "speed=0.4,delays.actuation_s=0,lidar.range_max=3");
+  CHECK(conditions_of(p.spec)[35].label == "speed=1.2,delays.actuation_s=0.3,lidar.range_max=20");
+  CHECK(p.scenarios[35].lidar.range_max == 20.0);
+}
+
+TEST_CASE("experiment_reproduce: --quick --extended writes each extended study, --quick alone none") {
+  const std::vector<std::string> known{"baseline", "direct", "proposed"};
+  ReproduceArgs args;
+  args.quick = true;
+  args.extended = true;
+  args.out = sidestep::testing::scratch_dir("reproduce-extended");
+  const auto rows = run_reproduce(args, "test", known, sidestep::testing::fake_trial);
+  for (const ExtendedStudy& study : extended_studies()) {
+    CHECK(std::filesystem::is_regular_file(args.out / study.scenario / "summary.csv"));
+    CHECK(std::filesystem::is_regular_file(args.out / study.scenario / (study.scenario + "_heatmap_speed_" +
+                                                                         (study.scenario == "headon_stress"
+                                                                              ? "delays.actuation_s.svg"
+                                                                              : "delays.compute_scale.svg"))));
+  }
+  long stress_rows = 0;
+  for (const auto& r : rows) stress_rows += r.experiment == "headon_stress";
+  CHECK(stress_rows == 72);  // 36 cells x 2 methods, no pooled row
+  args.extended = false;
+  args.out = sidestep::testing::scratch_dir("reproduce-quick-only");
+  run_reproduce(args, "test", known, sidestep::testing::fake_trial);
+  CHECK_FALSE(std::filesystem::exists(args.out / "headon_stress"));
 }
