@@ -65,7 +65,8 @@ void register_experiment(CLI::App& app, int& exit_code) {
   auto* trials = cmd->add_option("--trials", flags->trials, "trials per method per condition (default: the experiment block's)");
   auto* speeds = cmd->add_option("--speeds", flags->speeds, "values of the block's speed axis: LIST (0.4,0.8) or A:B:STEP (0.4:1.2:0.1)");
   cmd->add_option("--sweep", flags->args.sweeps,
-                  "sweep KEY=VALUES (0,0.2 | A:B:STEP | on,off) over any --set key; repeat for a grid");
+                  "sweep KEY=VALUES (0,0.2 | A:B:STEP | on,off) over any --set key; repeat for a grid")
+      ->allow_extra_args(false);  // one KEY=VALUES per flag: never swallows the NAME after it
   auto* methods = cmd->add_option("--methods", flags->methods, "comma-separated stacks (proposed,baseline,direct)");
   auto* jobs = cmd->add_option("--jobs", flags->args.jobs, "worker threads (default: all cores)");
   auto* seed = cmd->add_option("--seed", flags->seed, "base seed of the per-trial seeds (default: the block's, 1)");
@@ -74,7 +75,8 @@ void register_experiment(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", flags->args.resume, "keep DIR/trials.jsonl and run only the missing trials");
   auto* gate = cmd->add_option("--require-success", flags->require_success, "exit 3 when any condition's success rate is below RATE (0..1)");
   cmd->add_option("--junit", flags->junit, "write JUnit XML, one testcase per trial");
-  cmd->add_option("--set", flags->args.sets, "scenario override KEY=VALUE for every condition (repeatable)");
+  cmd->add_option("--set", flags->args.sets, "scenario override KEY=VALUE for every condition (repeatable)")
+      ->allow_extra_args(false);
   cmd->add_option("--stop-after", flags->args.stop_after, "start at most K new trials, then stop (kill drill)")->group("");
   cmd->callback([flags, trials, speeds, methods, seed, gate, jobs, &exit_code] {
     bench::ExperimentArgs args = flags->args;

@@ -144,4 +144,9 @@ TEST_CASE("experiment_cli: a grid run carries every axis in its records and summ
   for (std::string l; std::getline(csv, l);) ++lines;
   CHECK(lines == 5);  // header + 4 condition rows
   CHECK(fs::is_regular_file(dir / "headon_heatmap_lidar.range_max_robot.max_v.svg"));
+  // One KEY=VALUES per --sweep: a flag before NAME does not swallow it.
+  const auto before = scratch_dir("cli-grid-before");
+  REQUIRE(run_cli("experiment --sweep lidar.range_max=3,20 headon --methods direct --trials 1 --speeds 0.8 --out '" +
+                      before.string() + "'", before) == 0);
+  CHECK(read_trials_file(before / "trials.jsonl").records.size() == 2);
 }
