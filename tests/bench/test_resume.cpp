@@ -24,28 +24,32 @@ void require_complete_and_unique(const std::filesystem::path& file, const Experi
   CHECK(keys.size() == plan.size());  // no gap
   for (const auto& job : plan) CHECK(keys.count(job.identity.key) == 1);
 }
-}  // namespace
 
-TEST_CASE("resume: a run stopped after K trials completes without duplicates") {
-  const ExperimentSpec spec = fake_spec(4);  // 16 trials
-  const auto dir = scratch_dir("resume-stop"), reference = scratch_dir("resume-ref");
+/// Stops `spec` after `stop_after` trials (jobs 2), resumes it: the rest run, no duplicate,
+/// no gap, and the same bits as a run never interrupted.
+void stop_resume_and_compare(const ExperimentSpec& spec, const std::string& name, long stop_after) {
+  const auto dir = scratch_dir(name), reference = scratch_dir(name + "-ref");
   RunOptions o;
   o.jobs = 2;
-  o.stop_after = 5;
-  const RunReport first = run_fake(spec, dir, o);
-  CHECK(first.ran == 5);
-  CHECK(read_trials_file(dir / "trials.jsonl").records.size() == 5);
+  o.stop_after = stop_after;
+  CHECK(run_fake(spec, dir, o).ran == stop_after);
+  CHECK(static_cast<long>(read_trials_file(dir / "trials.jsonl").records.size()) == stop_after);
   o.stop_after = -1;
   o.resume = true;
   const RunReport second = run_fake(spec, dir, o);
-  CHECK(second.resumed == 5);
-  CHECK(second.ran == 11);
+  const long planned = static_cast<long>(plan_trials(spec, {}, Shard{}).size());
+  CHECK(second.resumed == stop_after);
+  CHECK(second.ran == planned - stop_after);
   require_complete_and_unique(dir / "trials.jsonl", spec);
-  // Same bits as a run that was never interrupted.
   const RunReport whole = run_fake(spec, reference, RunOptions{});
   REQUIRE(whole.records.size() == second.records.size());
   for (std::size_t i = 0; i < whole.records.size(); ++i)
     CHECK(same_deterministic_fields(whole.records[i], second.records[i]));
+}
+}  // namespace
+
+TEST_CASE("resume: a run stopped after K trials completes without duplicates") {
+  stop_resume_and_compare(fake_spec(4), "resume-stop", 5);  // 16 trials: 5, then 11
 }
 
 TEST_CASE("resume: a partial last line from a kill is dropped and re-run") {
@@ -99,20 +103,5 @@ TEST_CASE("resume: a malformed complete line is an error naming the line") {
 }
 
 TEST_CASE("resume: a grid run stopped after K trials completes with the uninterrupted run's bits") {
-  const ExperimentSpec spec = sidestep::testing::fake_grid_spec(2);  // 8 conditions x 2 methods x 2 = 32
-  const auto dir = scratch_dir("resume-grid"), reference = scratch_dir("resume-grid-ref");
-  RunOptions o;
-  o.jobs = 2;
-  o.stop_after = 13;
-  CHECK(run_fake(spec, dir, o).ran == 13);
-  o.stop_after = -1;
-  o.resume = true;
-  const RunReport second = run_fake(spec, dir, o);
-  CHECK(second.resumed == 13);
-  CHECK(second.ran == 19);
-  require_complete_and_unique(dir / "trials.jsonl", spec);
-  const RunReport whole = run_fake(spec, reference, RunOptions{});
-  REQUIRE(whole.records.size() == second.records.size());
-  for (std::size_t i = 0; i < whole.records.size(); ++i)
-    CHECK(same_deterministic_fields(whole.records[i], second.records[i]));
+  stop_resume_and_compare(sidestep::testing::fake_grid_spec(2), "resume-grid", 13);  // 8 x 2 x 2 = 32: 13, then 19
 }
