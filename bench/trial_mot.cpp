@@ -50,7 +50,9 @@ void TrialMotScorer::add_frame(const Scan& scan, const std::vector<sim::AgentTru
   hyp_.clear();
   unseen_movers_.clear();
   for (const auto& a : agents) {
-    if (a.velocity.norm() < moving_speed_) continue;
+    if (a.velocity.norm() >= moving_speed_) last_moving_[a.id] = scan.stamp;
+    const auto moved = last_moving_.find(a.id);
+    if (moved == last_moving_.end() || scan.stamp - moved->second > pause_s_) continue;  // not a mover
     if (seen_by_scan(scan, a))
       gt_.push_back({a.id, a.position.x(), a.position.y(), a.velocity.x(), a.velocity.y(), true});
     else

@@ -61,7 +61,7 @@ AgentPose evaluate_agent(const World::Agent& a, double t) {
     out.direction = Vec2(std::cos(a.person->heading), std::sin(a.person->heading));
   const bool moving = t >= a.start_time && !rp.finished && a.route.points.size() > 1;
   out.velocity = moving ? Vec2(a.route.speed * rp.direction) : Vec2(Vec2::Zero());
-  place_legs(a, walked, out);
+  place_legs(a, rp.walked, out);  // a person at the end of a `stop` route stands still
   return out;
 }
 

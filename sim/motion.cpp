@@ -9,6 +9,7 @@ namespace sidestep::sim {
 RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s) {
   RoutePoint out;
   out.position = points.front();
+  out.walked = s;
   if (points.size() < 2) return out;
   // Segment k runs from point k to point k+1; a loop adds the closing segment back to 0.
   const std::size_t segments = points.size() - 1 + (at_end == PathEnd::loop ? 1 : 0);
@@ -21,6 +22,7 @@ RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s
   } else if (s >= total) {
     out.finished = true;
     s = total;
+    out.walked = total;
   }
   s = std::max(0.0, s);
   for (std::size_t k = 0; k < segments; ++k) {

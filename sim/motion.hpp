@@ -14,6 +14,7 @@ struct RoutePoint {
   Vec2 position = Vec2::Zero();   ///< [m]
   Vec2 direction = Vec2(1, 0);    ///< unit tangent (the last segment's after the end)
   bool finished = false;          ///< `stop` route past its end
+  double walked = 0.0;            ///< [m] s, held at the route's length once a `stop` route is finished
 };
 RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s);
 

@@ -97,3 +97,26 @@ TEST_CASE("people moving obstacle drives its path at constant speed and stops at
   CHECK(world.agents()[0].position.x() == Approx(-2.0).margin(1e-4));
   CHECK(world.agents()[0].velocity.norm() == 0.0);
 }
+
+TEST_CASE("people a person at the end of a stop route stands still: its legs stop stepping") {
+  // Route 1 m at 0.5 m/s: finished at t = 2 s. Between t = 3 s and 4 s the body stands at
+  // (-2, 3); its legs must not move (before the fix they kept stepping on the spot, and the
+  // lidar saw motion where the ground truth says none).
+  auto lines = testing::base_scenario_lines();
+  lines.push_back("people:");
+  lines.push_back("  - {model: legs, route: [[-2.0, 2.0], [-2.0, 3.0]], speed: 0.5, at_end: stop}");
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  for (int i = 0; i < 30; ++i) world.step_control_period();  // t = 3 s
+  const auto before = world.agents()[0];
+  for (int i = 0; i < 10; ++i) world.step_control_period();  // t = 4 s
+  const auto after = world.agents()[0];
+  CHECK(after.position.y() == Approx(3.0));
+  CHECK(after.velocity.norm() == 0.0);
+  CHECK((after.legs[0].center - before.legs[0].center).norm() < 1e-6);
+  CHECK((after.legs[1].center - before.legs[1].center).norm() < 1e-6);
+  // The gait holds the pose it had on arrival: s = 1 m = 3.33 steps of 0.3 m.
+  const sim::LegPositions arrival = sim::leg_positions({-2.0, 3.0}, {0.0, 1.0}, 1.0, 0.5, 0.6, s.people[0].leg_spacing);
+  CHECK((after.legs[0].center - arrival.left).norm() < 1e-4);
+}
