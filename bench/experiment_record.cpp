@@ -148,6 +148,7 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   if (j.contains("delays")) {  // records written before issue 11 have none: all 0
     const json& d = f.at(j, "delays");
     t.delays = {f.real(d, "perception_s"), f.real(d, "actuation_s"), f.real(d, "jitter_s"), f.real(d, "compute_scale")};
+    if (d.contains("compensation")) t.delays.compensate = f.text(d, "compensation") == "predict";
   }
   if (j.contains("deterministic")) t.deterministic = f.boolean(j, "deterministic");
   t.time_to_goal_s = f.real(j, "time_to_goal_s");

@@ -25,6 +25,14 @@ std::vector<ExtendedStudy> extended_studies() {
   return {
       {"headon_stress", "issue 11: head-on speed x actuation delay x lidar range, both stacks"},
       {"headon_compute", "issue 11: head-on speed x compute time as latency (delays.compute_scale), both stacks"},
+      {"crossing", "issue 12: a walker crossing at 90 degrees, 0.4-1.4 m/s"},
+      {"overtaking", "issue 12: overtaking a slower walker in a 2.5 m corridor"},
+      {"doorway", "issue 12: a walker coming through a 0.9 m doorway toward the robot"},
+      {"crowd", "issue 12: 7 scripted walkers crossing, oncoming, ahead, pacing and standing"},
+      {"crowd_social", "issue 12: the same crowd, reacting (social force)"},
+      {"stopgo", "issue 12: a head-on walker who stops and goes"},
+      {"headon_range3", "issue 12: head-on with the lidar limited to 3 m"},
+      {"headon_delay", "issue 12: head-on with 0.2 s actuation delay"},
   };
 }
 

@@ -59,7 +59,7 @@ void TrialRecorder::write(const FrameSnapshot& f) {
 
 nlohmann::ordered_json delays_json(const sim::DelaySpec& d) {
   return {{"perception_s", d.perception_s}, {"actuation_s", d.actuation_s}, {"jitter_s", d.jitter_s},
-          {"compute_scale", d.compute_scale}};
+          {"compute_scale", d.compute_scale}, {"compensation", d.compensate ? "predict" : "none"}};
 }
 
 nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string& scenario, bool with_timing) {

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "bench/global_path.hpp"
+#include "bench/latency_compensation.hpp"
 #include "bench/stack_baseline.hpp"
 #include "bench/trial_mot.hpp"
 #include "sim/delay_line.hpp"
@@ -138,7 +139,7 @@ class TrialLoop {
         rng_(rng),
         world_(scenario_, rng),
         grid_(to_planner_grid(world_.known_grid())),
-        stack_(registry.make(request.method, context())),
+        stack_(make_stack(registry, request.method)),
         global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, global_params_),
         score_tracks_(stack_.perception && stack_.perception->tracks_obstacles()),
         observing_(static_cast<bool>(request.observer)) {
@@ -167,6 +168,16 @@ class TrialLoop {
   }
 
  private:
+  /// The method's stack; with delays.compensation: predict its planner knows the delays.
+  Stack make_stack(const StackRegistry& registry, const std::string& method) const {
+    Stack stack = registry.make(method, context());
+    const sim::DelaySpec& d = scenario_.delays;
+    if (d.compensate && (d.perception_s > 0.0 || d.actuation_s > 0.0))
+      stack.local_planner = std::make_unique<LatencyCompensatedPlanner>(
+          std::move(stack.local_planner), KnownDelays{d.perception_s, d.actuation_s}, context());
+    return stack;
+  }
+
   StackContext context() const {
     StackContext ctx;
     ctx.known_map = &grid_;

@@ -289,6 +289,7 @@ void read_delays(MapReader d, DelaySpec& delays) {
   delays.actuation_s = d.non_negative("actuation_s", delays.actuation_s);
   delays.jitter_s = d.non_negative("jitter_s", delays.jitter_s);
   delays.compute_scale = d.non_negative("compute_scale", delays.compute_scale);
+  delays.compensate = d.word("compensation", delays.compensate ? "predict" : "none", {"none", "predict"}) == "predict";
   d.finish();
 }
 

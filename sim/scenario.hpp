@@ -170,6 +170,10 @@ struct DelaySpec {
   double jitter_s = 0.0;       ///< `jitter_s` [s] each delay varies uniformly by +- this, per scan and per command
   double compute_scale = 0.0;  ///< `compute_scale` [-] commands also wait this times the measured perceive + plan
                                ///< wall time; > 0 makes the trial non-deterministic (ours, issue 11)
+  /// `compensation: none|predict` (ours, issue 12): with `predict` the stack is told the
+  /// nominal perception_s and actuation_s and plans from the state its command will meet
+  /// (bench/latency_compensation.hpp); `none` (default) leaves the stack unaware.
+  bool compensate = false;
 };
 
 /// New static obstacles NOT in the known map, spawned at random in a named region.
