@@ -11,16 +11,10 @@
 
 #include "planner/params.hpp"
 #include "planner/teb_band.hpp"
+#include "planner/teb_edges.hpp"
 #include "planner/types.hpp"
 
 namespace sidestep::planner {
-
-/// Internal: v, omega of one band segment with their partial derivatives.
-struct TebSegmentVelocity {
-  double v = 0.0, omega = 0.0;
-  double dv_dx1 = 0.0, dv_dy1 = 0.0, dv_dx2 = 0.0, dv_dy2 = 0.0, dv_ddt = 0.0;
-  double dw_dth1 = 0.0, dw_dth2 = 0.0, dw_ddt = 0.0;
-};
 
 /// What the band is optimized against in one cycle.
 struct TebProblem {
@@ -34,14 +28,6 @@ struct TebOptimizeStats {
   int iterations = 0;        ///< LM iterations (linearisations) spent
   int solves = 0;            ///< banded Cholesky solves (>= iterations; rejected steps re-solve)
   double final_cost = 0.0;   ///< sum of squared weighted residuals, last weight multiplier
-};
-
-/// Cost split used for candidate selection (teb computeCurrentCost).
-struct TebCost {
-  double time = 0.0;       ///< sum of dT^2 terms
-  double obstacle = 0.0;   ///< static + dynamic obstacle terms (base weights)
-  double other = 0.0;      ///< kinematics, limits, via-points (base weights)
-  double total(double obst_cost_scale) const { return time + obstacle * obst_cost_scale + other; }
 };
 
 class TebOptimizer {
@@ -59,25 +45,32 @@ class TebOptimizer {
                               std::vector<std::vector<double>>& jac);
 
  private:
-  /// min_dist: [m] the clearance this link's penalty asks for (min_obstacle_dist, or less in a
-  /// passage narrower than the band can clear at min_obstacle_dist, see narrow_passage_min_dist).
-  struct ObstacleLink { int pose; int obstacle; double t; bool dynamic; double min_dist; };
   struct ViaLink { int pose; Vec2 point; };
-  struct Accum;
 
+  /// Re-associates obstacles and via-points with the band's poses (teb AddEdgesObstacles,
+  /// AddEdgesDynamicObstacles, AddEdgesViaPoints).
   void build_links(const Band& band, const TebProblem& problem);
-  /// Adds every residual to `acc` (cost always; Jacobian rows when acc wants them).
-  void add_terms(const Band& band, const TebProblem& problem, double multiplier, Accum& acc) const;
+  /// Indices of the obstacles that can take part in build_links for this band: the others
+  /// are provably beyond every association distance from every pose (exact pruning).
+  void near_obstacles(const Band& band, const ObstacleSet& o);
+  /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp.
+  void add_terms(const Band& band, const TebProblem& problem, double multiplier, TebRows& rows) const;
 
   TebParams teb_;
   RobotLimits robot_;
-  std::vector<ObstacleLink> links_;
+  std::vector<TebObstacleLink> links_;
   std::vector<ViaLink> vias_;
-  std::vector<double> hessian_;  ///< band storage, N x (kBandwidth + 1)
+  std::vector<int> near_;        ///< scratch of build_links: flat obstacle indices, ascending
+  std::vector<double> times_;    ///< scratch of build_links: pose times
+  std::vector<double> hessian_;  ///< band storage, N x (kTebBandwidth + 1)
   std::vector<double> gradient_;
-  mutable std::vector<TebSegmentVelocity> seg_scratch_;  ///< per-call scratch (no allocation per call)
-  mutable std::vector<double> cos_scratch_, sin_scratch_;
+  mutable TebEdgeContext context_;  ///< per-call scratch (no allocation per call)
   std::vector<double> damped_;   ///< scratch: hessian_ + lambda I, factorised in place
 };
+
+/// In-place banded Cholesky H = R^T R of the n x n matrix in upper band storage (row i holds
+/// H(i, i .. i + kTebBandwidth)), then solves H x = rhs in place of x. False when H is not
+/// positive definite.
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x);
 
 }  // namespace sidestep::planner

@@ -1,0 +1,269 @@
+#include "planner/teb_edges.hpp"
+
+#include <cmath>
+
+namespace sidestep::planner {
+
+namespace {
+
+constexpr int kStride = kTebBandwidth + 1;
+
+/// teb penaltyBoundToInterval(var, a, b, eps) and its derivative d/dvar.
+inline void penalty_interval(double var, double lo, double hi, double eps, double& value, double& slope) {
+  if (var < lo + eps) {
+    value = lo + eps - var;
+    slope = -1.0;
+  } else if (var > hi - eps) {
+    value = var - (hi - eps);
+    slope = 1.0;
+  } else {
+    value = 0.0;
+    slope = 0.0;
+  }
+}
+
+TebSegmentVelocity segment_velocity(const BandPose& a, const BandPose& b, double dt, double cos_a, double sin_a) {
+  TebSegmentVelocity s;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double dist = std::sqrt(dx * dx + dy * dy);
+  // Direction sign: forward when the displacement projects positively on a's heading
+  // (upstream uses a steep sigmoid of the same projection).
+  const double sign = (dx * cos_a + dy * sin_a) >= 0.0 ? 1.0 : -1.0;
+  s.v = sign * dist / dt;
+  if (dist > 1e-9) {
+    const double k = sign / (dist * dt);
+    s.dv_dx2 = k * dx;
+    s.dv_dy2 = k * dy;
+    s.dv_dx1 = -s.dv_dx2;
+    s.dv_dy1 = -s.dv_dy2;
+  }
+  s.dv_ddt = -s.v / dt;
+  s.omega = wrap_angle(b.theta - a.theta) / dt;
+  s.dw_dth2 = 1.0 / dt;
+  s.dw_dth1 = -1.0 / dt;
+  s.dw_ddt = -s.omega / dt;
+  return s;
+}
+
+}  // namespace
+
+void TebRows::row(TebTermCategory category, double r, const int* idx, const double* J, int n) {
+  cost += r * r;
+  if (split)
+    (category == TebTermCategory::time ? split->time
+                                       : category == TebTermCategory::obstacle ? split->obstacle : split->other) +=
+        r * r;
+  if (r_out) {
+    r_out->push_back(r);
+    std::vector<double> dense(static_cast<std::size_t>(n_vars), 0.0);
+    for (int a = 0; a < n; ++a)
+      if (idx[a] >= 0) dense[static_cast<std::size_t>(idx[a])] += J[a];
+    j_out->push_back(std::move(dense));
+  }
+  if (!hessian) return;
+  for (int a = 0; a < n; ++a) {
+    const int ia = idx[a];
+    if (ia < 0 || J[a] == 0.0) continue;
+    gradient[ia] += J[a] * r;
+    for (int b = 0; b < n; ++b) {
+      const int ib = idx[b];
+      if (ib < ia || J[b] == 0.0) continue;
+      hessian[ia * kStride + (ib - ia)] += J[a] * J[b];
+    }
+  }
+}
+
+void TebEdgeContext::set_params(const TebParams& t, const RobotLimits& r) {
+  teb = &t;
+  robot = &r;
+  sw_time = std::sqrt(t.weight_optimaltime);
+  sw_v = std::sqrt(t.weight_max_vel_x);
+  sw_w = std::sqrt(t.weight_max_vel_theta);
+  sw_a = std::sqrt(t.weight_acc_lim_x);
+  sw_al = std::sqrt(t.weight_acc_lim_theta);
+  sw_nh = std::sqrt(t.weight_kinematics_nh);
+  sw_fd = std::sqrt(t.weight_kinematics_forward_drive);
+  sw_via = std::sqrt(t.weight_viapoint);
+}
+
+void TebEdgeContext::prepare(const Band& b) {
+  band = &b;
+  const int count = n();
+  cosines.resize(static_cast<std::size_t>(count));
+  sines.resize(static_cast<std::size_t>(count));
+  segments.resize(static_cast<std::size_t>(count - 1));
+  for (int i = 0; i < count; ++i) {
+    cosines[static_cast<std::size_t>(i)] = std::cos(b.poses[static_cast<std::size_t>(i)].theta);
+    sines[static_cast<std::size_t>(i)] = std::sin(b.poses[static_cast<std::size_t>(i)].theta);
+  }
+  for (int j = 0; j + 1 < count; ++j)
+    segments[static_cast<std::size_t>(j)] =
+        segment_velocity(b.poses[static_cast<std::size_t>(j)], b.poses[static_cast<std::size_t>(j + 1)],
+                         b.dts[static_cast<std::size_t>(j)], cosines[static_cast<std::size_t>(j)],
+                         sines[static_cast<std::size_t>(j)]);
+}
+
+void add_time_optimal_edge(const TebEdgeContext& c, int j, TebRows& rows) {
+  const double sw = c.sw_time;
+  const int idx[1] = {TebEdgeContext::dt_var(j)};
+  const double J[1] = {sw};
+  rows.row(TebTermCategory::time, sw * c.band->dts[static_cast<std::size_t>(j)], idx, J, 1);
+}
+
+void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
+  const TebSegmentVelocity& s = c.segments[static_cast<std::size_t>(j)];
+  const double eps = c.teb->penalty_epsilon;
+  const double sw_v = c.sw_v, sw_w = c.sw_w;
+  const int idx[7] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),    TebEdgeContext::dt_var(j),
+                      c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
+  double val, slope;
+  penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_v * slope;
+    const double J[7] = {k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
+    rows.row(TebTermCategory::other, sw_v * val, idx, J, 7);
+  }
+  penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_w * slope;
+    const double J[7] = {0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
+    rows.row(TebTermCategory::other, sw_w * val, idx, J, 7);
+  }
+}
+
+void add_kinematics_edge(const TebEdgeContext& c, int j, TebRows& rows) {
+  const double sw_nh = c.sw_nh, sw_fd = c.sw_fd;
+  const BandPose& a = c.band->poses[static_cast<std::size_t>(j)];
+  const BandPose& b = c.band->poses[static_cast<std::size_t>(j + 1)];
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  const double c1 = c.cosines[static_cast<std::size_t>(j)], s1 = c.sines[static_cast<std::size_t>(j)];
+  const double c2 = c.cosines[static_cast<std::size_t>(j + 1)], s2 = c.sines[static_cast<std::size_t>(j + 1)];
+  const double cs = c1 + c2, ss = s1 + s2;
+  const int idx[6] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),
+                      c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
+  const double e = cs * dy - ss * dx;  // upstream |e|; same squared cost
+  const double J[6] = {sw_nh * ss, -sw_nh * cs, sw_nh * (-s1 * dy - c1 * dx),
+                       -sw_nh * ss, sw_nh * cs, sw_nh * (-s2 * dy - c2 * dx)};
+  rows.row(TebTermCategory::other, sw_nh * e, idx, J, 6);
+  const double proj = c1 * dx + s1 * dy;
+  if (proj < 0.0) {  // penaltyBoundFromBelow(proj, 0, 0) = -proj
+    const double Jf[6] = {sw_fd * c1, sw_fd * s1, -sw_fd * (-s1 * dx + c1 * dy), -sw_fd * c1, -sw_fd * s1, 0.0};
+    rows.row(TebTermCategory::other, -sw_fd * proj, idx, Jf, 6);
+  }
+}
+
+void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
+  const TebSegmentVelocity& s1 = c.segments[static_cast<std::size_t>(j)];
+  const TebSegmentVelocity& s2 = c.segments[static_cast<std::size_t>(j + 1)];
+  const double eps = c.teb->penalty_epsilon;
+  const double sw_a = c.sw_a, sw_al = c.sw_al;
+  const double T = c.band->dts[static_cast<std::size_t>(j)] + c.band->dts[static_cast<std::size_t>(j + 1)];
+  const int idx[11] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),
+                       TebEdgeContext::dt_var(j),
+                       c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2),
+                       TebEdgeContext::dt_var(j + 1),
+                       c.pose_var(j + 2, 0), c.pose_var(j + 2, 1), c.pose_var(j + 2, 2)};
+  const double a = 2.0 * (s2.v - s1.v) / T;
+  double val, slope;
+  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_a * slope, q = 2.0 / T;
+    const double J[11] = {k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
+                          k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
+                          k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
+    rows.row(TebTermCategory::other, sw_a * val, idx, J, 11);
+  }
+  const double al = 2.0 * (s2.omega - s1.omega) / T;
+  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_al * slope, q = 2.0 / T;
+    const double J[11] = {0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
+                          0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
+                          0.0, 0.0, k * q * s2.dw_dth2};
+    rows.row(TebTermCategory::other, sw_al * val, idx, J, 11);
+  }
+}
+
+void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, double w_from, double sign,
+                               TebRows& rows) {
+  const TebSegmentVelocity& s = c.segments[static_cast<std::size_t>(j)];
+  const double eps = c.teb->penalty_epsilon;
+  const double sw_a = c.sw_a, sw_al = c.sw_al;
+  const double dt = c.band->dts[static_cast<std::size_t>(j)];
+  const int idx[7] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),    TebEdgeContext::dt_var(j),
+                      c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
+  // start: a = (v - v0)/dt ; goal: a = (0 - v)/dt = sign * (v - 0)/dt with sign -1.
+  const double a = sign * (s.v - v_from) / dt;
+  double val, slope;
+  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_a * slope * sign / dt;
+    const double J[7] = {k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
+                         k * s.dv_dx2, k * s.dv_dy2, 0.0};
+    rows.row(TebTermCategory::other, sw_a * val, idx, J, 7);
+  }
+  const double al = sign * (s.omega - w_from) / dt;
+  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_al * slope * sign / dt;
+    const double J[7] = {0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt, 0.0, 0.0, k * s.dw_dth2};
+    rows.row(TebTermCategory::other, sw_al * val, idx, J, 7);
+  }
+}
+
+int flat_obstacle_count(const ObstacleSet& o) {
+  return static_cast<int>(o.circles.size() + o.segments.size() + o.polygons.size());
+}
+
+PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
+                                     double growth, double max_growth) {
+  const int nc = static_cast<int>(o.circles.size());
+  const int ns = static_cast<int>(o.segments.size());
+  if (idx < nc) {
+    const CircleObstacle& c = o.circles[static_cast<std::size_t>(idx)];
+    if (!dynamic) return distance_to_circle(p, c.center, c.radius);
+    return distance_to_circle(p, c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth));
+  }
+  if (idx < nc + ns) {
+    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(idx - nc)];
+    return distance_to_segment(p, s.first_point, s.last_point);
+  }
+  return distance_to_polygon(p, o.polygons[static_cast<std::size_t>(idx - nc - ns)].vertices);
+}
+
+void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& l,
+                       double multiplier, TebRows& rows) {
+  const TebParams& teb = *c.teb;
+  const BandPose& pose = c.band->poses[static_cast<std::size_t>(l.pose)];
+  const PointDistance pd = flat_obstacle_distance(obstacles, l.obstacle, pose.position(), l.t, l.dynamic,
+                                                  teb.dynamic_obstacle_uncertainty_growth,
+                                                  teb.dynamic_obstacle_uncertainty_max);
+  const double d = pd.distance - c.robot->radius;
+  const double w_min = (l.dynamic ? teb.weight_dynamic_obstacle : teb.weight_obstacle) * multiplier;
+  const double w_infl = l.dynamic ? teb.weight_dynamic_obstacle_inflation : teb.weight_inflation;
+  const double infl = l.dynamic ? teb.dynamic_obstacle_inflation_dist : teb.inflation_dist;
+  const int idx[2] = {c.pose_var(l.pose, 0), c.pose_var(l.pose, 1)};
+  const double eps = teb.penalty_epsilon;
+  if (d < l.min_dist + eps) {
+    const double sw = std::sqrt(w_min);
+    const double J[2] = {-sw * pd.gradient.x(), -sw * pd.gradient.y()};
+    rows.row(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, J, 2);
+  }
+  if (d < infl) {
+    const double sw = std::sqrt(w_infl);
+    const double J[2] = {-sw * pd.gradient.x(), -sw * pd.gradient.y()};
+    rows.row(TebTermCategory::obstacle, sw * (infl - d), idx, J, 2);
+  }
+}
+
+void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows) {
+  const double sw = c.sw_via;
+  const BandPose& p = c.band->poses[static_cast<std::size_t>(pose)];
+  const int ix[1] = {c.pose_var(pose, 0)};
+  const int iy[1] = {c.pose_var(pose, 1)};
+  const double J[1] = {sw};
+  rows.row(TebTermCategory::other, sw * (p.x - point.x()), ix, J, 1);
+  rows.row(TebTermCategory::other, sw * (p.y - point.y()), iy, J, 1);
+}
+
+}  // namespace sidestep::planner

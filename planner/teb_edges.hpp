@@ -1,0 +1,106 @@
+#pragma once
+/// The TEB's least-squares terms, one function per teb_local_planner edge type. Each adds
+/// the rows of one edge instance to a TebRows sink; TebOptimizer calls them in a fixed
+/// order (the order fixes the floating-point sums, so it is part of the contract).
+/// Variables: dT_j at 4 j, pose i (1..n-2) x, y, theta at 4 i - 3 .. 4 i - 1; the fixed
+/// first and last poses have index -1.
+#include <vector>
+
+#include "planner/distance.hpp"
+#include "planner/params.hpp"
+#include "planner/teb_band.hpp"
+#include "planner/types.hpp"
+
+namespace sidestep::planner {
+
+/// v, omega of one band segment with their partial derivatives.
+struct TebSegmentVelocity {
+  double v = 0.0, omega = 0.0;
+  double dv_dx1 = 0.0, dv_dy1 = 0.0, dv_dx2 = 0.0, dv_dy2 = 0.0, dv_ddt = 0.0;
+  double dw_dth1 = 0.0, dw_dth2 = 0.0, dw_ddt = 0.0;
+};
+
+/// Cost split used for candidate selection (teb computeCurrentCost).
+struct TebCost {
+  double time = 0.0;       ///< sum of dT^2 terms
+  double obstacle = 0.0;   ///< static + dynamic obstacle terms (base weights)
+  double other = 0.0;      ///< kinematics, limits, via-points (base weights)
+  double total(double obst_cost_scale) const { return time + obstacle * obst_cost_scale + other; }
+};
+
+enum class TebTermCategory { time, obstacle, other };
+
+/// Where rows go: the cost always; the banded normal equations (hessian, gradient), the
+/// cost split and the dense rows (r_out, j_out, for tests) when set.
+struct TebRows {
+  int n_vars = 0;
+  double* hessian = nullptr;   ///< upper band storage, row i holds H(i, i .. i + kTebBandwidth)
+  double* gradient = nullptr;
+  double cost = 0.0;
+  TebCost* split = nullptr;
+  std::vector<double>* r_out = nullptr;
+  std::vector<std::vector<double>>* j_out = nullptr;
+
+  /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed).
+  void row(TebTermCategory category, double r, const int* idx, const double* J, int n);
+};
+
+/// Half-bandwidth of J^T J: acceleration terms span pose j .. pose j+2.
+inline constexpr int kTebBandwidth = 10;
+
+/// The band with its per-pose cos/sin and per-segment velocities, computed once per
+/// linearisation.
+struct TebEdgeContext {
+  const Band* band = nullptr;
+  const TebParams* teb = nullptr;
+  const RobotLimits* robot = nullptr;
+  std::vector<double> cosines, sines;
+  std::vector<TebSegmentVelocity> segments;
+  double sw_time = 0.0, sw_v = 0.0, sw_w = 0.0, sw_a = 0.0, sw_al = 0.0, sw_nh = 0.0, sw_fd = 0.0, sw_via = 0.0;
+
+  int n() const { return static_cast<int>(band->size()); }
+  int pose_var(int i, int c) const { return (i <= 0 || i >= n() - 1) ? -1 : 4 * i - 3 + c; }
+  static int dt_var(int j) { return 4 * j; }
+  /// Sets the parameters and the square roots of their weights.
+  void set_params(const TebParams& t, const RobotLimits& r);
+  /// Recomputes cosines, sines and segments for `b` (reuses their storage).
+  void prepare(const Band& b);
+};
+
+/// EdgeTimeOptimal of segment j: r = sqrt(w) dT_j.
+void add_time_optimal_edge(const TebEdgeContext& c, int j, TebRows& rows);
+/// EdgeVelocity of segment j: v and omega within their limits (penalty_epsilon inside).
+void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows);
+/// EdgeKinematicsDiffDrive of segment j: non-holonomic constraint and forward drive.
+void add_kinematics_edge(const TebEdgeContext& c, int j, TebRows& rows);
+/// EdgeAcceleration over segments j and j+1.
+void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows);
+/// EdgeAccelerationStart (sign +1, from (v_from, w_from)) or EdgeAccelerationGoal (sign -1,
+/// to rest) on segment j.
+void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, double w_from, double sign,
+                               TebRows& rows);
+
+/// One pose-obstacle pairing of the current association.
+struct TebObstacleLink {
+  int pose;
+  int obstacle;     ///< flat index: circles, then segments, then polygons
+  double t;         ///< [s] time of the pose (dynamic obstacles are predicted to it)
+  bool dynamic;
+  double min_dist;  ///< [m] clearance asked for (min_obstacle_dist or the passage's)
+};
+
+/// EdgeInflatedObstacle / EdgeDynamicObstacle: min distance (+eps) with the weight times
+/// `multiplier`, inflation with the base weight.
+void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& link,
+                       double multiplier, TebRows& rows);
+/// EdgeViaPoint: r = sqrt(w) (p_pose - point), two rows.
+void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows);
+
+/// Number of obstacles in the flat index (circles, segments, polygons).
+int flat_obstacle_count(const ObstacleSet& o);
+/// Distance from p to flat obstacle idx at time t (dynamic circles moved by velocity t and
+/// grown by min(growth t, max_growth)).
+PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
+                                     double growth = 0.0, double max_growth = 0.0);
+
+}  // namespace sidestep::planner
