@@ -18,6 +18,31 @@ void clear_ray(std::vector<std::uint8_t>& cells, int width, int height, const Ve
   const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
   const int step_x = x0 < x1 ? 1 : -1, step_y = y0 < y1 ? 1 : -1;
   int err = dx + dy;
+  const bool inside = x0 >= 0 && y0 >= 0 && x0 < width && y0 < height && x1 >= 0 && y1 >= 0 && x1 < width &&
+                      y1 < height;
+  if (inside) {
+    // Every cell of the line lies in the box of its end cells: the same walk without the
+    // per-cell bounds test.
+    std::uint8_t* cell = cells.data() + static_cast<std::ptrdiff_t>(y0) * width + x0;
+    const std::ptrdiff_t row_step = static_cast<std::ptrdiff_t>(step_y) * width;
+    for (int steps = dx - dy; steps > 0; --steps) {  // |x1 - x0| + |y1 - y0| bounds the walk
+      if (x0 == x1 && y0 == y1) break;
+      *cell = 0;
+      const int e2 = 2 * err;
+      if (e2 >= dy) {
+        err += dy;
+        x0 += step_x;
+        cell += step_x;
+      }
+      if (e2 <= dx) {
+        err += dx;
+        y0 += step_y;
+        cell += row_step;
+      }
+    }
+    if (clip) *cell = 0;  // the clipped end cell is free space too
+    return;
+  }
   while (true) {
     const bool last = (x0 == x1 && y0 == y1);
     if (last && !clip) break;

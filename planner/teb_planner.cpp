@@ -334,73 +334,28 @@ bool sanitize(const ObstacleSet& in, ObstacleSet& out) {
 }
 }  // namespace
 
-LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& global_path,
-                           const ObstacleSet& raw_obstacles) {
-  stats_ = {};
-  LocalPlan out;
-  if (!finite(state.position) || !std::isfinite(state.theta) || !std::isfinite(state.v) ||
-      !std::isfinite(state.omega)) {
-    reset();  // cannot plan from a broken state: stop
-    out.status = PlanStatus::recovering;
-    return out;
+template <class Keep>
+void TebPlanner::keep_candidates_if(Keep keep) {
+  std::vector<Candidate> kept;
+  int new_selected = -1;
+  for (std::size_t i = 0; i < candidates_.size(); ++i) {
+    if (!keep(i, candidates_[i])) continue;
+    if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
+    kept.push_back(std::move(candidates_[i]));
   }
-  ObstacleSet cleaned;
-  const ObstacleSet& obstacles = sanitize(raw_obstacles, cleaned) ? cleaned : raw_obstacles;
-  std::vector<Vec2> finite_path;
-  for (const Vec2& p : global_path)
-    if (finite(p)) finite_path.push_back(p);
-  if (finite_path.size() != global_path.size()) return plan(state, finite_path, obstacles);
-  out.trajectory.push_back({state.position, state.theta, 0.0});
-  if (global_path.empty()) {
-    out.status = PlanStatus::no_global_path;
-    return out;
-  }
+  candidates_ = std::move(kept);
+  selected_ = new_selected;
+}
+
+void TebPlanner::prune_candidates(const BandPose& start, const BandPose& goal) {
+  keep_candidates_if([&](std::size_t, Candidate& c) { return update_and_prune(c.band, start, goal, params_.teb); });
+}
+
+void TebPlanner::seed_candidates(const std::vector<Vec2>& local, const BandPose& start, const BandPose& goal,
+                                 const std::vector<HomotopyPoint>& hps) {
   const TebParams& teb = params_.teb;
   const RobotLimits& robot = params_.robot;
-  if ((global_path.back() - state.position).norm() < teb.xy_goal_tolerance) {
-    reset();  // goal reached: stop, decelerating at the limits
-    stats_.feasible = true;
-    const double dv = teb.control_period > 0.0 ? robot.acc_v * teb.control_period : 1e9;
-    const double dw = teb.control_period > 0.0 ? robot.acc_omega * teb.control_period : 1e9;
-    out.command.v = state.v > 0.0 ? std::max(0.0, state.v - dv) : std::min(0.0, state.v + dv);
-    out.command.omega = state.omega > 0.0 ? std::max(0.0, state.omega - dw) : std::min(0.0, state.omega + dw);
-    return out;
-  }
-  std::vector<Vec2> local = lookahead_path(global_path, state.position, teb.max_global_plan_lookahead_dist);
-  if (local.size() < 2 || (local.back() - state.position).norm() < 1e-6) local = {state.position, global_path.back()};
-  const BandPose start{state.position.x(), state.position.y(), state.theta};
-  const Vec2 g = local.back();
-  const Vec2 g_prev = local.size() >= 2 ? local[local.size() - 2] : state.position;
-  const BandPose goal{g.x(), g.y(), std::atan2(g.y() - g_prev.y(), g.x() - g_prev.x())};
-  if (!candidates_.empty() && (g - last_goal_).norm() > teb.force_reinit_new_goal_dist) reset();
-  last_goal_ = g;
-
-  TebProblem problem;
-  problem.obstacles = &obstacles;
-  problem.start_v = state.v;
-  problem.start_omega = state.omega;
-  if (teb.global_plan_viapoint_sep > 0.0) {
-    const std::vector<double> s = arc_lengths(local);
-    for (double at = teb.global_plan_viapoint_sep; at < s.back() - teb.global_plan_viapoint_sep;
-         at += teb.global_plan_viapoint_sep)
-      problem.via_points.push_back(point_at(local, s, at));
-  }
-
-  // Warm start the kept bands.
-  {
-    std::vector<Candidate> kept;
-    int new_selected = -1;
-    for (std::size_t i = 0; i < candidates_.size(); ++i) {
-      if (!update_and_prune(candidates_[i].band, start, goal, teb)) continue;
-      if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
-      kept.push_back(std::move(candidates_[i]));
-    }
-    candidates_ = std::move(kept);
-    selected_ = new_selected;
-  }
   const int max_classes = teb.enable_homotopy_class_planning ? std::max(1, teb.max_number_classes) : 1;
-  const std::vector<HomotopyPoint> hps =
-      teb.enable_homotopy_class_planning ? homotopy_points(local, obstacles) : std::vector<HomotopyPoint>{};
   std::vector<std::vector<double>> sigs;
   for (const Candidate& c : candidates_) sigs.push_back(signature(c.band, hps));
   auto try_add = [&](Band band, bool from_global) {
@@ -412,29 +367,30 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
     sigs.push_back(std::move(sig));
   };
   try_add(init_band_along_path(local, start, goal, teb, robot), true);
-  if (!hps.empty()) {
-    const std::vector<Vec2> dense = densify(local, 0.1);
-    const std::vector<double> s = arc_lengths(dense);
-    for (const HomotopyPoint& hp : hps) {
-      double sp, lat, dist;
-      project(dense, s, hp.point, sp, lat, dist);
-      const double needed = hp.radius + robot.radius + teb.min_obstacle_dist + 0.1;
-      const double half_width = std::max(1.0, 2.0 * needed);
-      for (double shift : {lat + needed, lat - needed}) {
-        std::vector<Vec2> seed = dense;
-        for (std::size_t i = 1; i + 1 < seed.size(); ++i) {
-          const double u = (s[i] - sp) / half_width;
-          if (std::abs(u) >= 1.0) continue;
-          const Vec2 tangent = (dense[i + 1] - dense[i - 1]).normalized();
-          const double bump = std::cos(0.5 * std::numbers::pi * u);
-          seed[i] += Vec2(-tangent.y(), tangent.x()) * (shift * bump * bump);
-        }
-        try_add(init_band_along_path(seed, start, goal, teb, robot), false);
+  if (hps.empty()) return;
+  const std::vector<Vec2> dense = densify(local, 0.1);
+  const std::vector<double> s = arc_lengths(dense);
+  for (const HomotopyPoint& hp : hps) {
+    double sp, lat, dist;
+    project(dense, s, hp.point, sp, lat, dist);
+    const double needed = hp.radius + robot.radius + teb.min_obstacle_dist + 0.1;
+    const double half_width = std::max(1.0, 2.0 * needed);
+    for (double shift : {lat + needed, lat - needed}) {
+      std::vector<Vec2> seed = dense;
+      for (std::size_t i = 1; i + 1 < seed.size(); ++i) {
+        const double u = (s[i] - sp) / half_width;
+        if (std::abs(u) >= 1.0) continue;
+        const Vec2 tangent = (dense[i + 1] - dense[i - 1]).normalized();
+        const double bump = std::cos(0.5 * std::numbers::pi * u);
+        seed[i] += Vec2(-tangent.y(), tangent.x()) * (shift * bump * bump);
       }
+      try_add(init_band_along_path(seed, start, goal, teb, robot), false);
     }
   }
+}
 
-  // Optimize every candidate, then drop duplicates that converged into one class.
+void TebPlanner::optimize_candidates(const TebProblem& problem) {
+  const TebParams& teb = params_.teb;
   const bool have_choice = selected_ >= 0;
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     Candidate& c = candidates_[i];
@@ -447,7 +403,11 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
     ++stats_.candidates;
     c.cost = optimizer_.evaluate_cost(c.band, problem).total(teb.selection_obst_cost_scale);
   }
-  {
+}
+
+void TebPlanner::drop_unusable_candidates(const std::vector<HomotopyPoint>& hps, const ObstacleSet& obstacles) {
+  const TebParams& teb = params_.teb;
+  {  // Duplicates that converged into one class: keep last cycle's choice, else the cheaper.
     std::vector<std::vector<double>> final_sigs;
     for (const Candidate& c : candidates_) final_sigs.push_back(signature(c.band, hps));
     std::vector<char> drop(candidates_.size(), 0);
@@ -459,30 +419,14 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
         drop[keep_i ? j : i] = 1;
       }
     }
-    std::vector<Candidate> kept;
-    int new_selected = -1;
-    for (std::size_t i = 0; i < candidates_.size(); ++i) {
-      if (drop[i]) continue;
-      if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
-      kept.push_back(std::move(candidates_[i]));
-    }
-    candidates_ = std::move(kept);
-    selected_ = new_selected;
+    keep_candidates_if([&](std::size_t i, const Candidate&) { return drop[i] == 0; });
   }
   if (teb.reject_obstacle_crossing_bands && !obstacles.segments.empty()) {
     // A band through a detected wall segment is no topology the robot can take: drop it
     // (reseeded next cycle). Segments only: see reject_obstacle_crossing_bands for polygons.
     ObstacleSet walls;
     walls.segments = obstacles.segments;
-    std::vector<Candidate> kept;
-    int new_selected = -1;
-    for (std::size_t i = 0; i < candidates_.size(); ++i) {
-      if (band_crosses_obstacle(candidates_[i].band, walls, candidates_[i].band.size())) continue;
-      if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
-      kept.push_back(std::move(candidates_[i]));
-    }
-    candidates_ = std::move(kept);
-    selected_ = new_selected;
+    keep_candidates_if([&](std::size_t, const Candidate& c) { return !band_crosses_obstacle(c.band, walls, c.band.size()); });
   }
   if (teb.reject_static_map_crossing_bands && static_map_.width > 0 && !candidates_.empty()) {
     // Bands through the known walls (which the perception may not show: occluded or
@@ -494,65 +438,146 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
       enters[i] = enters_static_map(candidates_[i].band) ? 1 : 0;
       any_clear = any_clear || !enters[i];
     }
-    if (any_clear) {
-      std::vector<Candidate> kept;
-      int new_selected = -1;
-      for (std::size_t i = 0; i < candidates_.size(); ++i) {
-        if (enters[i]) continue;
-        if (static_cast<int>(i) == selected_) new_selected = static_cast<int>(kept.size());
-        kept.push_back(std::move(candidates_[i]));
-      }
-      candidates_ = std::move(kept);
-      selected_ = new_selected;
-    }
+    if (any_clear) keep_candidates_if([&](std::size_t i, const Candidate&) { return enters[i] == 0; });
   }
-  for (const Candidate& c : candidates_)
-    if (c.from_global_path) stats_.single_band_cost = c.cost;
+}
 
-  // Selection with hysteresis, then the feasibility check in cost order.
+std::vector<int> TebPlanner::selection_order() const {
   std::vector<int> order(candidates_.size());
   std::vector<double> score(candidates_.size());
   for (std::size_t i = 0; i < candidates_.size(); ++i) {
     order[i] = static_cast<int>(i);
-    score[i] = candidates_[i].cost * (static_cast<int>(i) == selected_ ? teb.selection_cost_hysteresis : 1.0);
+    score[i] = candidates_[i].cost * (static_cast<int>(i) == selected_ ? params_.teb.selection_cost_hysteresis : 1.0);
   }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return score[a] < score[b]; });
-  int chosen = -1;
-  for (int i : order) {
-    if (feasible(candidates_[static_cast<std::size_t>(i)].band, obstacles)) {
-      chosen = i;
-      break;
-    }
+  return order;
+}
+
+int TebPlanner::first_feasible(const std::vector<int>& order, const ObstacleSet& obstacles) const {
+  for (int i : order)
+    if (feasible(candidates_[static_cast<std::size_t>(i)].band, obstacles)) return i;
+  return -1;
+}
+
+VelocityCommand TebPlanner::saturated_command(const Band& band, const RobotState& state) const {
+  const TebParams& teb = params_.teb;
+  const RobotLimits& robot = params_.robot;
+  VelocityCommand cmd = command_from(band);
+  if (teb.control_period > 0.0) {  // acceleration saturation relative to the current state
+    const double dv = robot.acc_v * teb.control_period, dw = robot.acc_omega * teb.control_period;
+    cmd.v = std::clamp(cmd.v, state.v - dv, state.v + dv);
+    cmd.omega = std::clamp(cmd.omega, state.omega - dw, state.omega + dw);
+    cmd.v = std::clamp(cmd.v, -robot.max_v_backwards, robot.max_v);
+    cmd.omega = std::clamp(cmd.omega, -robot.max_omega, robot.max_omega);
   }
+  return cmd;
+}
+
+LocalPlan TebPlanner::stop_at_goal(const RobotState& state) {
+  reset();  // goal reached: stop, decelerating at the limits
+  stats_.feasible = true;
+  const TebParams& teb = params_.teb;
+  const RobotLimits& robot = params_.robot;
+  LocalPlan out;
+  out.trajectory.push_back({state.position, state.theta, 0.0});
+  const double dv = teb.control_period > 0.0 ? robot.acc_v * teb.control_period : 1e9;
+  const double dw = teb.control_period > 0.0 ? robot.acc_omega * teb.control_period : 1e9;
+  out.command.v = state.v > 0.0 ? std::max(0.0, state.v - dv) : std::min(0.0, state.v + dv);
+  out.command.omega = state.omega > 0.0 ? std::max(0.0, state.omega - dw) : std::min(0.0, state.omega + dw);
+  return out;
+}
+
+LocalPlan TebPlanner::recover(const RobotState& state, const Vec2& goal) {
+  // Recovery: stop, rotate in place toward the path, start cold next cycle.
+  LocalPlan out;
+  out.trajectory.push_back({state.position, state.theta, 0.0});
   out.iterations = stats_.iterations;
-  if (chosen < 0) {
-    // Recovery: stop, rotate in place toward the path, start cold next cycle.
-    const double heading_error =
-        wrap_angle(std::atan2(g.y() - state.position.y(), g.x() - state.position.x()) - state.theta);
-    out.command.v = 0.0;
-    out.command.omega = std::abs(heading_error) > 0.1
-                            ? std::copysign(teb.recovery_omega_fraction * robot.max_omega, heading_error)
-                            : 0.0;
+  const double heading_error =
+      wrap_angle(std::atan2(goal.y() - state.position.y(), goal.x() - state.position.x()) - state.theta);
+  out.command.v = 0.0;
+  out.command.omega = std::abs(heading_error) > 0.1
+                          ? std::copysign(params_.teb.recovery_omega_fraction * params_.robot.max_omega, heading_error)
+                          : 0.0;
+  out.status = PlanStatus::recovering;
+  reset();
+  return out;
+}
+
+TebProblem TebPlanner::problem_for(const std::vector<Vec2>& local, const RobotState& state,
+                                   const ObstacleSet& obstacles) const {
+  TebProblem problem;
+  problem.obstacles = &obstacles;
+  problem.start_v = state.v;
+  problem.start_omega = state.omega;
+  const double sep = params_.teb.global_plan_viapoint_sep;
+  if (sep > 0.0) {
+    const std::vector<double> s = arc_lengths(local);
+    for (double at = sep; at < s.back() - sep; at += sep) problem.via_points.push_back(point_at(local, s, at));
+  }
+  return problem;
+}
+
+LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& global_path,
+                           const ObstacleSet& raw_obstacles) {
+  stats_ = {};
+  if (!finite(state.position) || !std::isfinite(state.theta) || !std::isfinite(state.v) ||
+      !std::isfinite(state.omega)) {
+    reset();  // cannot plan from a broken state: stop
+    LocalPlan out;
     out.status = PlanStatus::recovering;
-    reset();
     return out;
   }
+  ObstacleSet cleaned;
+  const ObstacleSet& obstacles = sanitize(raw_obstacles, cleaned) ? cleaned : raw_obstacles;
+  std::vector<Vec2> finite_path;
+  for (const Vec2& p : global_path)
+    if (finite(p)) finite_path.push_back(p);
+  if (finite_path.size() != global_path.size()) return plan(state, finite_path, obstacles);
+  if (global_path.empty()) {
+    LocalPlan out;
+    out.trajectory.push_back({state.position, state.theta, 0.0});
+    out.status = PlanStatus::no_global_path;
+    return out;
+  }
+  const TebParams& teb = params_.teb;
+  if ((global_path.back() - state.position).norm() < teb.xy_goal_tolerance) return stop_at_goal(state);
+
+  // 1. The local goal: the global path cut at the lookahead.
+  std::vector<Vec2> local = lookahead_path(global_path, state.position, teb.max_global_plan_lookahead_dist);
+  if (local.size() < 2 || (local.back() - state.position).norm() < 1e-6) local = {state.position, global_path.back()};
+  const BandPose start{state.position.x(), state.position.y(), state.theta};
+  const Vec2 g = local.back();
+  const Vec2 g_prev = local.size() >= 2 ? local[local.size() - 2] : state.position;
+  const BandPose goal{g.x(), g.y(), std::atan2(g.y() - g_prev.y(), g.x() - g_prev.x())};
+  if (!candidates_.empty() && (g - last_goal_).norm() > teb.force_reinit_new_goal_dist) reset();
+  last_goal_ = g;
+  const TebProblem problem = problem_for(local, state, obstacles);
+
+  // 2. Prune: warm-start the kept bands. 3. Seed: new bands, one per topology class.
+  prune_candidates(start, goal);
+  const std::vector<HomotopyPoint> hps =
+      teb.enable_homotopy_class_planning ? homotopy_points(local, obstacles) : std::vector<HomotopyPoint>{};
+  seed_candidates(local, start, goal, hps);
+  // 4. Optimize every band, drop duplicates and bands through walls.
+  optimize_candidates(problem);
+  drop_unusable_candidates(hps, obstacles);
+  for (const Candidate& c : candidates_)
+    if (c.from_global_path) stats_.single_band_cost = c.cost;
+  // 5. Select with hysteresis; check feasibility in that order.
+  const int chosen = first_feasible(selection_order(), obstacles);
+  if (chosen < 0) return recover(state, g);
+
+  // 6. Command from the chosen band.
   selected_ = chosen;
   const Band& band = candidates_[static_cast<std::size_t>(chosen)].band;
   stats_.selected = chosen;
   stats_.selected_cost = candidates_[static_cast<std::size_t>(chosen)].cost;
   stats_.feasible = true;
   stats_.band_poses = static_cast<int>(band.size());
-  out.command = command_from(band);
-  if (teb.control_period > 0.0) {  // acceleration saturation relative to the current state
-    const double dv = robot.acc_v * teb.control_period, dw = robot.acc_omega * teb.control_period;
-    out.command.v = std::clamp(out.command.v, state.v - dv, state.v + dv);
-    out.command.omega = std::clamp(out.command.omega, state.omega - dw, state.omega + dw);
-    out.command.v = std::clamp(out.command.v, -robot.max_v_backwards, robot.max_v);
-    out.command.omega = std::clamp(out.command.omega, -robot.max_omega, robot.max_omega);
-  }
+  LocalPlan out;
+  out.iterations = stats_.iterations;
+  out.command = saturated_command(band, state);
   out.status = PlanStatus::ok;
-  out.trajectory.clear();
   const std::vector<double> times = band.pose_times();
   for (std::size_t k = 0; k < band.size(); ++k)
     out.trajectory.push_back({band.poses[k].position(), band.poses[k].theta, times[k]});

@@ -68,6 +68,28 @@ class TebPlanner {
   };
   struct HomotopyPoint { Vec2 point; double radius; };
 
+  /// Removes the candidates for which keep(index, candidate) is false; selected_ follows.
+  template <class Keep>
+  void keep_candidates_if(Keep keep);
+  /// Step 2: warm start, passed poses pruned; bands too short to reuse are dropped.
+  void prune_candidates(const BandPose& start, const BandPose& goal);
+  /// Step 3: the band on the path, then bands left and right of each homotopy point, one per class.
+  void seed_candidates(const std::vector<Vec2>& local, const BandPose& start, const BandPose& goal,
+                       const std::vector<HomotopyPoint>& hps);
+  /// Step 4: optimizes every candidate and stores its selection cost.
+  void optimize_candidates(const TebProblem& problem);
+  /// Step 4: drops bands that converged into one class, cross a wall segment or enter the known map.
+  void drop_unusable_candidates(const std::vector<HomotopyPoint>& hps, const ObstacleSet& obstacles);
+  /// Step 5: candidate indices by selection cost (last choice scaled by the hysteresis).
+  std::vector<int> selection_order() const;
+  /// Step 5: the first candidate in `order` that passes feasible(), or -1.
+  int first_feasible(const std::vector<int>& order, const ObstacleSet& obstacles) const;
+  /// Step 6: command_from saturated to acc * control_period around the current state.
+  VelocityCommand saturated_command(const Band& band, const RobotState& state) const;
+  LocalPlan stop_at_goal(const RobotState& state);
+  LocalPlan recover(const RobotState& state, const Vec2& goal);
+  TebProblem problem_for(const std::vector<Vec2>& local, const RobotState& state, const ObstacleSet& obstacles) const;
+
   std::vector<HomotopyPoint> homotopy_points(const std::vector<Vec2>& local_path, const ObstacleSet& obstacles) const;
   std::vector<double> signature(const Band& band, const std::vector<HomotopyPoint>& points) const;
   bool feasible(const Band& band, const ObstacleSet& obstacles) const;

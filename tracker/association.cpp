@@ -31,13 +31,18 @@ CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, co
     const double motion_gate = p.max_speed * since_hit + p.gate_slack;
     for (int j = 0; j < n_new; ++j) {
       const Circle& c = new_obstacles[static_cast<std::size_t>(j)];
-      const double d_pos = std::hypot(c.center.x() - x(0), c.center.y() - x(2));
+      // The gates in order of cost; a pair fails the same gates as in any order. hypot(a, b)
+      // >= |a| (faithful rounding), so an axis offset at the threshold fails the position gate.
       const double d_r = std::abs(c.true_radius - x(4));
-      if (!(d_pos < p.position_threshold) || !(d_r < p.radius_threshold)) continue;
-      if (p.gate == GateVariant::motion_gate && d_pos > motion_gate) continue;
+      if (!(d_r < p.radius_threshold)) continue;
+      const double ex = c.center.x() - x(0), ey = c.center.y() - x(2);
+      if (!(std::abs(ex) < p.position_threshold) || !(std::abs(ey) < p.position_threshold)) continue;
       if (p.gate == GateVariant::mahalanobis &&
           !(squared_mahalanobis(old_obstacles[static_cast<std::size_t>(i)], c.center, params.kalman) <= p.innovation_gate))
         continue;
+      const double d_pos = std::hypot(ex, ey);
+      if (!(d_pos < p.position_threshold)) continue;
+      if (p.gate == GateVariant::motion_gate && d_pos > motion_gate) continue;
       cost[static_cast<std::size_t>(i) * n_new + j] = std::hypot(d_pos, d_r);
     }
   }
