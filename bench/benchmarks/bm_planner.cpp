@@ -1,3 +1,4 @@
+// BM_TebCycleCrowd100: the proposed TEB in Scene::crowd (100 obstacles, 30 dynamic).
 // Planner speed: one control cycle of the proposed stack's TEB (tracked circles and
 // segments in, with and without alternatives), of the paper's baseline (rolling costmap
 // from a 751-beam scan + CostmapToPolygonsDBSMCCH + the same TEB), and the A* global
@@ -14,6 +15,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -92,6 +94,31 @@ struct Scene {
     }
   }
 
+  /// The crowd case: a 30 m x 24 m hall (4 wall segments), `statics` seeded posts and
+  /// `dynamics` seeded walkers (0.3 m, 0.4 .. 1.0 m/s any direction); the robot crosses along
+  /// y = 12. 66 posts + 4 walls + 30 walkers = 100 obstacles, 30 dynamic.
+  static Scene crowd(int statics, int dynamics) {
+    Scene c;
+    c.walls = {{{0.0, 0.0}, {30.0, 0.0}}, {{30.0, 0.0}, {30.0, 24.0}}, {{30.0, 24.0}, {0.0, 24.0}}, {{0.0, 24.0}, {0.0, 0.0}}};
+    c.start = {1.5, 12.0};
+    c.goal = {28.5, 12.0};
+    c.boxes.clear();
+    c.people.clear();
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> ux(1.0, 29.0), uy(1.0, 23.0), speed(0.4, 1.0), heading(-3.14159, 3.14159);
+    auto clear_of_ends = [&](const Vec2& p) { return (p - c.start).norm() > 1.5 && (p - c.goal).norm() > 1.5; };
+    while (static_cast<int>(c.boxes.size()) < statics) {
+      const Vec2 p(ux(rng), uy(rng));
+      if (clear_of_ends(p)) c.boxes.push_back({p, {0, 0}, 0.2, 0.2, false, -1});
+    }
+    while (static_cast<int>(c.people.size()) < dynamics) {
+      const Vec2 p(ux(rng), uy(rng));
+      const double v = speed(rng), h = heading(rng);
+      if (clear_of_ends(p)) c.people.push_back({p, Vec2(v * std::cos(h), v * std::sin(h)), 0.3});
+    }
+    return c;
+  }
+
   void step(double dt) {
     for (Person& p : people) p.position += p.velocity * dt;
   }
@@ -103,7 +130,10 @@ struct Case {
   const char* name;
   Stack stack;
   bool alternatives;
+  bool crowd = false;  ///< Scene::crowd(66, 30) instead of the corridor
 };
+
+Scene scene_for(const Case& c) { return c.crowd ? Scene::crowd(66, 30) : Scene(); }
 
 const Case kCases[] = {
     {"BM_TebCycle", Stack::proposed, true},
@@ -111,6 +141,7 @@ const Case kCases[] = {
     {"BM_BaselineCycle", Stack::baseline, true},
     {"BM_BaselineCycleSingleBand", Stack::baseline, false},
     {"BM_CostmapConversion", Stack::conversion_only, true},
+    {"BM_TebCycleCrowd100", Stack::proposed, true, true},
 };
 
 struct Frame {
@@ -148,7 +179,7 @@ PlannerParams params_for(const Case& c) {
 
 /// Drives the case's own stack for `cycles` control periods and records the inputs.
 std::vector<Frame> record(const Case& c, int cycles) {
-  Scene scene;
+  Scene scene = scene_for(c);
   const Case driver = c.stack == Stack::conversion_only ? Case{"", Stack::baseline, true} : c;
   StackInstance stack(params_for(driver), &scene.known_map);
   const std::vector<Vec2> path{scene.start, scene.goal};
@@ -175,7 +206,7 @@ std::vector<Frame> record(const Case& c, int cycles) {
 
 void run_case(benchmark::State& state, const Case& c) {
   const std::vector<Frame> frames = record(c, 60);
-  Scene scene;
+  const Scene scene = scene_for(c);
   const std::vector<Vec2> path{scene.start, scene.goal};
   std::optional<StackInstance> stack;
   std::size_t k = frames.size();

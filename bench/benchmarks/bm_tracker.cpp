@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <random>
 #include <functional>
 #include <string>
 #include <vector>
@@ -48,6 +49,41 @@ std::vector<Scan> benchmark_scene(int frames) {
   return scans;
 }
 
+/// The crowd: n walkers (two 0.06 m legs each, swinging) in a 30 m x 24 m hall seen from its
+/// middle left (sensor at (1, 0), heading +x, 270 deg); walkers start at seeded positions
+/// and walk straight at 0.4 .. 1.0 m/s, bouncing off the walls. `beams` over 270 deg.
+std::vector<Scan> crowd_scene(int n, int frames, int beams = 751) {
+  struct Walker { double x, y, vx, vy; };
+  std::mt19937_64 rng(static_cast<std::uint64_t>(n) + 17);
+  std::uniform_real_distribution<double> ux(3.0, 28.0), uy(-11.0, 11.0), speed(0.4, 1.0), heading(-M_PI, M_PI);
+  std::vector<Walker> walkers;
+  for (int i = 0; i < n; ++i) {
+    const double v = speed(rng), h = heading(rng);
+    walkers.push_back({ux(rng), uy(rng), v * std::cos(h), v * std::sin(h)});
+  }
+  const std::vector<Wall> walls{{0, -12, 30, -12}, {30, -12, 30, 12}, {30, 12, 0, 12}, {0, 12, 0, -12}};
+  std::vector<Scan> scans;
+  for (int k = 0; k < frames; ++k) {
+    const double t = 0.1 * k;
+    std::vector<Disc> discs;
+    for (Walker& w : walkers) {
+      if (k > 0) {
+        w.x += 0.1 * w.vx;
+        w.y += 0.1 * w.vy;
+        if (w.x < 2.5 || w.x > 29.5) w.vx = -w.vx;
+        if (w.y < -11.5 || w.y > 11.5) w.vy = -w.vy;
+      }
+      const double swing = 0.15 * std::sin(2 * M_PI * t / 1.2);
+      const double norm = std::hypot(w.vx, w.vy), ux_ = w.vx / norm, uy_ = w.vy / norm;
+      discs.push_back({w.x + swing * ux_ - 0.1 * uy_, w.y + swing * uy_ + 0.1 * ux_, 0.06});
+      discs.push_back({w.x - swing * ux_ + 0.1 * uy_, w.y - swing * uy_ - 0.1 * ux_, 0.06});
+    }
+    scans.push_back(testing::cast_scan(Pose2{1.0, 0.0, 0.0}, discs, walls, t, beams, -2.35619449,
+                                       4.71238898 / (beams - 1), 20.0));
+  }
+  return scans;
+}
+
 /// Shared inputs for the per-stage cases: one scan's intermediate results.
 struct StageInputs {
   std::vector<Scan> scans = benchmark_scene(100);
@@ -82,8 +118,7 @@ StageInputs& inputs() {
 
 /// The whole pipeline with `params`: experiment_tracker_params() (what the trials run) or
 /// the paper as printed (TrackerParams{}).
-void tracker_scan(benchmark::State& state, const tracker::TrackerParams& params) {
-  std::vector<Scan> scans = benchmark_scene(100);
+void tracker_scan(benchmark::State& state, const tracker::TrackerParams& params, std::vector<Scan> scans) {
   tracker::Tracker trk(params);
   double stamp = 0.0;
   std::size_t k = 0;
@@ -101,6 +136,14 @@ void tracker_scan(benchmark::State& state, const tracker::TrackerParams& params)
   }
   state.counters["circles"] = static_cast<double>(circles) / static_cast<double>(state.iterations());
   state.counters["tracks"] = static_cast<double>(tracks) / static_cast<double>(state.iterations());
+}
+
+/// Tracker cost against the number of movers (range(0), beams 751) or beams (range(1), 25
+/// movers): the experiments' tracker; complexity fitted over the family.
+void tracker_crowd(benchmark::State& state) {
+  const int movers = static_cast<int>(state.range(0)), beams = static_cast<int>(state.range(1));
+  tracker_scan(state, bench::experiment_tracker_params(), crowd_scene(movers, 100, beams));
+  state.SetComplexityN(state.range(2) == 0 ? movers + 4 : beams);  // obstacles: movers + 4 walls
 }
 
 struct StageCase {
@@ -181,8 +224,19 @@ int register_tracker_benchmarks() {
   const auto median_of_5 = [](benchmark::internal::Benchmark* b) {
     b->Repetitions(5)->ReportAggregatesOnly(true)->Unit(benchmark::kMicrosecond);
   };
-  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScan", tracker_scan, bench::experiment_tracker_params()));
-  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScanPaperForms", tracker_scan, tracker::TrackerParams{}));
+  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScan", [](benchmark::State& st) {
+    tracker_scan(st, bench::experiment_tracker_params(), benchmark_scene(100));
+  }));
+  median_of_5(benchmark::RegisterBenchmark("BM_TrackerScanPaperForms", [](benchmark::State& st) {
+    tracker_scan(st, tracker::TrackerParams{}, benchmark_scene(100));
+  }));
+  // BM_TrackerCrowd/<movers>/751/0: against obstacles; BM_TrackerBeams/25/<beams>/1: against beams.
+  auto* crowd = benchmark::RegisterBenchmark("BM_TrackerCrowd", tracker_crowd);
+  for (int n : {0, 10, 25, 50, 100}) crowd->Args({n, 751, 0});
+  median_of_5(crowd->Complexity(benchmark::oN));
+  auto* beams = benchmark::RegisterBenchmark("BM_TrackerBeams", tracker_crowd);
+  for (int b : {188, 376, 751, 1502, 3004}) beams->Args({25, b, 1});
+  median_of_5(beams->Complexity(benchmark::oN));
   for (const StageCase& c : stage_cases())
     median_of_5(benchmark::RegisterBenchmark((std::string("BM_TrackerStage/") + c.name).c_str(),
                                              [&c](benchmark::State& st) {
