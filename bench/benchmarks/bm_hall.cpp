@@ -5,11 +5,11 @@
 //    per-core figure on a shared machine) and the trial's median perception and
 //    planning wall time per tick.
 //  - BM_HallSim/N: the simulator's stages per 10 Hz tick (physics: step_control_period,
-//    lidar: scan_into) with the robot driving across, as counters in microseconds.
+//    lidar: scan_into) with the robot driving across, as counters in microseconds of thread
+//    CPU time.
 // Run: build/sidestep_bench --benchmark_filter='BM_Hall' (scripts/scaling.sh renders them).
 #include <benchmark/benchmark.h>
 
-#include <chrono>
 #include <ctime>
 #include <cmath>
 #include <filesystem>
@@ -77,7 +77,12 @@ void hall_trial(benchmark::State& state, const std::string& method) {
 
 void hall_sim(benchmark::State& state) {
   const sim::Scenario scenario = hall_with_walkers(static_cast<int>(state.range(0)));
-  using Clock = std::chrono::steady_clock;
+  // Thread CPU time, so other processes on a shared machine do not count.
+  const auto cpu_now = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
+  };
   double physics_us = 0.0, lidar_us = 0.0;
   long ticks = 0;
   std::mt19937_64 rng(1);
@@ -92,14 +97,14 @@ void hall_sim(benchmark::State& state) {
       world->set_command(0.7, 0.0);
       state.ResumeTiming();
     }
-    const auto t0 = Clock::now();
+    const double t0 = cpu_now();
     world->step_control_period();
-    const auto t1 = Clock::now();
+    const double t1 = cpu_now();
     world->scan_into(scan);
-    const auto t2 = Clock::now();
+    const double t2 = cpu_now();
     benchmark::DoNotOptimize(scan.ranges.data());
-    physics_us += std::chrono::duration<double, std::micro>(t1 - t0).count();
-    lidar_us += std::chrono::duration<double, std::micro>(t2 - t1).count();
+    physics_us += t1 - t0;
+    lidar_us += t2 - t1;
     ++ticks;
   }
   const double n = static_cast<double>(std::max(ticks, 1L));
