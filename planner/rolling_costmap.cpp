@@ -65,7 +65,8 @@ void RollingCostmap::recenter(const Vec2& center) {
   const long cx = static_cast<long>(std::floor((center.x() - 0.5 * nx_ * res) / res));
   const long cy = static_cast<long>(std::floor((center.y() - 0.5 * ny_ * res) / res));
   if (!initialised_ || cx != origin_cx_ || cy != origin_cy_) {
-    std::vector<std::uint8_t> moved(obstacle_.size(), 0);
+    std::vector<std::uint8_t>& moved = scratch_;
+    moved.assign(obstacle_.size(), 0);
     if (initialised_) {
       const long sx = cx - origin_cx_, sy = cy - origin_cy_;
       for (int iy = 0; iy < ny_; ++iy) {
@@ -84,12 +85,22 @@ void RollingCostmap::recenter(const Vec2& center) {
     origin_ = Vec2(cx * res, cy * res);
     std::fill(static_.begin(), static_.end(), 0);
     if (static_map_) {
+      // A cell centre's known-map column depends on its x only and its row on its y only:
+      // each computed once per window column and row (the same expressions as cell_center).
       const OccupancyGrid& m = *static_map_;
+      map_column_.resize(static_cast<std::size_t>(nx_));
+      map_row_.resize(static_cast<std::size_t>(ny_));
+      for (int ix = 0; ix < nx_; ++ix)
+        map_column_[static_cast<std::size_t>(ix)] =
+            static_cast<int>(std::floor((cell_center(ix, 0).x() - m.origin.x()) / m.resolution));
+      for (int iy = 0; iy < ny_; ++iy)
+        map_row_[static_cast<std::size_t>(iy)] =
+            static_cast<int>(std::floor((cell_center(0, iy).y() - m.origin.y()) / m.resolution));
       for (int iy = 0; iy < ny_; ++iy) {
+        const int my = map_row_[static_cast<std::size_t>(iy)];
+        if (my < 0 || my >= m.height) continue;
         for (int ix = 0; ix < nx_; ++ix) {
-          const Vec2 c = cell_center(ix, iy);
-          const int mx = static_cast<int>(std::floor((c.x() - m.origin.x()) / m.resolution));
-          const int my = static_cast<int>(std::floor((c.y() - m.origin.y()) / m.resolution));
+          const int mx = map_column_[static_cast<std::size_t>(ix)];
           // Outside the known map counts as unknown (not lethal), as in a static layer.
           if (m.in_bounds(mx, my) && m.is_occupied(mx, my)) static_[static_cast<std::size_t>(iy) * nx_ + ix] = 1;
         }

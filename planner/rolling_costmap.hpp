@@ -56,6 +56,8 @@ class RollingCostmap {
   Vec2 origin_ = Vec2::Zero();
   std::vector<std::uint8_t> obstacle_;  ///< ObstacleLayer: 1 = lethal
   std::vector<std::uint8_t> static_;    ///< StaticLayer for the current window
+  std::vector<std::uint8_t> scratch_;   ///< recenter: the shifted obstacle layer
+  std::vector<int> map_column_, map_row_;  ///< recenter: known-map cell of each window column / row
 };
 
 }  // namespace sidestep::planner
