@@ -26,7 +26,7 @@ stages = [  # (stage, symbols whose inclusive counts add up to it)
     ("global planner (obstacle layer, A*)", ["sidestep::bench::GlobalPathProvider::observe(",
                                              "sidestep::bench::GlobalPathProvider::path(",
                                              "sidestep::bench::GlobalPathProvider::GlobalPathProvider("]),
-    ("MOT scoring", ["sidestep::tracker::ClearMot::add_frame("]),
+    ("MOT scoring (CLEAR MOT per scan)", ["sidestep::bench::TrialMotScorer::add_frame("]),
 ]
 def inclusive(text, symbol):
     total = 0
