@@ -6,6 +6,8 @@
 #include <limits>
 #include <sstream>
 
+#include "bench/experiment_grid.hpp"
+#include "bench/record.hpp"
 #include "sim/input_error.hpp"
 
 namespace sidestep::bench {
@@ -54,7 +56,21 @@ struct FieldReader {
       throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", v.dump()));
     return v.get<std::string>();
   }
+  bool boolean(const json& obj, const char* key) const {
+    const json& v = at(obj, key);
+    if (!v.is_boolean())
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected true or false", v.dump()));
+    return v.get<bool>();
+  }
 };
+
+/// {"speed": 0.8, "behaviour": "social_force"}: numbers as numbers, words as strings.
+nlohmann::ordered_json axes_to_json(const std::vector<AxisSetting>& axes) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const AxisSetting& a : axes)
+    j[a.label] = a.value.number ? nlohmann::ordered_json(*a.value.number) : nlohmann::ordered_json(a.value.text);
+  return j;
+}
 
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
@@ -75,10 +91,12 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
   j["condition"] = r.key.condition;
   j["condition_index"] = r.condition_index;
   j["condition_value"] = r.condition_value ? nlohmann::ordered_json(*r.condition_value) : nlohmann::ordered_json(nullptr);
+  j["axes"] = axes_to_json(r.axes);
   j["trial"] = r.key.trial;
   j["seed"] = r.seed;
   j["outcome"] = to_string(t.outcome);
   j["collision_with"] = t.collision_with;
+  j["collision_kind"] = t.collision_kind;
   j["time_to_goal_s"] = number_or_null(t.time_to_goal_s);
   j["path_length_m"] = number_or_null(t.path_length_m);
   j["min_clearance_m"] = number_or_null(t.min_clearance_m);
@@ -94,6 +112,8 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
               {"motp", number_or_null(t.mot.motp)},   {"velocity_rmse", number_or_null(t.mot.velocity_rmse)}};
   j["sim_time_s"] = number_or_null(t.sim_time_s);
   j["wall_time_s"] = number_or_null(t.wall_time_s);
+  j["delays"] = delays_json(t.delays);
+  j["deterministic"] = t.deterministic;
   return j;
 }
 
@@ -107,8 +127,12 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   r.key.condition = f.text(j, "condition");
   r.key.trial = f.integer(j, "trial");
   r.condition_index = static_cast<int>(f.integer(j, "condition_index"));
-  const auto eq = r.key.condition.find('=');
-  r.condition_name = eq == std::string::npos ? std::string() : r.key.condition.substr(0, eq);
+  try {
+    r.axes = parse_condition_label(r.key.condition);
+  } catch (const InputError&) {
+    throw InputError(describe_input_error(file, static_cast<int>(line), "condition", "malformed condition label",
+                                          r.key.condition));
+  }
   if (!f.at(j, "condition_value").is_null()) r.condition_value = f.real(j, "condition_value");
   const json& seed = f.at(j, "seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
@@ -119,6 +143,12 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   t.method = r.key.method;
   t.outcome = outcome_from_text(f.text(j, "outcome"), file, line);
   if (j.contains("collision_with")) t.collision_with = f.text(j, "collision_with");
+  if (j.contains("collision_kind")) t.collision_kind = f.text(j, "collision_kind");
+  if (j.contains("delays")) {  // records written before issue 11 have none: all 0
+    const json& d = f.at(j, "delays");
+    t.delays = {f.real(d, "perception_s"), f.real(d, "actuation_s"), f.real(d, "jitter_s"), f.real(d, "compute_scale")};
+  }
+  if (j.contains("deterministic")) t.deterministic = f.boolean(j, "deterministic");
   t.time_to_goal_s = f.real(j, "time_to_goal_s");
   t.path_length_m = f.real(j, "path_length_m");
   t.min_clearance_m = f.real(j, "min_clearance_m");
@@ -149,7 +179,7 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
   const TrialResult &x = a.result, &y = b.result;
   const bool cond_same = a.condition_value.has_value() == b.condition_value.has_value() &&
                          (!a.condition_value || same_bits(*a.condition_value, *b.condition_value));
-  return a.key == b.key && x.collision_with == y.collision_with && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
+  return a.key == b.key && x.collision_with == y.collision_with && x.collision_kind == y.collision_kind && a.condition_index == b.condition_index && cond_same && a.seed == b.seed &&
          x.outcome == y.outcome && same_bits(x.time_to_goal_s, y.time_to_goal_s) &&
          same_bits(x.path_length_m, y.path_length_m) && same_bits(x.min_clearance_m, y.min_clearance_m) &&
          same_bits(x.mean_abs_jerk, y.mean_abs_jerk) &&
@@ -192,6 +222,26 @@ TrialsFile read_trials_file(const std::filesystem::path& path) {
   return out;
 }
 
+namespace {
+
+json sweep_to_json(const Sweep& w) {
+  json values = json::array();
+  for (const AxisValue& v : w.values) values.push_back(v.number ? json(*v.number) : json(v.text));
+  return {{"key", w.key}, {"label", w.label}, {"unit", w.unit}, {"values", values}};
+}
+
+/// Throws json::exception on a missing field or a value that is neither number nor word.
+Sweep sweep_from_json(const json& w) {
+  Sweep s{w.at("key").get<std::string>(), w.at("label").get<std::string>(), w.at("unit").get<std::string>(), {}};
+  for (const json& v : w.at("values")) {
+    if (v.is_number()) s.values.emplace_back(v.get<double>());
+    else s.values.push_back(AxisValue::word(v.get<std::string>()));
+  }
+  return s;
+}
+
+}  // namespace
+
 json spec_to_json(const ExperimentSpec& s) {
   json j;
   j["name"] = s.name;
@@ -200,9 +250,11 @@ json spec_to_json(const ExperimentSpec& s) {
   j["methods"] = s.methods;
   j["seed"] = s.seed;
   j["overrides"] = s.overrides;
-  if (s.sweep)
-    j["sweep"] = {{"key", s.sweep->key}, {"label", s.sweep->label}, {"unit", s.sweep->unit},
-                  {"values", s.sweep->values}};
+  // One axis: today's "sweep" object; a grid: "sweeps", the axes in order.
+  if (s.sweeps.size() == 1) j["sweep"] = sweep_to_json(s.sweeps.front());
+  if (s.sweeps.size() > 1)
+    for (const Sweep& w : s.sweeps) j["sweeps"].push_back(sweep_to_json(w));
+  if (!s.scene_file.empty()) j["scene_file"] = s.scene_file.string();
   json p;
   p["text"] = s.paper.text;
   p["method"] = s.paper.method;
@@ -222,11 +274,10 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     s.methods = j.at("methods").get<std::vector<std::string>>();
     s.seed = j.at("seed").get<std::uint64_t>();
     s.overrides = j.value("overrides", std::vector<std::string>{});
-    if (j.contains("sweep")) {
-      const json& w = j.at("sweep");
-      s.sweep = Sweep{w.at("key").get<std::string>(), w.at("label").get<std::string>(),
-                      w.at("unit").get<std::string>(), w.at("values").get<std::vector<double>>()};
-    }
+    if (j.contains("sweep")) s.sweeps.push_back(sweep_from_json(j.at("sweep")));
+    if (j.contains("sweeps"))
+      for (const json& w : j.at("sweeps")) s.sweeps.push_back(sweep_from_json(w));
+    if (j.contains("scene_file")) s.scene_file = j.at("scene_file").get<std::string>();
     const json& p = j.at("paper");
     s.paper.text = p.at("text").get<std::string>();
     s.paper.method = p.at("method").get<std::string>();

@@ -1,4 +1,5 @@
-// World: building the Box2D bodies, stepping physics in lockstep, scripted agents, the robot.
+// World: building the Box2D bodies, stepping physics in lockstep, the robot and its sensors
+// as the stack reads them (agents move in sim/agents.cpp).
 #include <algorithm>
 #include <cmath>
 
@@ -17,6 +18,8 @@ const char* to_string(AgentKind k) {
   return "?";
 }
 
+const char* to_string(CollisionKind k) { return k == CollisionKind::passive ? "passive" : "active"; }
+
 /// Records the first fixture the robot touches (Box2D calls it inside Step).
 class World::ContactLog : public b2ContactListener {
  public:
@@ -34,26 +37,12 @@ class World::ContactLog : public b2ContactListener {
   std::uintptr_t first_ = 0;
 };
 
-AgentPose evaluate_agent(const World::Agent& a, double t) {
-  AgentPose out;
-  const double walked = t > a.start_time ? a.route.speed * (t - a.start_time) : 0.0;
-  const RoutePoint rp = route_point(a.route.points, a.route.at_end, walked);
-  out.center = rp.position;
-  out.direction = rp.direction;
-  if (a.route.points.size() == 1 && a.person != nullptr)
-    out.direction = Vec2(std::cos(a.person->heading), std::sin(a.person->heading));
-  const bool moving = t >= a.start_time && !rp.finished && a.route.points.size() > 1;
-  out.velocity = moving ? Vec2(a.route.speed * rp.direction) : Vec2(Vec2::Zero());
-  if (a.person != nullptr && a.person->model == PersonModel::legs) {
-    const LegPositions legs = leg_positions(out.center, out.direction, walked, a.route.speed, a.person->step_time,
-                                            a.person->leg_spacing);
-    out.legs[0] = legs.left;
-    out.legs[1] = legs.right;
-  }
-  return out;
-}
-
-World::World(const Scenario& scenario, std::mt19937_64& rng) : scenario_(scenario), rng_(rng) {
+World::World(const Scenario& scenario, std::mt19937_64& rng)
+    : scenario_(scenario),
+      rng_(rng),
+      localization_x_(scenario.robot.localization_error_sigma_xy, scenario.robot.localization_error_tau_s),
+      localization_y_(scenario.robot.localization_error_sigma_xy, scenario.robot.localization_error_tau_s),
+      localization_theta_(scenario.robot.localization_error_sigma_theta, scenario.robot.localization_error_tau_s) {
   dt_ = 1.0 / scenario_.physics.rate_hz;
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
@@ -152,6 +141,13 @@ void World::build_static() {
 }
 
 void World::build_agents() {
+  for (const auto& w : scenario_.map.walls)
+    for (std::size_t j = 0; j + 1 < w.size(); ++j) social_geometry_.segments.emplace_back(w[j], w[j + 1]);
+  for (const auto& b : scenario_.map.boxes) social_geometry_.add_polygon(b.corners());
+  for (const auto& b : spawned_boxes_) social_geometry_.add_polygon(b.corners());
+  social_geometry_.discs = scenario_.map.circles;
+  social_geometry_.discs.insert(social_geometry_.discs.end(), spawned_circles_.begin(), spawned_circles_.end());
+
   auto make_body = [&](const Vec2& p, double angle, const b2Shape& shape, const std::string& name) {
     b2BodyDef def;
     def.type = b2_kinematicBody;
@@ -174,6 +170,7 @@ void World::build_agents() {
     a->id = id++;
     a->obstacle = &o;
     a->route = obstacle_routes_[i];
+    prepare_agent_motion(*a);
     const AgentPose pose = evaluate_agent(*a, 0.0);
     const std::string name = "obstacle " + std::to_string(i);
     if (o.shape == ObstacleShape::cylinder) {
@@ -183,7 +180,9 @@ void World::build_agents() {
       a->bodies.push_back(make_body(pose.center, 0.0, c, name));
     } else {
       a->kind = AgentKind::box;
-      a->box_angle = std::atan2(pose.direction.y(), pose.direction.x());
+      // Along the route, not the profile's first velocity (a weaving box does not start askew).
+      const Vec2 d = a->profile ? route_point(a->route.points, a->route.at_end, 0.0).direction : pose.direction;
+      a->box_angle = std::atan2(d.y(), d.x());
       b2PolygonShape poly;
       poly.SetAsBox(static_cast<float>(0.5 * o.size.x()), static_cast<float>(0.5 * o.size.y()));
       a->bodies.push_back(make_body(pose.center, a->box_angle, poly, name));
@@ -197,6 +196,7 @@ void World::build_agents() {
     a->kind = AgentKind::person;
     a->person = &p;
     a->route = p.route;
+    prepare_agent_motion(*a);
     const AgentPose pose = evaluate_agent(*a, 0.0);
     const std::string name = "person " + std::to_string(i);
     b2CircleShape c;
@@ -228,23 +228,6 @@ void World::drive_robot() {
   robot_->SetAngularVelocity(static_cast<float>(omega_));
 }
 
-void World::drive_agents_to(double t_next) {
-  const Vec2 robot_pos = from_b2(robot_->GetPosition());
-  for (auto& ap : agents_) {
-    Agent& a = *ap;
-    if (a.waiting_for_trigger && (robot_pos - a.route.points.front()).norm() <= a.route.trigger_distance) {
-      a.waiting_for_trigger = false;
-      a.start_time = time_s() + a.route.start_delay_s;
-    }
-    const AgentPose next = evaluate_agent(a, t_next);
-    for (std::size_t k = 0; k < a.bodies.size(); ++k) {
-      const Vec2 target = a.bodies.size() == 2 ? next.legs[k] : next.center;
-      const Vec2 now = from_b2(a.bodies[k]->GetPosition());
-      a.bodies[k]->SetLinearVelocity(to_b2((target - now) / dt_));
-    }
-  }
-}
-
 void World::step_physics_tick() {
   drive_robot();
   drive_agents_to(static_cast<double>(tick_ + 1) / scenario_.physics.rate_hz);
@@ -254,6 +237,9 @@ void World::step_physics_tick() {
     collision_.happened = true;
     collision_.with = fixture_names_[contacts_->first() - 1];
     collision_.tick = tick_;
+    collision_.robot_speed = std::abs(v_);
+    const bool mover = collision_.with.rfind("obstacle ", 0) == 0 || collision_.with.rfind("person ", 0) == 0;
+    collision_.kind = mover && collision_.robot_speed <= kPassiveSpeed ? CollisionKind::passive : CollisionKind::active;
   }
 }
 
@@ -277,9 +263,22 @@ RobotTruth World::robot() const {
   return t;
 }
 
+RobotTruth World::odometry() {
+  RobotTruth t = robot();
+  const RobotSpec& r = scenario_.robot;
+  if (r.odometry_noise_v > 0.0) t.v += r.odometry_noise_v * unit_normal_(rng_);
+  if (r.odometry_noise_omega > 0.0) t.omega += r.odometry_noise_omega * unit_normal_(rng_);
+  return t;
+}
+
 Pose2 World::estimated_pose() {
   Pose2 p = robot().pose;
   const RobotSpec& r = scenario_.robot;
+  if (r.localization_error_sigma_xy > 0.0) {
+    p.x += localization_x_.at(time_s(), rng_);
+    p.y += localization_y_.at(time_s(), rng_);
+  }
+  if (r.localization_error_sigma_theta > 0.0) p.theta += localization_theta_.at(time_s(), rng_);
   if (r.pose_noise_xy > 0.0) {
     p.x += r.pose_noise_xy * unit_normal_(rng_);
     p.y += r.pose_noise_xy * unit_normal_(rng_);
@@ -302,7 +301,7 @@ std::vector<AgentTruth> World::agents() const {
     g.position = a.bodies.size() == 2 ? pose.center : from_b2(a.bodies[0]->GetPosition());
     g.velocity = pose.velocity;
     if (a.kind == AgentKind::person) {
-      g.radius = person_extent(*a.person);
+      g.radius = a.extent;
       if (a.bodies.size() == 2)
         for (const b2Body* leg : a.bodies) g.legs.push_back({from_b2(leg->GetPosition()), a.person->leg_radius});
     } else if (a.kind == AgentKind::cylinder) {
