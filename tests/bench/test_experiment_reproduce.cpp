@@ -33,10 +33,15 @@ TEST_CASE("experiment_reproduce: the studies add up to the paper's 3,800 trials,
   CHECK(quick == 380);
 }
 
-TEST_CASE("experiment_reproduce: --extended adds the stress grids at 50 trials per cell") {
+TEST_CASE("experiment_reproduce: --extended adds the stress grids and the generalization suite at 50 trials per cell") {
   // headon_stress: 3 speeds x 4 actuation delays x 3 lidar ranges = 36 cells x 2 methods x 50 = 3,600;
-  // headon_compute: 3 speeds x 3 compute scales = 9 cells x 2 methods x 50 = 900.
-  const std::vector<std::pair<std::string, std::size_t>> expected{{"headon_stress", 3600}, {"headon_compute", 900}};
+  // headon_compute: 3 speeds x 3 compute scales = 9 cells x 2 methods x 50 = 900;
+  // the suite: crossing 6 speeds (0.4:1.4:0.2) x 2 x 50 = 600; five one-cell scenes x 2 x 50 = 100
+  // each; headon_range3 3 speeds x 2 x 50 = 300; headon_delay 3 speeds x 2 compensations x 2 x 50 = 600.
+  const std::vector<std::pair<std::string, std::size_t>> expected{
+      {"headon_stress", 3600}, {"headon_compute", 900}, {"crossing", 600},      {"overtaking", 100},
+      {"doorway", 100},        {"crowd", 100},          {"crowd_social", 100},  {"stopgo", 100},
+      {"headon_range3", 300},  {"headon_delay", 600}};
   const std::vector<ExtendedStudy> studies = extended_studies();
   REQUIRE(studies.size() == expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -65,13 +70,12 @@ TEST_CASE("experiment_reproduce: --quick --extended writes each extended study, 
   args.extended = true;
   args.out = sidestep::testing::scratch_dir("reproduce-extended");
   const auto rows = run_reproduce(args, "test", known, sidestep::testing::fake_trial);
-  for (const ExtendedStudy& study : extended_studies()) {
+  for (const ExtendedStudy& study : extended_studies())
     CHECK(std::filesystem::is_regular_file(args.out / study.scenario / "summary.csv"));
-    CHECK(std::filesystem::is_regular_file(args.out / study.scenario / (study.scenario + "_heatmap_speed_" +
-                                                                         (study.scenario == "headon_stress"
-                                                                              ? "delays.actuation_s.svg"
-                                                                              : "delays.compute_scale.svg"))));
-  }
+  for (const std::string grid : {"headon_stress", "headon_compute"})
+    CHECK(std::filesystem::is_regular_file(args.out / grid / (grid + "_heatmap_speed_" +
+                                                              (grid == "headon_stress" ? "delays.actuation_s.svg"
+                                                                                       : "delays.compute_scale.svg"))));
   long stress_rows = 0;
   for (const auto& r : rows) stress_rows += r.experiment == "headon_stress";
   CHECK(stress_rows == 72);  // 36 cells x 2 methods, no pooled row
