@@ -2,6 +2,8 @@
 # Regenerates the README's tables from results/ (never edit them by hand):
 #   headline  results/summary.csv (sidestep reproduce) + results/baseline/*/summary.csv
 #   speed     results/benchmarks.txt (build/sidestep_bench medians), goals listed below
+#   suite     results/summary.csv (sidestep reproduce --extended): the generalization suite, in
+#             docs/robustness.md
 # Each table sits between "<!-- generated:NAME -->" and "<!-- /generated:NAME -->".
 # Usage: scripts/readme-tables.sh [--check]   (--check: exit 1 when README.md is stale)
 set -euo pipefail
@@ -24,6 +26,50 @@ benchmarks=(
   "BM_LidarScan/20|150|lidar scan, 20 walking people"
   "BM_Trial/zshape6_30s||a 30 s trial of proposed, no rendering"
 )
+
+# The generalization suite (issue 12), in the order of reproduce --extended.
+suite_studies=(crossing overtaking doorway crowd crowd_social stopgo headon_range3 headon_delay)
+
+# csv_rows FILE: the CSV's records with fields joined by tabs (quoted fields may hold commas).
+csv_rows() {
+  awk '{
+    out = ""; field = ""; quoted = 0
+    for (i = 1; i <= length($0); i++) {
+      ch = substr($0, i, 1)
+      if (ch == "\"") { quoted = !quoted; continue }
+      if (ch == "," && !quoted) { out = out field "\t"; field = ""; continue }
+      field = field ch
+    }
+    print out field
+  }' "$1"
+}
+
+# suite_table: per study and condition, both stacks' success and proposed's tracking figures.
+suite_table() {
+  echo "| study | condition | \`proposed\` | \`baseline\` | proposed ≥ baseline | median MOTA | median phantom movers / scan |"
+  echo "|---|---|---|---|---|---:|---:|"
+  [ -f results/summary.csv ] || return 0
+  local study
+  for study in "${suite_studies[@]}"; do
+    csv_rows results/summary.csv | awk -F'\t' -v s="$study" '
+      NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
+      $col["experiment"] == s {
+        key = $col["condition"]; if (key == "") key = "-"
+        if (!(key in seen)) { seen[key] = 1; order[++n] = key }
+        cell = sprintf("%.1f %% [%.1f, %.1f]", 100 * $col["success_rate"], 100 * $col["wilson_low"], 100 * $col["wilson_high"])
+        rate[key, $col["method"]] = $col["success_rate"]; text[key, $col["method"]] = cell
+        if ($col["method"] == "proposed") { mota[key] = $col["median_mota"]; phantom[key] = $col["median_phantom_dynamic_per_scan"] }
+      }
+      END {
+        for (k = 1; k <= n; k++) {
+          key = order[k]
+          verdict = (rate[key, "proposed"] + 0 >= rate[key, "baseline"] + 0) ? "yes" : "**no**"
+          printf "| %s | %s | %s | %s | %s | %s | %s |\n", s, key, text[key, "proposed"], text[key, "baseline"], verdict,
+                 (mota[key] == "" ? "n/a" : sprintf("%.2f", mota[key])), (phantom[key] == "" ? "n/a" : sprintf("%.3f", phantom[key]))
+        }
+      }'
+  done
+}
 
 # overall_rate STUDY METHOD FILE...: "100.0 % [92.9, 100.0]|trials|paper rate" from the first
 # file holding the study's overall row for the method (condition empty or "all").
@@ -92,16 +138,27 @@ splice() {
   mv "$out.tmp" "$out"
 }
 
-work=$(mktemp)
-trap 'rm -f "$work" "$work.tmp"' EXIT
-cp "$readme" "$work"
-splice headline "$(headline_table)" "$work"
-splice speed "$(speed_table)" "$work"
-if [ "${1:-}" = "--check" ]; then
-  if ! diff -u "$readme" "$work"; then
-    echo "readme-tables: $readme is stale; run scripts/readme-tables.sh" >&2
-    exit 1
+# regenerate FILE NAME...: splices the named tables into FILE (with --check: reports a stale FILE).
+stale=0
+regenerate() {
+  local file=$1
+  shift
+  local work
+  work=$(mktemp)
+  cp "$file" "$work"
+  for name in "$@"; do splice "$name" "$("${name}_table")" "$work"; done
+  if [ "$mode" = "--check" ]; then
+    if ! diff -u "$file" "$work"; then
+      echo "readme-tables: $file is stale; run scripts/readme-tables.sh" >&2
+      stale=1
+    fi
+  else
+    cp "$work" "$file"
   fi
-  exit 0
-fi
-cp "$work" "$readme"
+  rm -f "$work" "$work.tmp"
+}
+
+mode=${1:-}
+regenerate "$readme" headline speed
+regenerate docs/robustness.md suite
+exit "$stale"

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Regenerates everything under results/ from the code (each file names its command):
-#   results/summary.md, summary.csv, <study>/, *.svg  sidestep reproduce (the paper's 3,800 trials)
+#   results/summary.md, summary.csv, <study>/, *.svg  sidestep reproduce --extended (the paper's
+#                                                     3,800 trials, issue 11's stress grids, issue 12's
+#                                                     generalization suite)
 #   results/variants/zshape3/                         proposed vs proposed-paper on zshape3
 #   results/baseline/<study>/                         the baseline on the four Z-map studies
-#   results/headon_stress/, results/headon_compute/   issue 11's stress grids (the studies that
-#                                                     `sidestep reproduce --extended` adds)
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
 #                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
@@ -16,7 +16,7 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 B=build/sidestep
 
-$B reproduce --out results
+$B reproduce --extended --out results
 
 $B experiment zshape3 --methods proposed,proposed-paper --out results/variants/zshape3 > /dev/null
 
@@ -25,10 +25,6 @@ for study in zshape3 zshape6 forest person; do
   $B experiment "$study" --methods baseline --out "results/baseline/$study" > /dev/null
 done
 
-# The stress grids, at their blocks' 50 trials per cell, as `reproduce --extended` runs them.
-for study in headon_stress headon_compute; do
-  $B experiment "$study" --out "results/$study" > /dev/null
-done
 
 shared=../shared/data/real/leg-tracker/general_tracking_moving_1
 if [ -d "$shared" ]; then
