@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 
 #include "bench/junit.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace sidestep::bench {
@@ -116,8 +118,13 @@ ExperimentOutcome run_prepared_experiment(const PreparedExperiment& prepared, co
   options.stop_after = args.stop_after;
   options.trial = trial;
   options.progress = progress;
+  if (!args.junit.empty()) require_writable_file(args.junit, "--junit");  // before the first trial
   ExperimentOutcome outcome;
   outcome.report = run_experiment(prepared.spec, scenarios, prepared.out_dir, options);
+  if (outcome.report.dropped_partial_line)
+    std::cerr << "sidestep: --resume dropped the torn last line of " << (prepared.out_dir / "trials.jsonl").string()
+              << " (" << outcome.report.dropped_partial_bytes << " bytes after the last newline, a write cut short)"
+              << "; its trial runs again\n";
 
   SummaryHeader header{{"command", "`" + command_line + "`"}};
   if (prepared.shard.count > 1)

@@ -6,6 +6,7 @@
 
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 namespace fs = std::filesystem;
@@ -69,12 +70,12 @@ void write_merged(const MergeResult& merged, const fs::path& out_dir, const std:
   std::error_code ec;
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir))
-    throw InputError(describe_input_error(out_dir.string(), 0, "--out", "cannot create directory"));
+    throw_output_error(out_dir, "--out", "cannot create directory");
   const fs::path tmp = out_dir / "trials.jsonl.tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     for (const TrialRecord& r : merged.records) out << record_line(r);
-    if (!out) throw InputError(describe_input_error(tmp.string(), 0, "--out", "cannot write"));
+    if (!out) throw_output_error(tmp, "--out", "cannot write");
   }
   fs::rename(tmp, out_dir / "trials.jsonl");
   write_specs_file(out_dir / "experiment.json", merged.specs);

@@ -6,7 +6,11 @@
 #include <limits>
 #include <sstream>
 
+#include "bench/json_bounds.hpp"
+#include "sim/bounded_input.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
+#include "sim/limits.hpp"
 
 namespace sidestep::bench {
 namespace {
@@ -39,19 +43,19 @@ struct FieldReader {
     const json& v = at(obj, key);
     if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
     if (!v.is_number())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a number", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a number", json_brief(v)));
     return v.get<double>();
   }
   long integer(const json& obj, const char* key) const {
     const json& v = at(obj, key);
     if (!v.is_number_integer())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected an integer", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected an integer", json_brief(v)));
     return v.get<long>();
   }
   std::string text(const json& obj, const char* key) const {
     const json& v = at(obj, key);
     if (!v.is_string())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", json_brief(v)));
     return v.get<std::string>();
   }
 };
@@ -112,7 +116,7 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   if (!f.at(j, "condition_value").is_null()) r.condition_value = f.real(j, "condition_value");
   const json& seed = f.at(j, "seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
-    throw InputError(describe_input_error(file, static_cast<int>(line), "seed", "expected an unsigned integer", seed.dump()));
+    throw InputError(describe_input_error(file, static_cast<int>(line), "seed", "expected an unsigned integer", json_brief(seed)));
   r.seed = seed.get<std::uint64_t>();
   TrialResult& t = r.result;
   t.seed = r.seed;
@@ -164,11 +168,8 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
 
 TrialsFile read_trials_file(const std::filesystem::path& path) {
   TrialsFile out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  if (!std::filesystem::exists(path)) return out;
+  const std::string text = read_file_bounded(path, kMaxRecordFileBytes);
   const auto last_newline = text.rfind('\n');
   out.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
   out.partial_tail = out.complete_bytes < text.size();
@@ -180,12 +181,13 @@ TrialsFile read_trials_file(const std::filesystem::path& path) {
     const std::string row = text.substr(start, end - start);
     start = end + 1;
     if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+    check_json_depth(row, path.string(), line);
     json j;
     try {
       j = json::parse(row);
     } catch (const json::exception& e) {
       throw InputError(describe_input_error(path.string(), static_cast<int>(line), "",
-                                            std::string("malformed JSON record: ") + e.what()));
+                                            "malformed JSON record: " + shorten_for_message(e.what())));
     }
     out.records.push_back(record_from_json(j, path.string(), line));
   }
@@ -218,6 +220,10 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     ExperimentSpec s;
     s.name = j.at("name").get<std::string>();
     s.scenario_file = j.at("scenario_file").get<std::string>();
+    // get<integer>() of a JSON float casts it (undefined beyond the integer's range): check first.
+    if (!j.at("trials").is_number_integer() || !j.at("seed").is_number_unsigned())
+      throw InputError(describe_input_error(file, 0, "experiments", "trials and seed must be whole numbers >= 0",
+                                            json_brief(j.at("trials")) + ", " + json_brief(j.at("seed"))));
     s.trials = j.at("trials").get<long>();
     s.methods = j.at("methods").get<std::vector<std::string>>();
     s.seed = j.at("seed").get<std::uint64_t>();
@@ -235,7 +241,7 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     if (p.contains("margin")) s.paper.margin = p.at("margin").get<double>();
     return s;
   } catch (const json::exception& e) {
-    throw InputError(describe_input_error(file, 0, "experiments", std::string("malformed spec: ") + e.what()));
+    throw InputError(describe_input_error(file, 0, "experiments", "malformed spec: " + shorten_for_message(e.what())));
   }
 }
 
@@ -245,17 +251,18 @@ void write_specs_file(const std::filesystem::path& path, const std::vector<Exper
   for (const auto& s : specs) j["experiments"].push_back(spec_to_json(s));
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << j.dump(2) << "\n";
-  if (!out) throw InputError(describe_input_error(path.string(), 0, "", "cannot write"));
+  if (!out) throw_output_error(path, "--out", "cannot write");
 }
 
 std::vector<ExperimentSpec> read_specs_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
+  if (!std::filesystem::exists(path)) return {};
+  const std::string text = read_file_bounded(path, kMaxDocumentBytes);
+  check_json_depth(text, path.string(), 0);
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::exception& e) {
-    throw InputError(describe_input_error(path.string(), 0, "", std::string("malformed JSON: ") + e.what()));
+    throw InputError(describe_input_error(path.string(), 0, "", "malformed JSON: " + shorten_for_message(e.what())));
   }
   std::vector<ExperimentSpec> out;
   if (!j.contains("experiments") || !j["experiments"].is_array())

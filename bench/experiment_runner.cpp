@@ -11,6 +11,7 @@
 
 #include "bench/seed.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 namespace fs = std::filesystem;
@@ -90,10 +91,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
                          const fs::path& out_dir, const RunOptions& options) {
   if (options.jobs < 0)
     throw InputError(describe_input_error("<command line>", 0, "--jobs", "must be >= 1", std::to_string(options.jobs)));
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (!fs::is_directory(out_dir))
-    throw InputError(describe_input_error(out_dir.string(), 0, "--out", "cannot create directory"));
+  require_writable_dir(out_dir, "--out");
   write_specs_file(out_dir / "experiment.json", {spec});
 
   const std::vector<TrialJob> plan = plan_trials(spec, scenarios, options.shard);
@@ -106,6 +104,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   if (options.resume) {
     const TrialsFile existing = read_trials_file(file);
     report.dropped_partial_line = existing.partial_tail;
+    report.dropped_partial_bytes = existing.partial_tail ? fs::file_size(file) - existing.complete_bytes : 0;
     if (existing.partial_tail) fs::resize_file(file, existing.complete_bytes);
     report.records = planned_records_in_file(existing.records, by_key, file);
   } else {
@@ -122,7 +121,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   }
 
   std::ofstream out(file, std::ios::binary | std::ios::app);
-  if (!out) throw InputError(describe_input_error(file.string(), 0, "--out", "cannot open for appending"));
+  if (!out) throw_output_error(file, "--out", "cannot open for appending");
   const TrialFunction trial = options.trial ? options.trial : TrialFunction(run_trial);
   long successes = 0;
   for (const TrialRecord& r : report.records) successes += r.result.outcome == Outcome::success ? 1 : 0;
@@ -182,7 +181,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   for (auto& t : threads) t.join();
   if (options.progress) options.progress->finish();
   if (error) std::rethrow_exception(error);
-  if (!out) throw InputError(describe_input_error(file.string(), 0, "", "write failed"));
+  if (!out) throw_output_error(file, "--out", "write failed");
   std::sort(report.records.begin(), report.records.end(), record_order);
   return report;
 }

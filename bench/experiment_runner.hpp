@@ -54,6 +54,7 @@ struct RunReport {
   long ran = 0;                      ///< trials run now
   long planned = 0;                  ///< trials of this shard
   bool dropped_partial_line = false;
+  std::size_t dropped_partial_bytes = 0;  ///< --resume: length of the torn last line dropped
 };
 
 /// Runs the planned trials of `spec` into `out_dir` (created). Throws InputError when an

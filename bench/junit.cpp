@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 namespace {
@@ -91,7 +92,7 @@ void write_junit(const std::filesystem::path& path, const std::vector<TrialRecor
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path(), ec);
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << junit_xml(records);
-  if (!out) throw InputError(describe_input_error(path.string(), 0, "--junit", "cannot write"));
+  if (!out) throw_output_error(path, "--junit", "cannot write");
 }
 
 }  // namespace sidestep::bench

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 
@@ -15,7 +16,7 @@ double record_range(double r) {
 TrialRecorder::TrialRecorder(const std::filesystem::path& out, const std::string& scenario, const std::string& method,
                              std::uint64_t seed)
     : path_(out), out_(out) {
-  if (!out_) throw InputError(describe_input_error(out.string(), 0, "--record", "cannot open for writing"));
+  if (!out_) throw_output_error(out, "--record", "cannot open for writing");
   nlohmann::ordered_json h;
   h["type"] = "header";
   h["format"] = "sidestep-record";
@@ -54,7 +55,7 @@ void TrialRecorder::write(const FrameSnapshot& f) {
                       {"vx", a.velocity.x()}, {"vy", a.velocity.y()}, {"radius", a.radius}});
   j["agents"] = std::move(agents);
   out_ << j.dump() << '\n';
-  if (!out_) throw InputError(describe_input_error(path_.string(), 0, "--record", "write failed"));
+  if (!out_) throw_output_error(path_, "--record", "write failed");
 }
 
 nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string& scenario, bool with_timing) {

@@ -23,7 +23,7 @@ namespace sidestep::bench {
 
 class TrialRecorder {
  public:
-  /// Opens `out` and writes the header. Throws InputError when the file cannot be written.
+  /// Opens `out` and writes the header. Throws OutputError when the file cannot be written.
   TrialRecorder(const std::filesystem::path& out, const std::string& scenario, const std::string& method,
                 std::uint64_t seed);
   /// Writes one tick line; use as the trial's TickObserver.

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "sim/input_error.hpp"
+#include "sim/limits.hpp"
 #include "tracker/preprocess.hpp"
 #include "tracker/tracker.hpp"
 
@@ -48,8 +50,13 @@ tracker::BackgroundMap build_background_from_log(const ReplayLog& log, double re
   m.resolution = resolution;
   if (pts.empty()) return m;
   m.origin = tracker::Vec2(x0 - resolution, y0 - resolution);
-  m.width = static_cast<int>((x1 - x0) / resolution) + 3;
-  m.height = static_cast<int>((y1 - y0) / resolution) + 3;
+  const double width = std::floor((x1 - x0) / resolution) + 3, height = std::floor((y1 - y0) / resolution) + 3;
+  if (!(width * height <= kMaxGridCells))
+    throw InputError(describe_input_error(
+        "--background self", 0, "", "the log's scan points span more than the limit of " +
+            std::to_string(static_cast<long>(kMaxGridCells)) + " background cells (is a sensor pose far off?)"));
+  m.width = static_cast<int>(width);
+  m.height = static_cast<int>(height);
   const std::size_t cells = static_cast<std::size_t>(m.width) * static_cast<std::size_t>(m.height);
   std::vector<int> hits(cells, 0), last(cells, -1);
   std::size_t k = 0;

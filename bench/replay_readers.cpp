@@ -9,7 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "bench/json_bounds.hpp"
+#include "sim/bounded_input.hpp"
 #include "sim/input_error.hpp"
+#include "sim/limits.hpp"
 
 namespace sidestep::bench {
 
@@ -66,8 +69,16 @@ const json& key_or_fail(const json& j, const char* key, const fs::path& file, lo
 
 double json_number(const json& j, const char* key, const fs::path& file, long line) {
   const json& v = key_or_fail(j, key, file, line);
-  if (!v.is_number() || !std::isfinite(v.get<double>())) fail(file, line, key, "not a finite number", v.dump());
+  if (!v.is_number() || !std::isfinite(v.get<double>())) fail(file, line, key, "not a finite number", json_brief(v));
   return v.get<double>();
+}
+
+/// `x` as a whole number for an index or id; InputError unless it is one within +-2^53
+/// (exact in a double, so the conversion to an integer is defined).
+std::int64_t whole_number(double x, const fs::path& file, long line, const std::string& key) {
+  if (x != std::floor(x) || std::abs(x) > 9007199254740992.0)
+    fail(file, line, key, "not a whole number within +-2^53", std::to_string(x));
+  return static_cast<std::int64_t>(x);
 }
 
 double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -114,25 +125,27 @@ Pose2 compose(const Pose2& a, const Pose2& b) {
 }
 
 LegTrackerMeta read_leg_tracker_meta(const fs::path& meta_json) {
-  std::ifstream in = open_or_fail(meta_json);
+  const std::string text = read_file_bounded(meta_json, kMaxDocumentBytes);
+  check_json_depth(text, meta_json.string(), 0);
   json j;
   try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    fail(meta_json, 0, "", std::string("not valid JSON: ") + e.what());
+    j = json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number overflow
+    fail(meta_json, 0, "", "not valid JSON: " + shorten_for_message(e.what()));
   }
   LegTrackerMeta m;
   const double beams = json_number(j, "beams", meta_json, 0);
-  if (beams < 1 || beams != std::floor(beams)) fail(meta_json, 0, "beams", "not a positive integer", std::to_string(beams));
+  if (beams < 1 || beams != std::floor(beams) || beams > kMaxBeams)
+    fail(meta_json, 0, "beams", "not an integer in [1, " + std::to_string(static_cast<long>(kMaxBeams)) + "]", std::to_string(beams));
   m.beams = static_cast<std::size_t>(beams);
   m.angle_min = json_number(j, "angle_min", meta_json, 0);
   m.angle_increment = json_number(j, "angle_increment", meta_json, 0);
   m.range_min = json_number(j, "range_min", meta_json, 0);
   m.range_max = json_number(j, "range_max", meta_json, 0);
   if (j.contains("scan_files")) {
-    if (!j["scan_files"].is_array()) fail(meta_json, 0, "scan_files", "not an array", j["scan_files"].dump());
+    if (!j["scan_files"].is_array()) fail(meta_json, 0, "scan_files", "not an array", json_brief(j["scan_files"]));
     for (const json& f : j["scan_files"]) {
-      if (!f.is_string()) fail(meta_json, 0, "scan_files", "not a file name", f.dump());
+      if (!f.is_string()) fail(meta_json, 0, "scan_files", "not a file name", json_brief(f));
       m.scan_files.push_back(f.get<std::string>());
     }
   }
@@ -142,7 +155,7 @@ LegTrackerMeta read_leg_tracker_meta(const fs::path& meta_json) {
       // [[x, y, z, yaw]]
       const json& t = v.is_array() && !v.empty() && v[0].is_array() ? v[0] : v;
       if (!t.is_array() || t.size() < 4 || !t[0].is_number() || !t[1].is_number() || !t[3].is_number())
-        fail(meta_json, 0, "static_tf." + name, "expected [[x, y, z, yaw]]", v.dump());
+        fail(meta_json, 0, "static_tf." + name, "expected [[x, y, z, yaw]]", json_brief(v));
       m.laser_in_base = Pose2{t[0].get<double>(), t[1].get<double>(), t[3].get<double>()};
     }
   }
@@ -235,7 +248,7 @@ ReplayLog read_leg_tracker(const LegTrackerInputs& in) {
       ReplayFrame fr;
       const double idx = to_number(f[0], file, n, "scan_index");
       if (idx < 0 || idx != std::floor(idx)) fail(file, n, "scan_index", "not a non-negative integer", std::string(f[0]));
-      fr.index = static_cast<long>(idx);
+      fr.index = whole_number(idx, file, n, "scan_index");
       to_number(f[1], file, n, "bag_time");
       fr.scan.stamp = to_number(f[2], file, n, "stamp");
       fr.scan.angle_min = meta.angle_min;
@@ -268,12 +281,12 @@ ReplayLog read_leg_tracker(const LegTrackerInputs& in) {
       if (line.empty() || line == "\r") continue;
       split(line, ',', f);
       if (f.size() != 5) fail(*in.gt, n, "", "expected scan_index,bag_time,person_id,x,y (5 fields), got " + std::to_string(f.size()), line.substr(0, 60));
-      const long idx = static_cast<long>(to_number(f[0], *in.gt, n, "scan_index"));
+      const long idx = whole_number(to_number(f[0], *in.gt, n, "scan_index"), *in.gt, n, "scan_index");
       const auto it = by_index.find(idx);
       if (it == by_index.end()) fail(*in.gt, n, "scan_index", "no scan with this index", std::string(f[0]));
       ReplayFrame& fr = log.frames[it->second];
       tracker::MotObject o;
-      o.id = static_cast<std::int64_t>(to_number(f[2], *in.gt, n, "person_id"));
+      o.id = whole_number(to_number(f[2], *in.gt, n, "person_id"), *in.gt, n, "person_id");
       const Pose2 p = compose(fr.scan.sensor_pose, Pose2{to_number(f[3], *in.gt, n, "x"), to_number(f[4], *in.gt, n, "y"), 0.0});
       o.x = p.x;
       o.y = p.y;
@@ -301,7 +314,7 @@ ReplayLog read_carmen(const fs::path& path) {
     split(line, ' ', f);
     if (f.size() < 2) fail(path, n, "FLASER", "missing beam count (truncated line)");
     const double nb = to_number(f[1], path, n, "num_readings");
-    if (nb < 1 || nb != std::floor(nb) || nb > 100000) fail(path, n, "num_readings", "not a positive integer", std::string(f[1]));
+    if (nb < 1 || nb != std::floor(nb) || nb > kMaxBeams) fail(path, n, "num_readings", "not a positive integer", std::string(f[1]));
     const std::size_t beams = static_cast<std::size_t>(nb);
     if (f.size() != beams + 11)
       fail(path, n, "FLASER", "expected " + std::to_string(beams + 11) + " fields for " + std::to_string(beams) +
@@ -343,10 +356,11 @@ ReplayLog read_sidestep_jsonl(const fs::path& path) {
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    check_json_depth(line, path.string(), n);
     json j;
     try {
       j = json::parse(line);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number overflow
       fail(path, n, "", "garbled JSON line", line.substr(0, 60));
     }
     if (!j.is_object()) fail(path, n, "", "expected a JSON object", line.substr(0, 60));
@@ -355,7 +369,7 @@ ReplayLog read_sidestep_jsonl(const fs::path& path) {
       if (type != "header" || !j.contains("format") || j["format"] != "sidestep-record")
         fail(path, n, "format", "first line must be the sidestep-record header", line.substr(0, 60));
       if (!j.contains("version") || j["version"] != 1)
-        fail(path, n, "version", "unsupported record version", j.contains("version") ? j["version"].dump() : "");
+        fail(path, n, "version", "unsupported record version", j.contains("version") ? json_brief(j["version"]) : "");
       header = true;
       continue;
     }
@@ -364,7 +378,7 @@ ReplayLog read_sidestep_jsonl(const fs::path& path) {
     const json& s = j["scan"];
     ReplayFrame fr;
     const double tick = json_number(j, "tick", path, n);
-    fr.index = static_cast<long>(tick);
+    fr.index = whole_number(tick, path, n, "tick");
     fr.scan.stamp = json_number(s, "stamp", path, n);
     fr.scan.angle_min = json_number(s, "angle_min", path, n);
     fr.scan.angle_increment = json_number(s, "angle_increment", path, n);
@@ -373,7 +387,7 @@ ReplayLog read_sidestep_jsonl(const fs::path& path) {
     const json& pose = key_or_fail(s, "sensor_pose", path, n);
     fr.scan.sensor_pose = Pose2{json_number(pose, "x", path, n), json_number(pose, "y", path, n), json_number(pose, "theta", path, n)};
     const json& ranges = key_or_fail(s, "ranges", path, n);
-    if (!ranges.is_array()) fail(path, n, "ranges", "not an array", ranges.dump().substr(0, 40));
+    if (!ranges.is_array()) fail(path, n, "ranges", "not an array", json_brief(ranges));
     fr.scan.ranges.reserve(ranges.size());
     for (std::size_t i = 0; i < ranges.size(); ++i) {
       const json& r = ranges[i];
@@ -381,7 +395,7 @@ ReplayLog read_sidestep_jsonl(const fs::path& path) {
         fr.scan.ranges.push_back(kNaN);
         continue;
       }
-      if (!r.is_number()) fail(path, n, "ranges[" + std::to_string(i) + "]", "not a number", r.dump());
+      if (!r.is_number()) fail(path, n, "ranges[" + std::to_string(i) + "]", "not a number", json_brief(r));
       const double v = r.get<double>();
       fr.scan.ranges.push_back(v == -1.0 ? kInf : (v == 0.0 ? kNaN : v));
     }
@@ -389,10 +403,10 @@ ReplayLog read_sidestep_jsonl(const fs::path& path) {
     fr.gt_has_velocity = true;
     if (j.contains("agents")) {
       const json& agents = j["agents"];
-      if (!agents.is_array()) fail(path, n, "agents", "not an array", agents.dump().substr(0, 40));
+      if (!agents.is_array()) fail(path, n, "agents", "not an array", json_brief(agents));
       for (const json& a : agents) {
         tracker::MotObject o;
-        o.id = static_cast<std::int64_t>(json_number(a, "id", path, n));
+        o.id = whole_number(json_number(a, "id", path, n), path, n, "id");
         o.x = json_number(a, "x", path, n);
         o.y = json_number(a, "y", path, n);
         o.vx = a.contains("vx") ? json_number(a, "vx", path, n) : 0.0;

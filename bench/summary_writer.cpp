@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 namespace {
@@ -56,7 +57,7 @@ const SummaryRow* overall_row(const std::vector<SummaryRow>& rows, const std::st
 
 std::ofstream open_or_throw(const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(describe_input_error(path.string(), 0, "", "cannot write"));
+  if (!out) throw_output_error(path, "--out", "cannot write");
   return out;
 }
 

@@ -3,12 +3,15 @@
 #include "sim/scenario.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "sim/bounded_input.hpp"
 #include "sim/geometry.hpp"
 #include "sim/input_error.hpp"
+#include "sim/limits.hpp"
 #include "sim/motion.hpp"
 
 namespace sidestep::sim {
@@ -20,24 +23,10 @@ int Scenario::ticks_per_control() const { return static_cast<int>(std::lround(ph
 
 namespace {
 
-void make_flow(YAML::Node n) {
-  if (n.IsScalar() || !n.IsDefined()) return;
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  if (n.IsSequence())
-    for (std::size_t i = 0; i < n.size(); ++i) make_flow(n[i]);
-  if (n.IsMap())
-    for (auto kv : n) make_flow(kv.second);
-}
-
-/// A value as one line of YAML, for error messages.
-std::string dump(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return {};
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Node copy = YAML::Clone(n);
-  make_flow(copy);
-  YAML::Emitter out;
-  out << copy;
-  return out.c_str();
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 
 int line_of(const YAML::Node& n) {
@@ -57,7 +46,7 @@ struct Source {
     throw InputError(describe_input_error(file, line, key, msg, value));
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
-    fail(at, key, message, dump(at));
+    fail(at, key, message, yaml_brief(at));
   }
 };
 
@@ -101,6 +90,17 @@ class MapReader {
     } catch (const YAML::Exception&) {
     }
     src_.fail(n, key_path(key), "expected an integer");
+  }
+  /// A number in [lo, hi] (sim/limits.hpp bounds).
+  double within(const std::string& key, double fallback, double lo, double hi) {
+    const double v = number(key, fallback);
+    if (!(v >= lo && v <= hi)) src_.fail(node_[key], key_path(key), "must be in [" + shown_number(lo) + ", " + shown_number(hi) + "]");
+    return v;
+  }
+  int integer_within(const std::string& key, int fallback, int lo, int hi) {
+    const int v = integer(key, fallback);
+    if (v < lo || v > hi) src_.fail(node_[key], key_path(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
   }
   std::string word(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {
     if (!has(key)) return fallback;
@@ -167,6 +167,8 @@ class MapReader {
     }
     if (!ok) src_.fail(n, path, "expected a number");
     if (!std::isfinite(v)) src_.fail(n, path, "must be finite (NaN/inf given)");
+    if (std::abs(v) > kMaxScenarioMagnitude)
+      src_.fail(n, path, "magnitude above the limit of " + shown_number(kMaxScenarioMagnitude));
     return v;
   }
   Vec2 to_vec2(const YAML::Node& n, const std::string& path) const {
@@ -184,7 +186,7 @@ class MapReader {
 RouteSpec read_route(MapReader& r, const std::string& points_key, double default_speed) {
   RouteSpec route;
   route.points = r.points(points_key, 1);
-  route.speed = r.non_negative("speed", default_speed);
+  route.speed = r.within("speed", default_speed, 0.0, kMaxSpeed);
   route.at_end = r.word("at_end", "stop", {"stop", "loop"}) == "loop" ? PathEnd::loop : PathEnd::stop;
   route.start_delay_s = r.non_negative("start_delay_s", 0.0);
   route.trigger_distance = r.non_negative("trigger_distance", 0.0);
@@ -225,6 +227,13 @@ void read_map(MapReader m, MapSpec& map) {
   if (!(map.bounds_max.x() > map.bounds_min.x() && map.bounds_max.y() > map.bounds_min.y()))
     m.source().fail(m.node("bounds"), m.key_path("bounds"), "max must exceed min");
   map.grid_resolution = m.positive("grid_resolution", map.grid_resolution);
+  const Vec2 extent = map.bounds_max - map.bounds_min;
+  const double cells = std::ceil(extent.x() / map.grid_resolution) * std::ceil(extent.y() / map.grid_resolution);
+  if (!(cells <= kMaxGridCells))
+    m.source().fail(m.node("grid_resolution"), m.key_path("grid_resolution"),
+                    "map.bounds at this resolution make " + shown_number(cells) + " grid cells, more than the limit of " +
+                        shown_number(kMaxGridCells),
+                    shown_number(map.grid_resolution));
   m.finish();
 }
 
@@ -235,8 +244,8 @@ void read_robot(MapReader r, RobotSpec& robot) {
                  r.to_number(start[2], "robot.start.2")};
   robot.radius = r.positive("radius", robot.radius);
   robot.wheel_separation = r.positive("wheel_separation", robot.wheel_separation);
-  robot.max_v = r.positive("max_v", robot.max_v);
-  robot.max_omega = r.positive("max_omega", robot.max_omega);
+  robot.max_v = r.within("max_v", robot.max_v, kMinRobotSpeed, kMaxSpeed);
+  robot.max_omega = r.within("max_omega", robot.max_omega, kMinRobotSpeed, kMaxSpeed);
   robot.max_acc_v = r.positive("max_acc_v", robot.max_acc_v);
   robot.max_acc_omega = r.positive("max_acc_omega", robot.max_acc_omega);
   robot.pose_noise_xy = r.non_negative("pose_noise_xy", robot.pose_noise_xy);
@@ -248,10 +257,16 @@ void read_lidar(MapReader l, LidarSpec& lidar) {
   lidar.fov_deg = l.positive("fov_deg", lidar.fov_deg);
   if (lidar.fov_deg > 360.0) l.source().fail(l.node("fov_deg"), l.key_path("fov_deg"), "must be at most 360");
   lidar.increment_deg = l.positive("increment_deg", lidar.increment_deg);
+  const double beams = lidar.fov_deg / lidar.increment_deg + 1.0;
+  if (!(beams <= kMaxBeams))
+    l.source().fail(l.node("increment_deg"), l.key_path("increment_deg"),
+                    "lidar.fov_deg / increment_deg + 1 is " + shown_number(beams) + " beams, more than the limit of " +
+                        shown_number(kMaxBeams),
+                    shown_number(lidar.increment_deg));
   lidar.range_min = l.non_negative("range_min", lidar.range_min);
   lidar.range_max = l.positive("range_max", lidar.range_max);
   if (!(lidar.range_max > lidar.range_min)) l.source().fail(l.node("range_max"), l.key_path("range_max"), "must exceed range_min");
-  lidar.rate_hz = l.positive("rate_hz", lidar.rate_hz);
+  lidar.rate_hz = l.within("rate_hz", lidar.rate_hz, 1e-3, kMaxPhysicsRateHz);
   lidar.noise_sigma = l.non_negative("noise_sigma", lidar.noise_sigma);
   lidar.dropout_prob = l.non_negative("dropout_prob", lidar.dropout_prob);
   if (lidar.dropout_prob >= 1.0) l.source().fail(l.node("dropout_prob"), l.key_path("dropout_prob"), "must be below 1");
@@ -265,7 +280,7 @@ void read_randomization(MapReader r, RandomizationSpec& rnd) {
   rnd.timing_offset_s = r.non_negative("timing_offset_s", rnd.timing_offset_s);
   rnd.keep_clear = r.non_negative("keep_clear", rnd.keep_clear);
   rnd.min_gap = r.non_negative("min_gap", rnd.min_gap);
-  rnd.max_attempts = r.integer("max_attempts", rnd.max_attempts);
+  rnd.max_attempts = r.integer_within("max_attempts", rnd.max_attempts, 1, kMaxSpawnAttempts);
   r.each("spawn", [&](MapReader& s) {
     SpawnRegionSpec region;
     region.name = s.text("name", "area" + std::to_string(rnd.spawn.size()));
@@ -273,8 +288,7 @@ void read_randomization(MapReader r, RandomizationSpec& rnd) {
     region.max = s.vec2("max");
     if (!(region.max.x() >= region.min.x() && region.max.y() >= region.min.y()))
       s.source().fail(s.node("max"), s.key_path("max"), "must not be below min");
-    region.count = s.integer("count", 0);
-    if (region.count < 0) s.source().fail(s.node("count"), s.key_path("count"), "must not be negative");
+    region.count = s.integer_within("count", 0, 0, kMaxSpawnCount);
     region.circle_fraction = s.non_negative("circle_fraction", region.circle_fraction);
     if (region.circle_fraction > 1.0) s.source().fail(s.node("circle_fraction"), s.key_path("circle_fraction"), "must be at most 1");
     for (const char* key : {"radius", "side"}) {
@@ -340,6 +354,21 @@ void apply_override(const Source& src, YAML::Node root, const std::string& assig
   }
 }
 
+/// The bounds of sim/limits.hpp that concern the scenario as a whole.
+void check_scenario_limits(const Source& src, const Scenario& s) {
+  std::size_t points = s.goals.points.size();
+  for (const auto& wall : s.map.walls) points += wall.size();
+  for (const auto& o : s.obstacles) points += o.route.points.size();
+  for (const auto& p : s.people) points += p.route.points.size();
+  if (points > kMaxScenarioVertices)
+    throw InputError(describe_input_error(src.file, 0, "", "the scenario has " + std::to_string(points) +
+                                          " [x, y] points (walls, paths, routes, goals), more than the limit of " +
+                                          std::to_string(kMaxScenarioVertices)));
+  if (s.ticks_per_control() < 1)
+    throw InputError(describe_input_error(src.file, 0, "lidar.rate_hz", "must not exceed physics.rate_hz",
+                                          shown_number(s.lidar.rate_hz)));
+}
+
 void check_start_and_goals(const Source& src, const YAML::Node& root, const Scenario& s) {
   const Vec2 start(s.robot.start.x, s.robot.start.y);
   const YAML::Node start_node = root["robot"]["start"];
@@ -384,11 +413,9 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
   if (top.has("lidar")) read_lidar(top.child("lidar"), s.lidar);
   if (top.has("physics")) {
     MapReader p = top.child("physics");
-    s.physics.rate_hz = p.positive("rate_hz", s.physics.rate_hz);
-    s.physics.velocity_iterations = p.integer("velocity_iterations", s.physics.velocity_iterations);
-    s.physics.position_iterations = p.integer("position_iterations", s.physics.position_iterations);
-    if (s.physics.velocity_iterations < 1) src.fail(p.node("velocity_iterations"), "physics.velocity_iterations", "must be at least 1");
-    if (s.physics.position_iterations < 1) src.fail(p.node("position_iterations"), "physics.position_iterations", "must be at least 1");
+    s.physics.rate_hz = p.within("rate_hz", s.physics.rate_hz, 1e-3, kMaxPhysicsRateHz);
+    s.physics.velocity_iterations = p.integer_within("velocity_iterations", s.physics.velocity_iterations, 1, kMaxSolverIterations);
+    s.physics.position_iterations = p.integer_within("position_iterations", s.physics.position_iterations, 1, kMaxSolverIterations);
     const double ratio = s.physics.rate_hz / s.lidar.rate_hz;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0)
       src.fail(p.node("rate_hz"), "physics.rate_hz", "must be a whole multiple of lidar.rate_hz");
@@ -420,6 +447,7 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
     s.experiment_line = top.key_line("experiment");
   }
   top.finish();
+  check_scenario_limits(src, s);
   check_start_and_goals(src, root, s);
   return s;
 }
@@ -437,17 +465,14 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   }
   if (!root.IsMap()) throw InputError(describe_input_error(src.file, 0, "", "expected a mapping at the top level"));
   for (const auto& o : overrides) apply_override(src, root, o);
+  check_yaml_bounds(root, src.file);
   Scenario s = read_scenario(src, root);
   s.file = file;
   return s;
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw InputError(describe_input_error(file.string(), 0, "", "cannot open scenario file"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file, overrides);
+  return parse_scenario(read_file_bounded(file, kMaxDocumentBytes), file, overrides);
 }
 
 }  // namespace sidestep::sim

@@ -19,7 +19,17 @@ foreach(module sim tracker planner render bench)
     target_compile_definitions(test_${module} PRIVATE
       SIDESTEP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       SIDESTEP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    # A test that cannot run prints "SIDESTEP_SKIP: reason" (tests/skip.hpp): CTest skips it.
     catch_discover_tests(test_${module} TEST_PREFIX "${module}/"
-      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+      WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+      PROPERTIES SKIP_REGULAR_EXPRESSION "SIDESTEP_SKIP: ")
   endif()
 endforeach()
+# The CLI tests run build/sidestep: building test_bench builds it first.
+add_dependencies(test_bench sidestep)
+
+# catch_discover_tests splits a test name at ';' into two tests that match nothing (and pass).
+add_test(NAME tests/names_have_no_semicolon
+  COMMAND ${CMAKE_COMMAND} -DEXECUTABLES=$<TARGET_FILE:test_sim>,$<TARGET_FILE:test_tracker>,$<TARGET_FILE:test_planner>,$<TARGET_FILE:test_render>,$<TARGET_FILE:test_bench>
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+add_subdirectory(fuzz)

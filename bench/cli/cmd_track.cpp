@@ -12,6 +12,7 @@
 #include "bench/replay.hpp"
 #include "bench/stack_proposed.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::cli {
 
@@ -96,7 +97,7 @@ int run_track(const TrackArgs& a) {
   std::unique_ptr<std::ofstream> out_file;
   if (!a.out.empty()) {
     out_file = std::make_unique<std::ofstream>(a.out);
-    if (!*out_file) throw InputError(describe_input_error(a.out, 0, "--out", "cannot write file"));
+    if (!*out_file) throw_output_error(a.out, "--out", "cannot write file");
   }
   const auto t0 = std::chrono::steady_clock::now();  // wall time of the replay, outside any sim loop
   const bench::ReplaySummary s = bench::run_replay(log, opt, out_file.get());

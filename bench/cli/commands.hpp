@@ -1,6 +1,6 @@
 #pragma once
 /// Each subcommand of `sidestep` registers itself on the app; its callback returns the
-/// process exit code through the shared `exit_code` (0 ok, 2 bad input, 3 gate failed).
+/// process exit code through the shared `exit_code` (0 ok, 2 bad input, 3 gate failed, 4 I/O error).
 #include <CLI/CLI.hpp>
 
 namespace sidestep::cli {

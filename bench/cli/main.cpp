@@ -5,6 +5,7 @@
 
 #include "bench/cli/commands.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"sidestep: a seeded, lockstep 2D simulator and benchmark harness for dynamic "
@@ -25,6 +26,9 @@ int main(int argc, char** argv) {
   } catch (const sidestep::InputError& e) {
     std::cerr << "sidestep: error: " << e.what() << "\n";
     return 2;
+  } catch (const sidestep::OutputError& e) {
+    std::cerr << "sidestep: I/O error: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "sidestep: internal error: " << e.what() << "\n";
     return 1;

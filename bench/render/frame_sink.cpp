@@ -6,7 +6,8 @@
 #include <ostream>
 #include <system_error>
 
-#include "sim/input_error.hpp"  // header-only error type; no sim code is linked
+#include "sim/input_error.hpp"
+#include "sim/output_error.hpp"  // header-only error type; no sim code is linked
 
 namespace sidestep::render {
 
@@ -21,13 +22,7 @@ FrameSink::FrameSink(FrameSinkOptions options, std::ostream* log)
                                           std::to_string(options_.video_fps)));
   }
   if (!options_.frames_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(options_.frames_dir, ec);
-    if (ec || !std::filesystem::is_directory(options_.frames_dir)) {
-      throw InputError(describe_input_error("", 0, "--frames", "cannot create the directory: " +
-                                                                   ec.message(),
-                                            options_.frames_dir.string()));
-    }
+    require_writable_dir(options_.frames_dir, "--frames");
   }
   // Here, on the caller's thread, before the render thread exists.
   if (!options_.frames_dir.empty() || !options_.video_file.empty()) {
@@ -50,10 +45,11 @@ FrameSink::FrameSink(FrameSinkOptions options, std::ostream* log)
 }
 
 FrameSink::~FrameSink() {
+  const bool reported = error_thrown_;
   try {
     finish();
   } catch (const std::exception& e) {
-    if (log_) *log_ << "sidestep: " << e.what() << "\n";
+    if (log_ && !reported) *log_ << "sidestep: " << e.what() << "\n";  // else reported by the throw
   }
 }
 
@@ -72,7 +68,10 @@ std::filesystem::path FrameSink::frame_path(std::int64_t tick) const {
 
 void FrameSink::throw_if_failed() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!error_.empty()) throw std::runtime_error(error_);
+  if (!error_.empty()) {
+    error_thrown_ = true;
+    throw OutputError(error_);
+  }
 }
 
 void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
@@ -95,7 +94,10 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
   if (!render_thread_.joinable()) render_thread_ = std::thread([this] { render_loop(); });
   const auto max_pending = static_cast<std::size_t>(std::max(1, options_.max_pending_snapshots));
   changed_.wait(lock, [&] { return pending_.size() < max_pending || !error_.empty(); });
-  if (!error_.empty()) throw std::runtime_error(error_);
+  if (!error_.empty()) {
+    error_thrown_ = true;
+    throw OutputError(error_);
+  }
   pending_.push_back(std::move(owned));
   lock.unlock();
   changed_.notify_all();

@@ -96,6 +96,7 @@ class FrameSink {
   std::deque<OwnedSnapshot> pending_;
   bool stopping_ = false;
   std::string error_;                       // the first failure on the render thread
+  bool error_thrown_ = false;               // error_ already left as an exception (report it once)
   std::thread render_thread_;               // background_render, started at the first due frame
 };
 

@@ -8,6 +8,7 @@
 #include "bench/trial.hpp"
 #include "sim/scenario.hpp"
 #include "tests/render/video_probe.hpp"
+#include "tests/skip.hpp"
 
 using namespace sidestep;
 
@@ -107,8 +108,7 @@ TEST_CASE("frame_recorder a trial without an observer never touches the renderer
 
 TEST_CASE("frame_recorder writes a short trial as an mp4 through ffmpeg") {
   if (render::find_on_path("ffmpeg").empty()) {
-    WARN("skipped: ffmpeg is not on PATH (apt-get install ffmpeg)");
-    return;
+    SIDESTEP_SKIP("ffmpeg is not on PATH (apt-get install ffmpeg)");
   }
   const sim::Scenario s = open_scenario();
   const auto dir = fresh_dir("video");
@@ -132,8 +132,7 @@ TEST_CASE("frame_recorder writes a short trial as an mp4 through ffmpeg") {
   CHECK(render::testing::has_mp4_header(o.video_file));
   const fs::path ffprobe = render::find_on_path("ffprobe");
   if (ffprobe.empty()) {
-    WARN("ffprobe not on PATH: frame count and size of the mp4 not checked");
-    return;
+    SIDESTEP_SKIP("ffprobe not on PATH: frame count and size of the mp4 not checked");
   }
   const auto probe = render::testing::probe_video(ffprobe, o.video_file);
   CHECK(probe.ok);

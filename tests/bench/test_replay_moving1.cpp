@@ -3,14 +3,14 @@
 #include "bench/replay.hpp"
 #include "bench/stack_proposed.hpp"
 #include "tests/shared_data.hpp"
+#include "tests/skip.hpp"
 
 using namespace sidestep;
 
 TEST_CASE("replay_moving1: general_tracking_moving_1 replays with sane CLEAR MOT for both circle variants") {
   const auto shared = sidestep::testing::shared_dir();
   if (!shared) {
-    WARN("skipped: ../shared absent");
-    return;
+    SIDESTEP_SKIP("../shared absent (set SIDESTEP_SHARED_DIR to the shared data)");
   }
   const auto seq = *shared / "data" / "real" / "leg-tracker" / "general_tracking_moving_1";
   bench::LegTrackerInputs in;

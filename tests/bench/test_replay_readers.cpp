@@ -62,7 +62,7 @@ TEST_CASE("replay_readers: leg_tracker CSV ranges, meta.json beside the scans") 
   CHECK(bench::detect_replay_format(d / "scans_000.csv") == bench::ReplayFormat::leg_tracker_csv);
 }
 
-TEST_CASE("replay_readers: odom puts the laser in the odom frame; gt is transformed with it") {
+TEST_CASE("replay_readers: odom puts the laser in the odom frame, gt is transformed with it") {
   const fs::path d = scratch("leg_odom");
   write(d / "meta.json", kMeta);
   write(d / "scans_000.csv", "scan_index,bag_time,stamp,r0,r1,r2,r3\n7,10.0,10.5,1000,1000,1000,1000\n");
@@ -121,7 +121,7 @@ TEST_CASE("replay_readers: CARMEN FLASER lines, no-return beams, truncated line"
   CHECK(e.find("truncated") != std::string::npos);
 }
 
-TEST_CASE("replay_readers: sidestep JSONL records; agents are the ground truth") {
+TEST_CASE("replay_readers: sidestep JSONL records, agents are the ground truth") {
   const fs::path d = scratch("jsonl");
   write(d / "run.jsonl",
         R"({"type":"header","format":"sidestep-record","version":1,"scenario":"s.yaml","method":"proposed","seed":1})"
@@ -183,10 +183,7 @@ TEST_CASE("replay_readers: run_replay writes one JSON line per processed scan") 
 
 TEST_CASE("replay_readers: sidestep track exits 2 on a garbled log") {
   const fs::path bin = fs::path(SIDESTEP_BINARY_DIR) / "sidestep";
-  if (!fs::exists(bin)) {
-    WARN("skipped: " << bin << " not built");
-    return;
-  }
+  REQUIRE(fs::is_regular_file(bin));  // test_bench depends on the sidestep target
   const fs::path d = scratch("cli");
   write(d / "bad.log", "FLASER 180 1.0 2.0\n");
   const std::string cmd = bin.string() + " track " + (d / "bad.log").string() + " > " + (d / "out.txt").string() + " 2>&1";
@@ -199,10 +196,7 @@ TEST_CASE("replay_readers: sidestep track exits 2 on a garbled log") {
 
 TEST_CASE("replay_readers: sidestep track --preset picks the tracker, per-variant flags override it") {
   const fs::path bin = fs::path(SIDESTEP_BINARY_DIR) / "sidestep";
-  if (!fs::exists(bin)) {
-    WARN("skipped: " << bin << " not built");
-    return;
-  }
+  REQUIRE(fs::is_regular_file(bin));  // test_bench depends on the sidestep target
   const fs::path d = scratch("cli_preset");
   write(d / "meta.json", kMeta);
   write(d / "scans_000.csv",

@@ -10,8 +10,10 @@
 
 #include "bench/render/frame_sink.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 #include "tests/render/scene_fixtures.hpp"
 #include "tests/render/video_probe.hpp"
+#include "tests/skip.hpp"
 
 namespace sidestep::render {
 namespace {
@@ -156,7 +158,7 @@ TEST_CASE("frame_sink rejects bad options naming the option") {
   CHECK_THROWS_WITH(FrameSink(o), Catch::Contains("--every") && Catch::Contains("'0'"));
   std::ofstream(dir / "a_file") << "x";
   o = small_options(dir / "a_file" / "frames");
-  CHECK_THROWS_AS(FrameSink(o), InputError);
+  CHECK_THROWS_AS(FrameSink(o), OutputError);  // a path it cannot create is an I/O error
   CHECK(parse_frame_size("800x600") == std::pair<int, int>(800, 600));
   for (const char* bad : {"800", "800x", "x600", "800x600x", "8x8", "800 x 600", "-800x600"}) {
     INFO(bad);
@@ -213,8 +215,7 @@ TEST_CASE("frame_sink pipes raw RGBA frames to ffmpeg") {
 
 TEST_CASE("frame_sink writes a real mp4 through ffmpeg") {
   if (find_on_path("ffmpeg").empty()) {
-    WARN("skipped: ffmpeg is not on PATH (apt-get install ffmpeg)");
-    return;
+    SIDESTEP_SKIP("ffmpeg is not on PATH (apt-get install ffmpeg)");
   }
   const auto dir = fresh_dir("real_video");
   FrameSinkOptions o;  // video only: no PNG directory
@@ -241,8 +242,7 @@ TEST_CASE("frame_sink writes a real mp4 through ffmpeg") {
   CHECK(testing::has_mp4_header(o.video_file));
   const fs::path ffprobe = find_on_path("ffprobe");
   if (ffprobe.empty()) {
-    WARN("ffprobe not on PATH: frame count and size of the mp4 not checked");
-    return;
+    SIDESTEP_SKIP("ffprobe not on PATH: frame count and size of the mp4 not checked");
   }
   const testing::VideoProbe probe = testing::probe_video(ffprobe, o.video_file);
   CHECK(probe.ok);

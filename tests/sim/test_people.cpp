@@ -44,7 +44,7 @@ TEST_CASE("people legs alternate with a stride that follows the speed") {
   CHECK(legs.right.x() == 0.0);
 }
 
-TEST_CASE("people walking person moves at its speed; a stance leg stays on the ground") {
+TEST_CASE("people walking person moves at its speed, a stance leg stays on the ground") {
   auto lines = testing::base_scenario_lines();
   lines.push_back("people:");
   lines.push_back("  - {model: legs, route: [[-2.0, 2.0], [-2.0, 8.0]], speed: 0.5}");

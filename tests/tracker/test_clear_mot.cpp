@@ -57,7 +57,7 @@ TEST_CASE("clear_mot: misses, false positives, the 0.75 m gate and MOTA") {
   CHECK(s.motp == Approx(0.3));
 }
 
-TEST_CASE("clear_mot: last frame's matches are kept within the gate; a new id is a switch") {
+TEST_CASE("clear_mot: last frame's matches are kept within the gate, a new id is a switch") {
   ClearMot m;
   m.add_frame({obj(1, 0, 0)}, {obj(10, 0, 0)});
   // Hypothesis 11 is nearer, but 10 is still within 0.75 m: keep 10, 11 is a false positive.

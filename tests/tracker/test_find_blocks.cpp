@@ -20,7 +20,7 @@ TEST_CASE("find_blocks: maximal runs of valid beams with their points") {
   CHECK(blocks[0].points[1].p.y() == Approx(0.397339));
 }
 
-TEST_CASE("find_blocks: every range invalid gives no block; all valid gives one") {
+TEST_CASE("find_blocks: every range invalid gives no block, all valid gives one") {
   const BeamTable beams = make_beam_table(-1.0, 0.01, 5);
   REQUIRE(find_blocks(std::vector<double>(5, 0.0), beams).empty());
   const auto one = find_blocks(std::vector<double>(5, 1.0), beams);

@@ -19,7 +19,7 @@ TEST_CASE("median_filter: a single outlier is removed, a step edge is kept") {
   REQUIRE(m == std::vector<double>{2, 2, 2, 2, 2, 2, 5, 5, 5});
 }
 
-TEST_CASE("median_filter: invalid neighbours vote; majority valid gives the median of the valid") {
+TEST_CASE("median_filter: invalid neighbours vote, majority valid gives the median of the valid") {
   const std::vector<double> prev{0, 3, 0}, cur{0, 4, 5}, next{0, 0, 6};
   const auto m = median_filter(&prev, cur, &next);
   // Beam 0: entries {0,3,0,4,0,0}: 2 valid of 6, not a majority -> 0.

@@ -45,7 +45,7 @@ TEST_CASE("merge_blocks: compensated ranges interpolate between R_p and R_q") {
   CHECK(merged[0].points[9].range == Approx(2.2));
 }
 
-TEST_CASE("merge_blocks: a gap of W or more is kept; tiny blocks are dropped") {
+TEST_CASE("merge_blocks: a gap of W or more is kept, tiny blocks are dropped") {
   // 2 m, beams 0.02 rad apart, blocks 0-4 and 20-24: L = 4 sin(0.16) = 0.637 m >= W.
   std::vector<double> r(25, 0.0);
   for (int i : {0, 1, 2, 3, 4, 20, 21, 22, 23, 24}) r[static_cast<std::size_t>(i)] = 2.0;

@@ -65,7 +65,7 @@ TEST_CASE("Tracker: a walking disc becomes one confirmed dynamic track with its 
   CHECK(t.hits == 30);
 }
 
-TEST_CASE("Tracker: a static disc and a wall; the wall is a line, the disc a static track") {
+TEST_CASE("Tracker: a static disc and a wall, the wall is a line, the disc a static track") {
   tracker::Tracker trk(short_chord_circles());
   tracker::TrackerOutput out;
   for (int k = 0; k <= 10; ++k)

@@ -1,0 +1,32 @@
+#include "bench/json_bounds.hpp"
+
+#include "sim/input_error.hpp"
+#include "sim/limits.hpp"
+
+namespace sidestep::bench {
+
+void check_json_depth(std::string_view text, const std::string& file, long line) {
+  std::size_t depth = 0;
+  bool in_string = false, escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxNestingDepth)
+        throw InputError(describe_input_error(file, static_cast<int>(line), "", "JSON nested deeper than the limit of " +
+                                              std::to_string(kMaxNestingDepth) + " levels"));
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+}
+
+std::string json_brief(const nlohmann::json& v) {
+  return shorten_for_message(v.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+}
+
+}  // namespace sidestep::bench

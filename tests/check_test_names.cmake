@@ -1,0 +1,13 @@
+# cmake -DEXECUTABLES=a,b,... -P check_test_names.cmake: fails if a Catch2 test name holds ';'.
+string(REPLACE "," ";" _exes "${EXECUTABLES}")
+foreach(exe IN LISTS _exes)
+  execute_process(COMMAND "${exe}" --list-test-names-only OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 AND out STREQUAL "")
+    message(FATAL_ERROR "${exe} --list-test-names-only failed (${rc})")
+  endif()
+  string(FIND "${out}" ";" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "${exe}: a test name contains ';' (CTest would split it): ${out}")
+  endif()
+  message(STATUS "${exe}: no ';' in test names")
+endforeach()
