@@ -33,3 +33,7 @@ add_test(NAME tests/names_have_no_semicolon
   COMMAND ${CMAKE_COMMAND} -DEXECUTABLES=$<TARGET_FILE:test_sim>,$<TARGET_FILE:test_tracker>,$<TARGET_FILE:test_planner>,$<TARGET_FILE:test_render>,$<TARGET_FILE:test_bench>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
 add_subdirectory(fuzz)
+
+# The README's tables are generated from results/ (scripts/readme-tables.sh); this fails when
+# a result changed and the README was not regenerated.
+add_test(NAME readme/tables_match_results COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/readme-tables.sh --check)
