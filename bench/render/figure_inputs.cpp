@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/json_bounds.hpp"  // header-only, as the error type below
 #include "sim/input_error.hpp"  // header-only error type; no sim code is linked
 
 namespace sidestep::render {
@@ -26,28 +27,29 @@ struct LineReader {
     throw InputError(describe_input_error(file, static_cast<int>(line), key, message, value));
   }
   const json& at(const json& j, const std::string& key) const {
-    if (!j.is_object()) fail(key, "expected a JSON object around this key", j.dump());
+    if (!j.is_object()) fail(key, "expected a JSON object around this key", bench::json_brief(j));
     const auto it = j.find(key);
     if (it == j.end()) fail(key, "missing field");
     return *it;
   }
   double number(const json& j, const std::string& key) const {
     const json& v = at(j, key);
-    if (!v.is_number()) fail(key, "expected a number", v.dump());
+    if (!v.is_number()) fail(key, "expected a number", bench::json_brief(v));
     const double d = v.get<double>();
-    if (!std::isfinite(d)) fail(key, "expected a finite number", v.dump());
+    if (!std::isfinite(d)) fail(key, "expected a finite number", bench::json_brief(v));
     return d;
   }
   std::string text(const json& j, const std::string& key) const {
     const json& v = at(j, key);
-    if (!v.is_string()) fail(key, "expected a string", v.dump());
+    if (!v.is_string()) fail(key, "expected a string", bench::json_brief(v));
     return v.get<std::string>();
   }
   json parse(const std::string& text) const {
+    bench::check_json_depth(text, file, line);
     try {
       return json::parse(text);
-    } catch (const json::parse_error& e) {
-      fail("", std::string("not a valid JSON line: ") + e.what(),
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for a number overflow
+      fail("", "not a valid JSON line: " + shorten_for_message(e.what()),
            text.substr(0, std::min<std::size_t>(text.size(), 60)));
     }
   }
@@ -85,7 +87,7 @@ TrialRecording read_trial_recording(const std::filesystem::path& file) {
       if (type != "header") r.fail("type", "the first line must be the header", type);
       const auto fmt = j.find("format");
       if (fmt != j.end() && *fmt != "sidestep-record") {
-        r.fail("format", "not a sidestep record", fmt->dump());
+        r.fail("format", "not a sidestep record", bench::json_brief(*fmt));
       }
       if (j.contains("method") && j["method"].is_string()) rec.method = j["method"];
       if (j.contains("scenario") && j["scenario"].is_string()) rec.scenario = j["scenario"];
@@ -106,7 +108,7 @@ TrialRecording read_trial_recording(const std::filesystem::path& file) {
     }
     if (j.contains("agents")) {
       const json& agents = j["agents"];
-      if (!agents.is_array()) r.fail("agents", "expected an array", agents.dump());
+      if (!agents.is_array()) r.fail("agents", "expected an array", bench::json_brief(agents));
       for (const json& a : agents) {
         RecordedAgent ra;
         ra.id = static_cast<std::int64_t>(r.number(a, "id"));
