@@ -6,7 +6,9 @@
 
 #include "bench/junit.hpp"
 #include "bench/summary_writer.hpp"
+#include "sim/bounded_input.hpp"
 #include "sim/input_error.hpp"
+#include "sim/limits.hpp"
 #include "sim/output_error.hpp"
 #include "sim/scenario.hpp"
 
@@ -30,7 +32,9 @@ bool looks_like_file(const std::string& target) {
 /// line marks, and the errors of the block must name its lines.
 YAML::Node experiment_block_of(const fs::path& file) {
   try {
-    return YAML::LoadFile(file.string())["experiment"];
+    const YAML::Node root = YAML::Load(read_file_bounded(file, kMaxDocumentBytes));
+    check_yaml_bounds(root, file.string());
+    return root["experiment"];
   } catch (const YAML::Exception& e) {
     throw InputError(describe_input_error(file.string(), e.mark.line + 1, "experiment", e.msg));
   }

@@ -26,8 +26,11 @@ struct OutputError : std::runtime_error {
 inline void require_writable_dir(const std::filesystem::path& dir, const std::string& flag) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir))
-    throw_output_error(dir, flag, "cannot create the directory" + (ec ? ": " + ec.message() : std::string()));
+  if (!std::filesystem::is_directory(dir)) {
+    std::string message = "cannot create the directory";  // appends only: GCC 12 -Wrestrict
+    if (ec) message.append(": ").append(ec.message());
+    throw_output_error(dir, flag, message);
+  }
   const std::filesystem::path probe = dir / ".sidestep-write-probe";
   const bool ok = static_cast<bool>(std::ofstream(probe, std::ios::binary | std::ios::app));
   std::filesystem::remove(probe, ec);
