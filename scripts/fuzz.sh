@@ -3,9 +3,12 @@
 # under ASan, UBSan and -fsanitize=float-cast-overflow.
 #   scripts/fuzz.sh [--engine libfuzzer|builtin] [--runs N] [--seed S] [TARGET...]
 #       a campaign of N executions per target (default 1000000) from seeds made now: the
-#       regression corpus, scenarios/*.yaml, and small slices of ../shared and results/.
+#       regression corpus, scenarios/*.yaml, and small slices of ../shared (or
+#       $SIDESTEP_SHARED_DIR) and results/.
 #   scripts/fuzz.sh --smoke SECONDS [--engine ...] [TARGET...]
 #       each target for SECONDS on its regression corpus only (what .ci/run runs).
+#   --build DIR: use the builtin-engine targets already built in DIR (e.g. build/, the
+#       Release tree: crashes and hangs only, no sanitizer) instead of building one.
 # Engines: libfuzzer (clang, coverage-guided; installs Debian's clang and libfuzzer-14-dev
 # if missing) builds into build-fuzz/; builtin (tests/fuzz/driver.cpp, seeded mutations, gcc)
 # builds into build-sanitize/, the tree scripts/check-sanitizers.sh uses. Default: libfuzzer
@@ -16,13 +19,14 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitize-env.sh
 
-engine="" runs=1000000 seed=1 smoke="" targets=()
+engine="" runs=1000000 seed=1 smoke="" targets=() build=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --engine) engine=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --smoke) smoke=$2; shift 2 ;;
+    --build) build=$2; engine=builtin; shift 2 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
@@ -36,7 +40,9 @@ if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=cc
 fuzz_targets=()
 for t in "${targets[@]}"; do fuzz_targets+=("fuzz_$t"); done
 bash scripts/install-deps.sh
-if [ "$engine" = libfuzzer ]; then
+if [ -n "$build" ]; then
+  extra=()
+elif [ "$engine" = libfuzzer ]; then
   missing=()
   for p in clang libfuzzer-14-dev; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -64,7 +70,7 @@ mkdir -p "$artifacts"
 
 # Seeds for a campaign, made fresh each time (nothing from ../shared is copied into the repo).
 make_seeds() {
-  local t=$1 dir=$2 shared=../shared/data/real
+  local t=$1 dir=$2 shared=${SIDESTEP_SHARED_DIR:-../shared}/data/real
   cp tests/fuzz/corpus/"$t"/* "$dir"/
   case "$t" in
     scenario)

@@ -197,6 +197,12 @@ void read_map(MapReader m, MapSpec& map) {
   if (m.has("walls")) {
     const YAML::Node walls = m.node("walls");
     if (!walls.IsSequence()) m.source().fail(walls, m.key_path("walls"), "expected a list of polylines");
+    std::size_t points = 0;  // counted before reading any: the whole scenario's bound holds them all
+    for (const auto& line : walls) points += line.IsSequence() ? line.size() : 0;
+    if (points > kMaxScenarioVertices)
+      m.source().fail(walls, m.key_path("walls"), "has " + std::to_string(points) +
+                      " [x, y] points, more than the scenario limit of " + std::to_string(kMaxScenarioVertices),
+                      "");
     for (std::size_t i = 0; i < walls.size(); ++i) {
       const std::string path = m.key_path("walls") + "." + std::to_string(i);
       if (!walls[i].IsSequence() || walls[i].size() < 2)

@@ -134,7 +134,7 @@ TEST_CASE("input_limits: physics rate, robot speed, vertices and solver iteratio
       {"run scenarios/headon.yaml --set physics.rate_hz=1e11", "physics.rate_hz"},
       {"run scenarios/headon.yaml --set robot.max_v=1e-4", "robot.max_v"},
       {"run scenarios/headon.yaml --set physics.velocity_iterations=2000000000", "physics.velocity_iterations"},
-      {"run '" + (dir / "walls.yaml").string() + "'", "points (walls, paths, routes, goals), more than the limit of 10000"},
+      {"run '" + (dir / "walls.yaml").string() + "'", "limit of 10000"},
   });
 }
 
