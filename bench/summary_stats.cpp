@@ -40,12 +40,15 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
   row.condition = first.key.condition;
   row.condition_index = first.condition_index;
   row.condition_value = first.condition_value;
+  row.axes = first.axes;
   Mean ttg, path, clearance, jerk, angvar, intimate, personal, perception, planning, mota;
   for (const TrialRecord* r : group) {
     const TrialResult& t = r->result;
     ++row.trials;
     row.successes += t.outcome == Outcome::success;
     row.collisions += t.outcome == Outcome::collision;
+    row.collisions_passive += t.outcome == Outcome::collision && t.collision_kind == "passive";
+    row.collisions_active += t.outcome == Outcome::collision && t.collision_kind != "passive";
     row.timeouts += t.outcome == Outcome::timeout;
     if (t.outcome == Outcome::success) ttg.add(t.time_to_goal_s);
     path.add(t.path_length_m);
@@ -101,11 +104,12 @@ std::vector<SummaryRow> summarize(std::vector<TrialRecord> records) {
       ++conditions;
       j = k;
     }
-    if (conditions > 1) {
+    if (conditions > 1 && records[i].axes.size() <= 1) {
       SummaryRow overall = aggregate(all);
       overall.condition = "all";
       overall.condition_index = -1;
       overall.condition_value.reset();
+      overall.axes.clear();
       rows.push_back(overall);
     }
     i = block_end;

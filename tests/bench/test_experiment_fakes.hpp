@@ -37,8 +37,17 @@ inline bench::ExperimentSpec fake_spec(long trials) {
   s.scenario_file = "fake.yaml";
   s.trials = trials;
   s.methods = {"proposed", "baseline"};
-  s.sweep = bench::Sweep{"obstacles.0.speed", "speed", "m/s", {0.4, 0.8}, 0};
+  s.sweeps = {bench::Sweep{"obstacles.0.speed", "speed", "m/s", {0.4, 0.8}}};
   s.seed = 7;
+  return s;
+}
+
+/// A grid of three axes, 2 x 2 x 2 = 8 conditions, x 2 methods x `trials`, experiment
+/// "fakegrid": the block's speed axis and two --sweep axes (one of words).
+inline bench::ExperimentSpec fake_grid_spec(long trials) {
+  bench::ExperimentSpec s = fake_spec(trials);
+  s.name = "fakegrid";
+  bench::apply_sweep_flags(s, std::nullopt, {"people.0.behaviour=scripted,social_force", "delays.actuation_s=0,0.2"});
   return s;
 }
 
@@ -54,7 +63,7 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
 inline bench::RunReport run_fake(const bench::ExperimentSpec& spec, const std::filesystem::path& dir,
                                  bench::RunOptions options) {
   options.trial = fake_trial;
-  const std::vector<const sim::Scenario*> scenarios(spec.sweep ? spec.sweep->values.size() : 1, nullptr);
+  const std::vector<const sim::Scenario*> scenarios(bench::condition_count(spec), nullptr);
   return bench::run_experiment(spec, scenarios, dir, options);
 }
 
