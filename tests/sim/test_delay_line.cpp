@@ -46,7 +46,7 @@ TEST_CASE("delay_line jitter varies each delay uniformly within +- jitter_s") {
   CHECK(rng != std::mt19937_64(11));
 }
 
-TEST_CASE("delay_line delivers in order at the due tick; nothing overtakes") {
+TEST_CASE("delay_line delivers in order at the due tick, nothing overtakes") {
   sim::DelayLine<int> line;
   line.push(0, 3, 1);  // due at 3
   line.push(1, 0, 2);  // would be due at 1, but waits behind item 1: due at 3
