@@ -32,6 +32,7 @@ add_subdirectory(tracker)
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(bench)
+include(cmake/SidestepInstall.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -1,7 +1,10 @@
 # bench/: wires sim, tracker and planner into trials, experiments and the CLI.
 sidestep_module(sidestep_render bench/render PkgConfig::OSMESA PNG::PNG Eigen3::Eigen
                 nlohmann_json::nlohmann_json)
-sidestep_module(sidestep_bench_lib bench sidestep_sim sidestep_tracker sidestep_planner sidestep_render
+# bench/params: the params archives (listing, JSON, schema) and the presets.
+sidestep_module(sidestep_params bench/params sidestep_sim sidestep_tracker sidestep_planner
+                nlohmann_json::nlohmann_json)
+sidestep_module(sidestep_bench_lib bench sidestep_params sidestep_sim sidestep_tracker sidestep_planner sidestep_render
                 nlohmann_json::nlohmann_json Threads::Threads)
 get_target_property(_bench_type sidestep_bench_lib TYPE)
 if(_bench_type STREQUAL "INTERFACE_LIBRARY")

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "bench/junit.hpp"
+#include "bench/params/param_set.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/input_error.hpp"
 #include "sim/scenario.hpp"
@@ -62,7 +63,8 @@ PreparedExperiment prepare_experiment(const ExperimentArgs& args, const std::vec
 
   const fs::path file = resolve_scenario_path(args.target);
   const sim::Scenario base = sim::load_scenario(file, args.sets);
-  (void)base;  // loaded for its validation; the block is re-read below for its line numbers
+  resolve_params("paper", base.params, file.string());  // the tracker:/planner: blocks' validation
+  // `base` is loaded for its validation; the experiment block is re-read below for its line numbers
   p.spec = parse_experiment_block(experiment_block_of(file), file, known_methods);
   p.spec.overrides = args.sets;
   if (args.trials) p.spec.trials = *args.trials;

@@ -210,6 +210,7 @@ json spec_to_json(const ExperimentSpec& s) {
   if (s.paper.success_rate) p["success_rate"] = *s.paper.success_rate;
   if (s.paper.margin) p["margin"] = *s.paper.margin;
   j["paper"] = p;
+  if (!s.parameters.is_null()) j["parameters"] = s.parameters;
   return j;
 }
 
@@ -233,6 +234,7 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     s.paper.margin_over = p.at("margin_over").get<std::string>();
     if (p.contains("success_rate")) s.paper.success_rate = p.at("success_rate").get<double>();
     if (p.contains("margin")) s.paper.margin = p.at("margin").get<double>();
+    if (j.contains("parameters")) s.parameters = j.at("parameters");
     return s;
   } catch (const json::exception& e) {
     throw InputError(describe_input_error(file, 0, "experiments", std::string("malformed spec: ") + e.what()));

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "bench/experiment_parameters.hpp"
 #include "bench/seed.hpp"
 #include "sim/input_error.hpp"
 
@@ -94,7 +95,10 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   fs::create_directories(out_dir, ec);
   if (!fs::is_directory(out_dir))
     throw InputError(describe_input_error(out_dir.string(), 0, "--out", "cannot create directory"));
-  write_specs_file(out_dir / "experiment.json", {spec});
+  ExperimentSpec recorded = spec;
+  if (recorded.parameters.is_null())
+    recorded.parameters = parameters_in_effect(spec, scenarios, options.registry ? *options.registry : builtin_stacks());
+  write_specs_file(out_dir / "experiment.json", {recorded});
 
   const std::vector<TrialJob> plan = plan_trials(spec, scenarios, options.shard);
   std::map<TrialKey, const TrialJob*> by_key;

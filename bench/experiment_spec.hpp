@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 namespace sidestep::bench {
@@ -40,6 +41,9 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;              ///< base seed of derive_trial_seed
   PaperFigure paper;
   std::vector<std::string> overrides;  ///< extra --set KEY=VALUE applied to every condition
+  /// Every parameter in effect per method and condition (bench/experiment_parameters.hpp);
+  /// filled when experiment.json is first written, kept through merges. Null: not recorded.
+  nlohmann::ordered_json parameters;
 };
 
 /// One swept point. Without a sweep there is exactly one, with an empty label.

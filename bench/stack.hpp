@@ -8,20 +8,21 @@
 #include <string>
 #include <vector>
 
+#include "planner/params.hpp"
 #include "planner/types.hpp"
+#include "tracker/params.hpp"
 #include "tracker/scan.hpp"
 
 namespace sidestep::bench {
 
-/// What a stack knows when it is built: the known map and the robot.
+/// What a stack knows when it is built: the known map, the robot, and its parameters
+/// (resolved by make_stack_context: the stack's preset, then the scenario's blocks).
 struct StackContext {
   const planner::OccupancyGrid* known_map = nullptr;  ///< the map the global planner uses
-  double robot_radius = 0.177;   ///< [m] Turtlebot-2 footprint
-  double max_v = 0.7;            ///< [m/s]
-  double max_omega = 3.14159;    ///< [rad/s]
-  double max_acc_v = 1.0;        ///< [m/s^2]
-  double max_acc_omega = 2.0;    ///< [rad/s^2]
+  planner::RobotLimits robot;    ///< from the scenario's robot block (sim::RobotSpec)
   double control_period = 0.1;   ///< [s]
+  tracker::TrackerParams tracker;
+  planner::PlannerParams planner;  ///< its robot and teb.control_period are the two above
 };
 
 class Perception {
@@ -50,13 +51,18 @@ struct Stack {
 
 using StackFactory = std::function<Stack(const StackContext&)>;
 
-/// Named stacks. No global state: builtin_stacks() returns a fresh registry holding
-/// `proposed`, `baseline` and `direct`; a user adds theirs with add().
+/// Named stacks, each with the parameter preset it is built with (bench/params/param_set.hpp).
+/// No global state: builtin_stacks() returns a fresh registry holding `proposed`,
+/// `proposed-paper` (proposed with the paper preset), `baseline` and `direct`; a user adds
+/// theirs with add().
 class StackRegistry {
  public:
-  void add(const std::string& name, StackFactory factory) { factories_[name] = std::move(factory); }
+  void add(const std::string& name, StackFactory factory, std::string preset = "experiments") {
+    factories_[name] = {std::move(factory), std::move(preset)};
+  }
   bool contains(const std::string& name) const { return factories_.count(name) != 0; }
-  Stack make(const std::string& name, const StackContext& ctx) const { return factories_.at(name)(ctx); }
+  Stack make(const std::string& name, const StackContext& ctx) const { return factories_.at(name).factory(ctx); }
+  const std::string& preset(const std::string& name) const { return factories_.at(name).preset; }
   std::vector<std::string> names() const {
     std::vector<std::string> out;
     for (const auto& [k, v] : factories_) out.push_back(k);
@@ -64,7 +70,11 @@ class StackRegistry {
   }
 
  private:
-  std::map<std::string, StackFactory> factories_;
+  struct Entry {
+    StackFactory factory;
+    std::string preset;
+  };
+  std::map<std::string, Entry> factories_;
 };
 
 StackRegistry builtin_stacks();

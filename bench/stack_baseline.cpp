@@ -40,11 +40,9 @@ planner::ObstacleSet CostmapConverterPerception::perceive(const Scan& scan) {
 }
 
 Stack make_baseline_stack(const StackContext& ctx) {
-  planner::PlannerParams params;
-  params.teb.control_period = ctx.control_period;
   Stack s;
-  s.perception = std::make_unique<CostmapConverterPerception>(params, ctx.known_map);
-  s.local_planner = std::make_unique<TebLocalPlanner>(params, ctx);
+  s.perception = std::make_unique<CostmapConverterPerception>(ctx.planner, ctx.known_map);
+  s.local_planner = std::make_unique<TebLocalPlanner>(ctx.planner, ctx);
   return s;
 }
 

@@ -18,10 +18,10 @@ planner::LocalPlan DirectPlanner::plan(const planner::RobotState& state, const s
   const planner::Vec2 to_goal = global_path.back() - state.position;
   const double distance = to_goal.norm();
   const double error = std::remainder(std::atan2(to_goal.y(), to_goal.x()) - state.theta, 2.0 * std::numbers::pi);
-  out.command.omega = std::clamp(params_.heading_gain * error, -ctx_.max_omega, ctx_.max_omega);
+  out.command.omega = std::clamp(params_.heading_gain * error, -ctx_.robot.max_omega, ctx_.robot.max_omega);
   out.command.v = std::abs(error) > params_.turn_in_place_error
                       ? 0.0
-                      : std::min(ctx_.max_v, params_.approach_gain * distance);
+                      : std::min(ctx_.robot.max_v, params_.approach_gain * distance);
   // The straight line it will drive, for drawing.
   const double period = ctx_.control_period;
   const planner::Vec2 direction = distance > 0.0 ? planner::Vec2(to_goal / distance) : planner::Vec2::Zero();

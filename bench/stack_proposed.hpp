@@ -42,21 +42,14 @@ class TebLocalPlanner final : public LocalPlanner {
   planner::TebPlanner teb_;
 };
 
-/// The robot limits the planner enforces, from the stack context.
-planner::RobotLimits robot_limits(const StackContext& ctx);
-
-/// The tracker configuration the experiments use: TrackerParams' paper defaults with the
-/// variants the README's "Variants" table names (measured there against the printed forms).
+/// The `experiments` preset's tracker parameters (bench/params/param_set.cpp).
 tracker::TrackerParams experiment_tracker_params();
 
-/// The factory registered as "proposed": tracker (experiment_tracker_params) + TEB.
-Stack make_proposed_stack(const StackContext& ctx);
-
-/// Every tracker stage in its printed form: TrackerParams' defaults with the four "ours"
-/// default choices (growing eq. 4, short-chord circles, circle merging, motion gate) undone.
+/// The `paper` preset's: every tracker stage in its printed form (TrackerParams' defaults).
 tracker::TrackerParams paper_tracker_params();
 
-/// The factory registered as "proposed-paper": paper_tracker_params() + TEB.
-Stack make_proposed_paper_stack(const StackContext& ctx);
+/// The factory registered as "proposed" (experiments preset) and "proposed-paper" (paper
+/// preset): the tracker with ctx.tracker feeding the TEB with ctx.planner.
+Stack make_proposed_stack(const StackContext& ctx);
 
 }  // namespace sidestep::bench

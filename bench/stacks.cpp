@@ -9,7 +9,7 @@ namespace sidestep::bench {
 StackRegistry builtin_stacks() {
   StackRegistry r;
   r.add("proposed", make_proposed_stack);
-  r.add("proposed-paper", make_proposed_paper_stack);
+  r.add("proposed-paper", make_proposed_stack, "paper");
   r.add("baseline", make_baseline_stack);
   r.add("direct", make_direct_stack);
   return r;

@@ -13,6 +13,7 @@
 
 #include "bench/global_path.hpp"
 #include "bench/stack_baseline.hpp"
+#include "bench/stack_context.hpp"
 #include "bench/trial_mot.hpp"
 #include "sim/input_error.hpp"
 #include "sim/world.hpp"
@@ -136,16 +137,9 @@ TrialResult run_trial(const TrialRequest& request) {
   std::mt19937_64 rng(request.seed);
   sim::World world(scenario, rng);
   const planner::OccupancyGrid grid = to_planner_grid(world.known_grid());
-  StackContext ctx;
-  ctx.known_map = &grid;
-  ctx.robot_radius = scenario.robot.radius;
-  ctx.max_v = scenario.robot.max_v;
-  ctx.max_omega = scenario.robot.max_omega;
-  ctx.max_acc_v = scenario.robot.max_acc_v;
-  ctx.max_acc_omega = scenario.robot.max_acc_omega;
-  ctx.control_period = world.control_period();
+  const StackContext ctx = make_stack_context(scenario, registry.preset(request.method), &grid, world.control_period());
   Stack stack = registry.make(request.method, ctx);
-  const planner::GlobalPlannerParams global_params;
+  const planner::GlobalPlannerParams& global_params = ctx.planner.global;
   GlobalPathProvider global_planner(grid, scenario.robot.radius, GlobalPathParams{}, global_params);
   std::vector<Vec2> layer_hits, layer_no_returns;
   const bool score_tracks = stack.perception && stack.perception->tracks_obstacles();

@@ -5,6 +5,10 @@
 /// costmap_2d (ObstacleLayer, Costmap2DROS), costmap_converter (CostmapToPolygonsDBSMCCH),
 /// global_planner / navfn. Facts in ../shared/reference/anchors.md.
 /// A "CHANGED" note marks a value that differs from upstream, with the reason.
+///
+/// Each struct's serialize(a) visits its fields, Drake-Serialize style, so reading, listing
+/// and the schema come from one list: a.field(name, field, unit, range, source) per field,
+/// a.group(name, sub) per nested struct; `range` is an interval ("[0, inf)"), "" for bools.
 #include <numbers>
 
 namespace sidestep::planner {
@@ -17,6 +21,17 @@ struct RobotLimits {
   double max_omega = std::numbers::pi;   ///< [rad/s] TEB max_vel_theta; CHANGED from 0.3: Kobuki max ~pi
   double acc_v = 1.0;                    ///< [m/s^2] TEB acc_lim_x; CHANGED from 0.5: Turtlebot-2 limit
   double acc_omega = 2.0;                ///< [rad/s^2] TEB acc_lim_theta; CHANGED from 0.5: Turtlebot-2 limit
+
+  template <class A>
+  void serialize(A& a) {
+    a.field("radius", radius, "m", "(0, inf)", "TEB footprint_model circular radius");
+    a.field("max_v", max_v, "m/s", "(0, inf)", "TEB max_vel_x; CHANGED from 0.4: Turtlebot-2");
+    a.field("max_v_backwards", max_v_backwards, "m/s", "[0, inf)", "TEB max_vel_x_backwards, upstream 0.2");
+    a.field("max_omega", max_omega, "rad/s", "(0, inf)", "TEB max_vel_theta; CHANGED from 0.3: Kobuki");
+    a.field("acc_v", acc_v, "m/s^2", "(0, inf)", "TEB acc_lim_x; CHANGED from 0.5: Turtlebot-2");
+    a.field("acc_omega", acc_omega, "rad/s^2", "(0, inf)",
+            "TEB acc_lim_theta; CHANGED from 0.5: Turtlebot-2");
+  }
 };
 
 /// A* on the known map (ROS global_planner with use_dijkstra=false, 8-connected).
@@ -46,6 +61,28 @@ struct GlobalPlannerParams {
   double obstacle_range = 2.5;   ///< [m] costmap_2d ObstacleLayer obstacle_range, upstream 2.5: hits farther
                                  ///< are not marked
   double raytrace_range = 3.0;   ///< [m] costmap_2d raytrace_range, upstream 3.0: clearing ray length
+
+  template <class A>
+  void serialize(A& a) {
+    // inflation_radius is not visited: a trial sets it from robot.radius.
+    a.field("clearance_cost_weight", clearance_cost_weight, "1", "[0, inf)",
+            "like costmap_2d inflation cost; 0 = shortest path");
+    a.field("cost_decay_dist", cost_decay_dist, "m", "[0, inf)",
+            "costmap_2d inflation_radius 0.55; CHANGED: doorways stay cheap");
+    a.field("shortcut_clearance", shortcut_clearance, "m", "[0, inf)",
+            "ours: pruned shortcuts keep this beyond the inflation");
+    a.field("smoothing_iterations", smoothing_iterations, "1", "[0, inf)",
+            "ours: Laplacian smoothing passes after pruning");
+    a.field("smoothing_weight", smoothing_weight, "1", "[0, 1]",
+            "ours: per pass, the move toward the neighbours' mean");
+    a.field("waypoint_spacing", waypoint_spacing, "m", "(0, inf)",
+            "ours: output path resampled at this arc-length step");
+    a.field("plan_with_sensed_obstacles", plan_with_sensed_obstacles, "", "",
+            "move_base global costmap ObstacleLayer (planner/obstacle_layer.hpp)");
+    a.field("obstacle_range", obstacle_range, "m", "(0, inf)",
+            "costmap_2d ObstacleLayer obstacle_range, upstream 2.5");
+    a.field("raytrace_range", raytrace_range, "m", "(0, inf)", "costmap_2d raytrace_range, upstream 3.0");
+  }
 };
 
 /// Compact TEB (Rösmann et al.; teb_local_planner names).
@@ -165,6 +202,81 @@ struct TebParams {
                                     ///< velocity smoother does this on the robot); <= 0 disables
   double recovery_omega_fraction = 0.5;  ///< [1] recovery rotates in place at this x max_omega (move_base
                                          ///< rotate recovery); own choice
+
+  template <class A>
+  void serialize(A& a) {
+    // control_period is not visited: a trial sets it from lidar.rate_hz.
+    a.field("dt_ref", dt_ref, "s", "(0, inf)", "teb dt_ref, upstream 0.3");
+    a.field("dt_hysteresis", dt_hysteresis, "s", "[0, inf)", "teb dt_hysteresis, upstream 0.1");
+    a.field("min_samples", min_samples, "1", "[2, inf)", "teb min_samples, upstream 3");
+    a.field("max_samples", max_samples, "1", "[2, inf)",
+            "teb max_samples; CHANGED from 500: bounds per-cycle cost");
+    a.field("max_global_plan_lookahead_dist", max_global_plan_lookahead_dist, "m", "(0, inf)",
+            "teb, upstream cfg 1.0, common configs 3.0");
+    a.field("global_plan_viapoint_sep", global_plan_viapoint_sep, "m", "[-1, inf)",
+            "teb EdgeViaPoint spacing; -1 = off (upstream)");
+    a.field("force_reinit_new_goal_dist", force_reinit_new_goal_dist, "m", "[0, inf)",
+            "teb force_reinit_new_goal_dist, upstream 1.0");
+    a.field("min_obstacle_dist", min_obstacle_dist, "m", "[0, inf)",
+            "teb; CHANGED from 0.5 (point footprint): circular footprint");
+    a.field("narrow_passage_min_dist", narrow_passage_min_dist, "", "",
+            "ours: a passage asks only for the clearance its centre gives");
+    a.field("inflation_dist", inflation_dist, "m", "[0, inf)", "teb inflation_dist, upstream 0.6");
+    a.field("dynamic_obstacle_inflation_dist", dynamic_obstacle_inflation_dist, "m", "[0, inf)",
+            "teb, upstream 0.6");
+    a.field("include_dynamic_obstacles", include_dynamic_obstacles, "", "",
+            "teb; CHANGED from false: the paper predicts circles at c + v t");
+    a.field("dynamic_obstacle_uncertainty_growth", dynamic_obstacle_uncertainty_growth, "m/s", "[0, inf)",
+            "ours: predicted radius grows r + this t; 0 = upstream");
+    a.field("dynamic_obstacle_uncertainty_max", dynamic_obstacle_uncertainty_max, "m", "[0, inf)",
+            "ours: the growth stops at this");
+    a.field("obstacle_association_force_inclusion_factor", obstacle_association_force_inclusion_factor, "1",
+            "[0, inf)",
+            "teb, upstream 1.5");
+    a.field("obstacle_association_cutoff_factor", obstacle_association_cutoff_factor, "1", "[0, inf)",
+            "teb, upstream 5");
+    a.field("no_inner_iterations", no_inner_iterations, "1", "[1, inf)",
+            "teb, upstream 5 (LM iterations per outer loop)");
+    a.field("no_outer_iterations", no_outer_iterations, "1", "[1, inf)", "teb, upstream 4");
+    a.field("penalty_epsilon", penalty_epsilon, "-", "[0, inf)", "teb penalty_epsilon (anchors.md 0.05)");
+    a.field("weight_max_vel_x", weight_max_vel_x, "1", "[0, inf)", "teb, upstream 2");
+    a.field("weight_max_vel_theta", weight_max_vel_theta, "1", "[0, inf)", "teb, upstream 1");
+    a.field("weight_acc_lim_x", weight_acc_lim_x, "1", "[0, inf)", "teb, upstream 1");
+    a.field("weight_acc_lim_theta", weight_acc_lim_theta, "1", "[0, inf)", "teb, upstream 1");
+    a.field("weight_kinematics_nh", weight_kinematics_nh, "1", "[0, inf)", "teb, upstream 1000");
+    a.field("weight_kinematics_forward_drive", weight_kinematics_forward_drive, "1", "[0, inf)",
+            "teb, upstream 1");
+    a.field("weight_optimaltime", weight_optimaltime, "1", "[0, inf)", "teb, upstream 1");
+    a.field("weight_obstacle", weight_obstacle, "1", "[0, inf)", "teb, upstream 50");
+    a.field("weight_inflation", weight_inflation, "1", "[0, inf)", "teb, upstream 0.1");
+    a.field("weight_dynamic_obstacle", weight_dynamic_obstacle, "1", "[0, inf)", "teb, upstream 50");
+    a.field("weight_dynamic_obstacle_inflation", weight_dynamic_obstacle_inflation, "1", "[0, inf)",
+            "teb, upstream 0.1");
+    a.field("weight_viapoint", weight_viapoint, "1", "[0, inf)", "teb, upstream 1");
+    a.field("weight_adapt_factor", weight_adapt_factor, "1", "[1, inf)",
+            "teb: obstacle weights x this per outer loop, upstream 2");
+    a.field("convergence_rel_tol", convergence_rel_tol, "1", "[0, 1)",
+            "ours: inner loop stops when the cost falls by less");
+    a.field("enable_homotopy_class_planning", enable_homotopy_class_planning, "", "", "teb, upstream true");
+    a.field("max_number_classes", max_number_classes, "1", "[1, inf)", "teb, upstream 5");
+    a.field("alternative_outer_iterations", alternative_outer_iterations, "1", "[0, inf)",
+            "ours: outer loops for the other candidates (one thread)");
+    a.field("selection_cost_hysteresis", selection_cost_hysteresis, "1", "(0, inf)",
+            "teb; CHANGED from 1.0: issue 4 asks for hysteresis");
+    a.field("selection_obst_cost_scale", selection_obst_cost_scale, "1", "[0, inf)", "teb, upstream 100");
+    a.field("homotopy_obstacle_max_path_dist", homotopy_obstacle_max_path_dist, "m", "[0, inf)",
+            "ours: obstacles this near the path spawn candidates");
+    a.field("homotopy_max_obstacles", homotopy_max_obstacles, "1", "[0, inf)",
+            "ours: nearest such obstacles considered");
+    a.field("feasibility_check_no_poses", feasibility_check_no_poses, "1", "[0, inf)", "teb, upstream 5");
+    a.field("reject_obstacle_crossing_bands", reject_obstacle_crossing_bands, "", "",
+            "ours: drop bands whose edges cross a tracker segment");
+    a.field("reject_static_map_crossing_bands", reject_static_map_crossing_bands, "", "",
+            "ours: drop bands whose edges enter the known map");
+    a.field("xy_goal_tolerance", xy_goal_tolerance, "m", "[0, inf)", "teb, upstream 0.2");
+    a.field("recovery_omega_fraction", recovery_omega_fraction, "1", "[0, 1]",
+            "ours: recovery rotates at this x max_omega (move_base)");
+  }
 };
 
 /// Rolling local costmap (costmap_2d ObstacleLayer, rolling_window true).
@@ -179,6 +291,17 @@ struct CostmapParams {
   bool use_static_map = true;    ///< StaticLayer in the local costmap: known-map cells in the window stay
                                  ///< lethal, so the converter (and TEB) see the known walls, as in a ROS local
                                  ///< costmap with a static layer; false = obstacle layer only (scan only)
+
+  template <class A>
+  void serialize(A& a) {
+    a.field("width", width, "m", "(0, inf)", "costmap_2d local costmap common config 6 x 6");
+    a.field("height", height, "m", "(0, inf)", "costmap_2d local costmap common config 6 x 6");
+    a.field("resolution", resolution, "m", "(0, inf)", "costmap_2d local-costmap configs 0.05");
+    a.field("obstacle_range", obstacle_range, "m", "(0, inf)", "costmap_2d obstacle_range, upstream 2.5");
+    a.field("raytrace_range", raytrace_range, "m", "(0, inf)", "costmap_2d raytrace_range, upstream 3.0");
+    a.field("inf_is_valid", inf_is_valid, "", "", "costmap_2d ObstacleLayer inf_is_valid, upstream false");
+    a.field("use_static_map", use_static_map, "", "", "costmap_2d StaticLayer in the local costmap");
+  }
 };
 
 /// costmap_converter::CostmapToPolygonsDBSMCCH.
@@ -189,6 +312,18 @@ struct ConverterParams {
   int cluster_max_pts = 30;           ///< [1] clusters are capped at this size, upstream 30
   double convex_hull_min_pt_separation = 0.1;  ///< [m] Douglas-Peucker epsilon of the hull simplification
                                                ///< (upstream simplifyPolygon), upstream 0.1
+
+  template <class A>
+  void serialize(A& a) {
+    a.field("cluster_max_distance", cluster_max_distance, "m", "(0, inf)",
+            "costmap_converter DBSCAN eps, upstream 0.4");
+    a.field("cluster_min_pts", cluster_min_pts, "1", "[1, inf)",
+            "costmap_converter DBSCAN min points, upstream 2");
+    a.field("cluster_max_pts", cluster_max_pts, "1", "[1, inf)",
+            "costmap_converter cluster cap, upstream 30");
+    a.field("convex_hull_min_pt_separation", convex_hull_min_pt_separation, "m", "[0, inf)",
+            "costmap_converter simplifyPolygon epsilon, upstream 0.1");
+  }
 };
 
 /// The planner module's parameters.
@@ -198,6 +333,15 @@ struct PlannerParams {
   TebParams teb;
   CostmapParams costmap;
   ConverterParams converter;
+
+  /// `robot` is not visited: a trial takes the robot's limits from the scenario's robot block.
+  template <class A>
+  void serialize(A& a) {
+    a.group("global", global);
+    a.group("teb", teb);
+    a.group("costmap", costmap);
+    a.group("converter", converter);
+  }
 };
 
 }  // namespace sidestep::planner

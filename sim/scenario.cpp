@@ -2,8 +2,10 @@
 // cross-checks that need the whole scenario (start clear of walls, goals inside the map).
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -141,6 +143,7 @@ class MapReader {
   }
   MapReader child(const std::string& key) { return MapReader(src_, required(key), key_path(key)); }
   YAML::Node node(const std::string& key) { return node_[key]; }
+  const YAML::Node& mapping() const { return node_; }
   /// 1-based line of `key` itself (not of its value), 0 if absent.
   int key_line(const std::string& key) const {
     for (const auto& kv : node_)
@@ -233,15 +236,11 @@ void read_robot(MapReader r, RobotSpec& robot) {
   if (!start.IsSequence() || start.size() != 3) r.source().fail(start, r.key_path("start"), "expected [x, y, theta]");
   robot.start = {r.to_number(start[0], "robot.start.0"), r.to_number(start[1], "robot.start.1"),
                  r.to_number(start[2], "robot.start.2")};
-  robot.radius = r.positive("radius", robot.radius);
-  robot.wheel_separation = r.positive("wheel_separation", robot.wheel_separation);
-  robot.max_v = r.positive("max_v", robot.max_v);
-  robot.max_omega = r.positive("max_omega", robot.max_omega);
-  robot.max_acc_v = r.positive("max_acc_v", robot.max_acc_v);
-  robot.max_acc_omega = r.positive("max_acc_omega", robot.max_acc_omega);
-  robot.pose_noise_xy = r.non_negative("pose_noise_xy", robot.pose_noise_xy);
-  robot.pose_noise_theta = r.non_negative("pose_noise_theta", robot.pose_noise_theta);
-  r.finish();
+  std::vector<ParamValue> values = flatten_params(r.mapping(), "robot");
+  std::erase_if(values, [](const ParamValue& v) { return v.key.starts_with("robot.start"); });
+  ParamReader reader(r.source().file, values, "robot");
+  robot.serialize(reader);
+  reader.finish();
 }
 
 void read_lidar(MapReader l, LidarSpec& lidar) {
@@ -415,6 +414,8 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
     s.people.push_back(person);
   });
   if (top.has("randomization")) read_randomization(top.child("randomization"), s.randomization);
+  for (const char* block : {"tracker", "planner"})
+    if (top.has(block)) std::ranges::move(flatten_params(top.node(block), block), std::back_inserter(s.params));
   if (top.has("experiment")) {
     s.experiment = YAML::Clone(top.node("experiment"));
     s.experiment_line = top.key_line("experiment");

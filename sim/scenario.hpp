@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/param_reader.hpp"
 #include "tracker/scan.hpp"
 
 namespace sidestep::sim {
@@ -40,17 +41,33 @@ struct MapSpec {
   double grid_resolution = 0.05;         ///< `map.grid_resolution` [m] occupancy grid cell side
 };
 
-/// Turtlebot-2 (Kobuki); anchors.md "Hardware the paper used".
+/// Turtlebot-2 (Kobuki); anchors.md "Hardware the paper used". The one copy of the robot's
+/// limits: a trial's planner and global planner take theirs from here (bench/stack_context).
 struct RobotSpec {
   Pose2 start;                    ///< `robot.start: [x, y, theta]` [m, m, rad]
   double radius = 0.177;          ///< `robot.radius` [m] circular footprint
   double wheel_separation = 0.23; ///< `robot.wheel_separation` [m] (recorded; the model is a unicycle)
   double max_v = 0.7;             ///< `robot.max_v` [m/s] Kobuki limit
+  double max_v_backwards = 0.2;   ///< `robot.max_v_backwards` [m/s] the planner's (TEB max_vel_x_backwards)
   double max_omega = std::numbers::pi;  ///< `robot.max_omega` [rad/s]
   double max_acc_v = 1.0;         ///< `robot.max_acc_v` [m/s^2] chosen (Kobuki is about 1)
   double max_acc_omega = 2.0;     ///< `robot.max_acc_omega` [rad/s^2] chosen
   double pose_noise_xy = 0.0;     ///< `robot.pose_noise_xy` [m] sigma of the estimated pose (paper: AMCL)
   double pose_noise_theta = 0.0;  ///< `robot.pose_noise_theta` [rad] sigma
+
+  /// Every field but `start` (scenario geometry, read and checked with the goals).
+  template <class A>
+  void serialize(A& a) {
+    a.field("radius", radius, "m", "(0, inf)", "Turtlebot-2 footprint (anchors.md)");
+    a.field("wheel_separation", wheel_separation, "m", "(0, inf)", "Kobuki; recorded, the model is a unicycle");
+    a.field("max_v", max_v, "m/s", "(0, inf)", "Kobuki limit (paper: 0.7 m/s)");
+    a.field("max_v_backwards", max_v_backwards, "m/s", "[0, inf)", "TEB max_vel_x_backwards, upstream 0.2");
+    a.field("max_omega", max_omega, "rad/s", "(0, inf)", "Kobuki, about pi");
+    a.field("max_acc_v", max_acc_v, "m/s^2", "(0, inf)", "chosen; the Kobuki's is about 1");
+    a.field("max_acc_omega", max_acc_omega, "rad/s^2", "(0, inf)", "chosen");
+    a.field("pose_noise_xy", pose_noise_xy, "m", "[0, inf)", "ours: sigma of the estimated pose (paper: AMCL)");
+    a.field("pose_noise_theta", pose_noise_theta, "rad", "[0, inf)", "ours: sigma of the estimated heading");
+  }
 };
 
 struct GoalSpec {
@@ -150,6 +167,9 @@ struct Scenario {
   RandomizationSpec randomization;            ///< `randomization`
   YAML::Node experiment;         ///< `experiment:` kept verbatim for the experiment runner (null if absent)
   int experiment_line = 0;       ///< its 1-based line, 0 if absent
+  /// The leaves of the `tracker:` and `planner:` blocks (keys "tracker.x.y"), `--set`s
+  /// included; bench/params applies them over a stack's preset and rejects unknown keys.
+  std::vector<ParamValue> params;
 
   int ticks_per_control() const;  ///< physics ticks per 10 Hz control period
 };

@@ -23,3 +23,11 @@ foreach(module sim tracker planner render bench)
       WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endif()
 endforeach()
+
+# The installed libraries from outside: stage an install, build tests/install/consumer with
+# find_package(sidestep) against it and run it.
+find_program(_ccache ccache)
+add_test(NAME install/find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test -DLAUNCHER=${_ccache}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)

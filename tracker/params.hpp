@@ -4,9 +4,19 @@
 /// (eq. (2) centred median, eq. (4) as printed, Algorithm 1's 0.2 |S| test, circles for
 /// blocks under T_N points at the chord midpoint, no circle merging, the 5 / 3 / T_max gates).
 /// "ours" marks a value the paper leaves open, with the reason. The sensible variants the
-/// experiments use are set by bench/stack_proposed.cpp experiment_tracker_params().
+/// experiments use are the `experiments` preset (bench/params/presets.cpp).
+///
+/// Each struct's serialize(a) visits its fields, Drake-Serialize style, so reading, listing
+/// and the schema come from one list: a.field(name, field, unit, range, source) per field,
+/// a.group(name, sub) per nested struct. `range` is an interval ("[0, inf)", "(0, 1]"; ""
+/// for bools and enums); an enum is visited by the names its enum_names() overload gives.
+#include <array>
+#include <utility>
 
 namespace sidestep::tracker {
+
+template <class E, std::size_t N>
+using EnumNames = std::array<std::pair<E, const char*>, N>;
 
 /// Which scans the 3x3 median of eq. (2) reads.
 enum class MedianMode {
@@ -15,24 +25,38 @@ enum class MedianMode {
   spatial,   ///< ours: beams i-1..i+1 of scan t only (moving legs survive; see README)
   off,       ///< no median (range filter only)
 };
+constexpr EnumNames<MedianMode, 4> enum_names(MedianMode) {
+  return {{{MedianMode::centered, "centered"}, {MedianMode::causal, "causal"},
+           {MedianMode::spatial, "spatial"}, {MedianMode::off, "off"}}};
+}
 
 /// Eq. (4), the dynamic amplification factor k beyond T_d.
 enum class SegmentationVariant {
   printed,  ///< k = W R_i R_{i+1} / (100 (R_i + R_{i+1})): shrinks beyond T_d (as printed)
   growing,  ///< k = k_near * mean_range / T_d: grows with range, continuous at T_d (as the text says)
 };
+constexpr EnumNames<SegmentationVariant, 2> enum_names(SegmentationVariant) {
+  return {{{SegmentationVariant::printed, "printed"}, {SegmentationVariant::growing, "growing"}}};
+}
 
 /// How a small block becomes a circle (Section III-A-3).
 enum class CircleVariant {
   chord_midpoint,  ///< the paper: centre = chord midpoint, radius = farthest point from it
   least_squares,   ///< algebraic (Kasa) circle fit, falls back to chord_midpoint when ill-posed
 };
+constexpr EnumNames<CircleVariant, 2> enum_names(CircleVariant) {
+  return {{{CircleVariant::chord_midpoint, "chord_midpoint"}, {CircleVariant::least_squares, "least_squares"}}};
+}
 
 /// Which blocks Algorithm 1 turns into circles.
 enum class CircleRule {
   point_count,           ///< the paper: fewer than T_N points
   point_count_or_chord,  ///< ours: also blocks whose chord |S| < max_circle_chord (a person at 2 m has > T_N points)
 };
+constexpr EnumNames<CircleRule, 2> enum_names(CircleRule) {
+  return {{{CircleRule::point_count, "point_count"},
+           {CircleRule::point_count_or_chord, "point_count_or_chord"}}};
+}
 
 /// When Algorithm 1 stops splitting a block and keeps it as one line.
 enum class SplitCriterion {
@@ -42,6 +66,9 @@ enum class SplitCriterion {
   absolute,        ///< obstacle_detector: a line when D_max < max_split_distance +
                    ///< distance_proportion * range of the farthest point (0.2 m + r * 0.00628)
 };
+constexpr EnumNames<SplitCriterion, 2> enum_names(SplitCriterion) {
+  return {{{SplitCriterion::relative_chord, "relative_chord"}, {SplitCriterion::absolute, "absolute"}}};
+}
 
 /// Coarse association gates (Section III-B-1a).
 enum class GateVariant {
@@ -51,10 +78,18 @@ enum class GateVariant {
   mahalanobis,  ///< the paper's thresholds AND the innovation's squared Mahalanobis distance
                 ///< under the Kalman prediction, e^T (P_xy + R_xy)^-1 e, is <= innovation_gate
 };
+constexpr EnumNames<GateVariant, 3> enum_names(GateVariant) {
+  return {{{GateVariant::paper, "paper"}, {GateVariant::motion_gate, "motion_gate"},
+           {GateVariant::mahalanobis, "mahalanobis"}}};
+}
 
 struct TrackerParams {
   struct Preprocess {
     MedianMode median_mode = MedianMode::centered;  ///< eq. (2); centered is the paper's
+    template <class A>
+    void serialize(A& a) {
+      a.field("median_mode", median_mode, "", "", "eq. (2): which scans the 3x3 median reads");
+    }
   } preprocess;
 
   struct Segmentation {
@@ -66,6 +101,14 @@ struct TrackerParams {
     /// [points] ours: smaller blocks are dropped as noise (2 returns cannot tell a leg from
     /// speckle; a 0.12 m leg at 7 m still gives 3 beams at 0.35 deg)
     int min_block_points = 3;
+    template <class A>
+    void serialize(A& a) {
+      a.field("robot_width", robot_width, "m", "(0, inf)", "eq. (3)-(5) W: Turtlebot-2 width (paper IV)");
+      a.field("t_d", t_d, "m", "(0, inf)", "eq. (4) T_d");
+      a.field("k_near", k_near, "-", "(0, inf)", "eq. (4): k for mean range <= T_d");
+      a.field("variant", variant, "", "", "eq. (4) as printed; growing: as the text of III-A-2 says");
+      a.field("min_block_points", min_block_points, "points", "[1, inf)", "ours: smaller blocks are noise");
+    }
   } segmentation;
 
   struct Classification {
@@ -92,6 +135,29 @@ struct TrackerParams {
     /// are more than W apart gives two blocks). 0 (the paper: no merging) turns it off; the
     /// experiments use 0.45 (ours; obstacle_detector also merges overlapping circles)
     double circle_merge_distance = 0.0;
+    template <class A>
+    void serialize(A& a) {
+      a.field("t_n", t_n, "points", "[1, inf)", "Algorithm 1 T_N");
+      a.field("split_ratio", split_ratio, "-", "(0, inf)",
+              "Algorithm 1: a line when D_max < split_ratio |S|");
+      a.field("split_criterion", split_criterion, "", "",
+              "Algorithm 1's split test; absolute: obstacle_detector");
+      a.field("max_split_distance", max_split_distance, "m", "[0, inf)",
+              "obstacle_detector max_split_distance");
+      a.field("distance_proportion", distance_proportion, "m/m", "[0, inf)",
+              "obstacle_detector distance_proportion");
+      a.field("t_io", t_io, "-", "(0, inf)", "Algorithm 2 T_io; ours: convex when inside > outside");
+      a.field("safety_margin", safety_margin, "m", "[0, inf)",
+              "III-A-3 margin; obstacle_detector radius_enlargement");
+      a.field("circle_variant", circle_variant, "", "", "III-A-3: how a small block becomes a circle");
+      a.field("circle_rule", circle_rule, "", "", "Algorithm 1: which blocks become circles");
+      a.field("max_circle_chord", max_circle_chord, "m", "(0, inf)",
+              "ours (point_count_or_chord): a person side on");
+      a.field("max_fit_radius", max_fit_radius, "m", "(0, inf)",
+              "ours: larger fits fall back; obstacle_detector 0.6");
+      a.field("circle_merge_distance", circle_merge_distance, "m", "[0, inf)",
+              "ours: closer circles merge; 0 = paper");
+    }
   } classification;
 
   struct Background {
@@ -100,6 +166,12 @@ struct TrackerParams {
     double tolerance = 0.1;
     /// [-] ours: a circle is background when at least this share of its points is on structure
     double min_fraction = 0.5;
+    template <class A>
+    void serialize(A& a) {
+      a.field("tolerance", tolerance, "m", "[0, inf)",
+              "ours: two 0.05 m cells (map quantisation + lidar noise)");
+      a.field("min_fraction", min_fraction, "-", "[0, 1]", "ours: share of a circle's points on structure");
+    }
   } background;
 
   struct Association {
@@ -113,6 +185,17 @@ struct TrackerParams {
     double gate_slack = 0.3;  ///< [m] ours (motion_gate): detection noise + leg swing allowance
     /// [-] ours (mahalanobis): chi-square quantile for 2 degrees of freedom at 99 %
     double innovation_gate = 9.21;
+    template <class A>
+    void serialize(A& a) {
+      a.field("position_threshold", position_threshold, "m", "(0, inf)", "III-B-1a position gate (5)");
+      a.field("radius_threshold", radius_threshold, "m", "(0, inf)", "III-B-1a radius gate (3)");
+      a.field("t_max", t_max, "m", "(0, inf)", "III-B-1a T_max");
+      a.field("gate", gate, "", "", "III-B-1a gates; motion_gate and mahalanobis are ours");
+      a.field("max_speed", max_speed, "m/s", "(0, inf)", "ours (motion_gate): a jogger");
+      a.field("gate_slack", gate_slack, "m", "[0, inf)", "ours (motion_gate): detection noise + leg swing");
+      a.field("innovation_gate", innovation_gate, "-", "(0, inf)",
+              "ours (mahalanobis): chi-square 2 dof, 99 %");
+    }
   } association;
 
   struct Kalman {
@@ -122,6 +205,16 @@ struct TrackerParams {
     double radius_std = 0.05;       ///< [m] ours: std of v for r
     double initial_speed_std = 1.0; ///< [m/s] ours: std of the first velocity (walking speed)
     double initial_radius_rate_std = 0.1;  ///< [m/s] ours
+    template <class A>
+    void serialize(A& a) {
+      a.field("accel_std", accel_std, "m/s^2", "(0, inf)", "ours: eq. (7)/(12) process noise of x, y");
+      a.field("radius_rate_std", radius_rate_std, "m/s^2", "(0, inf)", "ours: process noise of r");
+      a.field("position_std", position_std, "m", "(0, inf)", "ours: eq. (10)/(12) measurement noise of x, y");
+      a.field("radius_std", radius_std, "m", "(0, inf)", "ours: measurement noise of r");
+      a.field("initial_speed_std", initial_speed_std, "m/s", "(0, inf)",
+              "ours: first velocity (walking speed)");
+      a.field("initial_radius_rate_std", initial_radius_rate_std, "m/s", "(0, inf)", "ours");
+    }
   } kalman;
 
   struct Management {
@@ -129,7 +222,26 @@ struct TrackerParams {
     double deletion_time = 1.0;  ///< [s] ours: coast this long unmatched, then die (obstacle_detector: 2.0, ghosts walk too far)
     double dynamic_speed = 0.3;  ///< [m/s] ours: speed gate, static -> dynamic above (KF speed noise of a still object ~0.1)
     double static_speed = 0.15;  ///< [m/s] ours: dynamic -> static below (hysteresis)
+    template <class A>
+    void serialize(A& a) {
+      a.field("confirmation_count", confirmation_count, "scans", "[1, inf)",
+              "ours: III-B \"more than predefined times\"");
+      a.field("deletion_time", deletion_time, "s", "(0, inf)", "ours: coast this long, then die");
+      a.field("dynamic_speed", dynamic_speed, "m/s", "[0, inf)", "ours: static -> dynamic above");
+      a.field("static_speed", static_speed, "m/s", "[0, inf)", "ours: dynamic -> static below (hysteresis)");
+    }
   } management;
+
+  template <class A>
+  void serialize(A& a) {
+    a.group("preprocess", preprocess);
+    a.group("segmentation", segmentation);
+    a.group("classification", classification);
+    a.group("background", background);
+    a.group("association", association);
+    a.group("kalman", kalman);
+    a.group("management", management);
+  }
 };
 
 }  // namespace sidestep::tracker

@@ -25,7 +25,7 @@ namespace {
 /// add_run_options(), and its use in run_one().
 struct RunOptions {
   std::string scenario;
-  std::string method = "direct";
+  std::string method = "proposed";
   std::uint64_t seed = 1;
   std::vector<std::string> sets;
   std::string record;
@@ -43,7 +43,9 @@ void add_run_options(CLI::App& cmd, RunOptions& o) {
   for (const auto& n : bench::builtin_stacks().names()) names += (names.empty() ? "" : ", ") + n;
   cmd.add_option("--method", o.method, "navigation stack: " + names)->capture_default_str();
   cmd.add_option("--seed", o.seed, "seed of the trial's one std::mt19937_64")->capture_default_str();
-  cmd.add_option("--set", o.sets, "override a scenario key, e.g. --set obstacles.0.speed=1.2 (repeatable)")
+  cmd.add_option("--set", o.sets,
+                 "override a scenario key, e.g. --set obstacles.0.speed=1.2 or "
+                 "--set planner.teb.min_obstacle_dist=0.3 (repeatable; see sidestep params)")
       ->take_all()
       ->allow_extra_args(false);
   cmd.add_option("--record", o.record, "write every control tick (pose, scan, ground truth) as JSON Lines");

@@ -8,5 +8,6 @@ namespace sidestep::cli {
 void register_run_command(CLI::App& app, int& exit_code);
 void register_track_command(CLI::App& app, int& exit_code);
 void register_experiment_commands(CLI::App& app, int& exit_code);  // experiment, merge, reproduce
+void register_params_commands(CLI::App& app, int& exit_code);      // params, schema
 
 }  // namespace sidestep::cli

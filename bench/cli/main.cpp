@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   sidestep::cli::register_run_command(app, exit_code);
   sidestep::cli::register_track_command(app, exit_code);
   sidestep::cli::register_experiment_commands(app, exit_code);
+  sidestep::cli::register_params_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
