@@ -12,8 +12,7 @@ foreach(_lib tracker planner sim)
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
 install(TARGETS ${_sidestep_libs} EXPORT sidestepTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sidestep)
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 set(_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/sidestep)
 install(EXPORT sidestepTargets NAMESPACE sidestep:: DESTINATION ${_cmake_dir})
 configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/sidestepConfig.cmake.in

@@ -1,10 +1,12 @@
-// Tracks one post in a synthetic scan and plans past it: exits 0 when the tracker finds the
-// post's circle and the TEB returns an ok plan that moves toward the goal.
+// Tracks one post in a synthetic scan, plans past it and reads a scenario: exits 0 when the
+// tracker finds the post's circle, the TEB returns an ok plan that moves toward the goal and
+// the scenario's --set lands.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
 #include "planner/teb_planner.hpp"
+#include "sim/scenario.hpp"
 #include "tracker/tracker.hpp"
 
 int main() {
@@ -29,7 +31,11 @@ int main() {
   planner::TebPlanner teb;
   planner::RobotState state;
   const planner::LocalPlan plan = teb.plan(state, {planner::Vec2(0, 0), planner::Vec2(3, 0)}, {});
-  std::printf("circles %zu, plan status %d, v %.3f\n", out.circles.size(), static_cast<int>(plan.status),
-              plan.command.v);
-  return out.circles.size() == 1 && plan.status == planner::PlanStatus::ok && plan.command.v > 0.0 ? 0 : 1;
+  const sim::Scenario s = sim::parse_scenario(
+      "map: {bounds: {min: [-5, -5], max: [5, 5]}}\nrobot: {start: [0, 0, 0]}\ngoals: {points: [[3, 0]]}\n",
+      "consumer.yaml", {"robot.max_v=0.5"});
+  std::printf("circles %zu, plan status %d, v %.3f, robot.max_v %.1f\n", out.circles.size(),
+              static_cast<int>(plan.status), plan.command.v, s.robot.max_v);
+  const bool ok = out.circles.size() == 1 && plan.status == planner::PlanStatus::ok && plan.command.v > 0.0;
+  return ok && s.robot.max_v == 0.5 ? 0 : 1;
 }
