@@ -7,11 +7,14 @@
 #                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
 #   results/frame_headon.png                          one rendered frame of a head-on trial
+#   docs/parameters.md                                sidestep params (every parameter)
 # Needs ../shared for the real-data part (skipped with a message when absent).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 B=build/sidestep
+
+$B params --preset experiments --format md > docs/parameters.md
 
 $B reproduce --out results
 

@@ -39,6 +39,17 @@ std::string default_text(const ListedField& l) {
 
 std::string markdown(const std::string& preset, const std::vector<ListedField>& fields) {
   std::ostringstream out;
+  out << "# Parameters\n\n"
+      << "Made by `build/sidestep params --preset " << preset << " --format md > docs/parameters.md`; regenerate, do not edit.\n\n"
+      << "Every field of the robot (`robot:`), tracker (`tracker:`) and planner (`planner:`) blocks of a\n"
+      << "scenario. A trial's values, later wins: the stack's preset (`proposed`, `baseline`, `direct`:\n"
+      << "experiments; `proposed-paper`: paper), then the scenario's `tracker:`/`planner:` blocks, then\n"
+      << "`--set KEY=VALUE` and an experiment's sweep (both edit the scenario before it is read). The\n"
+      << "`robot:` block is the one copy of the robot's limits; the planner takes them from it.\n"
+      << "`sidestep params --format yaml` writes the same list as a scenario fragment.\n\n"
+      << "Presets:\n";
+  for (const Preset& p : presets()) out << "- `" << p.name << "`: " << p.summary << "\n";
+  out << "\nValues in bold differ from the default (a default-constructed struct).\n\n";
   out << "| key | value (" << preset << ") | default | unit | allowed | source |\n";
   out << "|---|---|---|---|---|---|\n";
   for (const ListedField& l : fields) {

@@ -2,36 +2,20 @@
 // tenths of a second each): exit codes 0 / 2 / 3, outputs, JUnit, resume and merge.
 #include <catch2/catch.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "bench/experiment_record.hpp"
+#include "tests/bench/cli_runner.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;
+using sidestep::testing::read_text;
+using sidestep::testing::run_cli;
 using sidestep::testing::scratch_dir;
 namespace fs = std::filesystem;
 
 namespace {
-
-const fs::path kBinary = fs::path(SIDESTEP_BINARY_DIR) / "sidestep";
-
-/// Runs `build/sidestep ARGS` with stdout and stderr to DIR/log.txt; returns the exit code.
-int run_cli(const std::string& args, const fs::path& log_dir) {
-  REQUIRE(fs::is_regular_file(kBinary));  // the sidestep target is built with the tests
-  const std::string cmd = "cd '" + std::string(SIDESTEP_SOURCE_DIR) + "' && '" + kBinary.string() + "' " + args +
-                          " >'" + (log_dir / "log.txt").string() + "' 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 /// A short real experiment: direct stack, head-on at two speeds.
 const std::string kShort = "experiment headon --methods direct --trials 2 --speeds 0.4,1.2";

@@ -228,3 +228,11 @@ TEST_CASE("params: the listing names every field with value, default, unit and s
   for (std::size_t i = 0; i < want.size(); ++i) CHECK(round[i].value == want[i].value);
   CHECK_THROWS_AS(bench::params_listing("experiments", "xml"), InputError);
 }
+
+TEST_CASE("params: docs/parameters.md is the current listing") {
+  // Regenerate with: build/sidestep params --preset experiments --format md > docs/parameters.md
+  std::ifstream in(std::string(SIDESTEP_SOURCE_DIR) + "/docs/parameters.md");
+  REQUIRE(in);
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  CHECK(file == bench::params_listing("experiments", "md"));
+}
