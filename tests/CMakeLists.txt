@@ -31,3 +31,7 @@ add_test(NAME install/find_package_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
                  -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test -DLAUNCHER=${_ccache}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+
+# The README's tables are generated from results/ (scripts/readme-tables.sh); this fails when
+# a result changed and the README was not regenerated.
+add_test(NAME readme/tables_match_results COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/readme-tables.sh --check)
