@@ -67,7 +67,7 @@ ParamSet preset_params(const std::string& name, const std::string& where) {
     std::vector<sim::ParamValue> values;
     for (const PresetValue& v : p.values) values.push_back({v.key, v.value, true, 0});
     ParamSet set;
-    sim::ParamReader reader(std::string("preset ") + p.name, values);
+    sim::ParamReader reader(std::string("preset ").append(p.name), values);
     set.serialize(reader);
     reader.finish();
     return set;
