@@ -75,7 +75,7 @@ Interval parse_interval(const std::string& text) {
 }
 
 ParamReader::ParamReader(std::string file, const std::vector<ParamValue>& values, std::string prefix)
-    : file_(std::move(file)), values_(values), prefix_(std::move(prefix)) {}
+    : KeyedArchive(std::move(prefix)), file_(std::move(file)), values_(values) {}
 
 const ParamValue* ParamReader::take(const std::string& key) {
   for (const ParamValue& v : values_) {
@@ -97,7 +97,7 @@ void ParamReader::check_range(const ParamValue& v, double value, const char* ran
 }
 
 void ParamReader::finish() const {
-  const std::string inside = prefix_.empty() ? "" : prefix_ + ".";
+  const std::string inside = prefix().empty() ? "" : prefix() + ".";
   for (const ParamValue& v : values_)
     if (taken_.count(v.key) == 0 && v.key.compare(0, inside.size(), inside) == 0) {
       ParamValue named = v;  // like the scenario reader, an unknown key's value is its name

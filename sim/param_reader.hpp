@@ -35,20 +35,35 @@ struct Interval {
 /// "inf"/"-inf" allowed. Throws std::invalid_argument for malformed text (a visitor's bug).
 Interval parse_interval(const std::string& text);
 
-/// The archive that sets each visited field from `values`: absent keys keep the struct's
-/// value; wrong types, out-of-range numbers and unknown enum names throw InputError naming
-/// `file`, line, key and value. finish() rejects the values no field took.
-class ParamReader {
+/// What every archive shares: group() visits a nested struct under "prefix.name", key()
+/// gives a field's dotted key. Derived is the archive (CRTP).
+template <class Derived>
+class KeyedArchive {
  public:
-  ParamReader(std::string file, const std::vector<ParamValue>& values, std::string prefix = "");
+  explicit KeyedArchive(std::string prefix = "") : prefix_(std::move(prefix)) {}
 
   template <class S>
   void group(const char* name, S& sub) {
     const std::string saved = prefix_;
     prefix_ = key(name);
-    sub.serialize(*this);
+    sub.serialize(static_cast<Derived&>(*this));
     prefix_ = saved;
   }
+
+ protected:
+  std::string key(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
+  const std::string& prefix() const { return prefix_; }
+
+ private:
+  std::string prefix_;
+};
+
+/// The archive that sets each visited field from `values`: absent keys keep the struct's
+/// value; wrong types, out-of-range numbers and unknown enum names throw InputError naming
+/// `file`, line, key and value. finish() rejects the values no field took.
+class ParamReader : public KeyedArchive<ParamReader> {
+ public:
+  ParamReader(std::string file, const std::vector<ParamValue>& values, std::string prefix = "");
 
   template <class T>
   void field(const char* name, T& ref, const char* /*unit*/, const char* range, const char* /*source*/) {
@@ -63,7 +78,7 @@ class ParamReader {
           ref = value;
           return;
         }
-        list += (list.empty() ? "" : "|") + std::string(word);
+        list.append(list.empty() ? "" : "|").append(word);
       }
       fail(*v, "expected one of " + list);
     } else if constexpr (std::is_integral_v<T>) {
@@ -78,7 +93,6 @@ class ParamReader {
   void finish() const;
 
  private:
-  std::string key(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
   const ParamValue* take(const std::string& key);
   [[noreturn]] void fail(const ParamValue& v, const std::string& message) const;
   void check_range(const ParamValue& v, double value, const char* range) const;
@@ -96,7 +110,6 @@ class ParamReader {
 
   std::string file_;
   const std::vector<ParamValue>& values_;
-  std::string prefix_;
   std::set<std::string> taken_;
 };
 

@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "sim/param_reader.hpp"
+
 namespace sidestep::bench {
 
 struct FieldInfo {
@@ -23,17 +25,9 @@ struct FieldInfo {
 /// The value as `--set` and the YAML listing write it ("0.3", "true", "least_squares").
 std::string value_text(const FieldInfo& f);
 
-class FieldCollector {
+class FieldCollector : public sim::KeyedArchive<FieldCollector> {
  public:
-  explicit FieldCollector(std::string prefix = "") : prefix_(std::move(prefix)) {}
-
-  template <class S>
-  void group(const char* name, S& sub) {
-    const std::string saved = prefix_;
-    prefix_ = key(name);
-    sub.serialize(*this);
-    prefix_ = saved;
-  }
+  explicit FieldCollector(std::string prefix = "") : KeyedArchive(std::move(prefix)) {}
 
   template <class T>
   void field(const char* name, T& ref, const char* unit, const char* range, const char* source) {
@@ -59,8 +53,6 @@ class FieldCollector {
   std::vector<FieldInfo> take() { return std::move(fields_); }
 
  private:
-  std::string key(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
-  std::string prefix_;
   std::vector<FieldInfo> fields_;
 };
 

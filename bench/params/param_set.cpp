@@ -73,7 +73,7 @@ ParamSet preset_params(const std::string& name, const std::string& where) {
     return set;
   }
   std::string known;
-  for (const auto& n : preset_names()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : preset_names()) known.append(known.empty() ? "" : ", ").append(n);
   throw InputError(describe_input_error("command line", 0, where, "unknown preset; known: " + known, name));
 }
 
