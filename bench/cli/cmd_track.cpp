@@ -9,6 +9,7 @@
 #include <string>
 
 #include "bench/cli/commands.hpp"
+#include "bench/params/param_set.hpp"
 #include "bench/replay.hpp"
 #include "bench/stack_proposed.hpp"
 #include "sim/input_error.hpp"
@@ -23,6 +24,7 @@ struct TrackArgs {
   std::string meta, odom, gt, out;
   std::string preset = "experiments";
   std::string circle, segmentation, median;  // empty: the preset's
+  std::vector<std::string> sets;             // --set tracker.KEY=VALUE, after the flags above
   std::string score = "dynamic";
   std::string background = "none";
 };
@@ -51,9 +53,7 @@ int run_track(const TrackArgs& a) {
   namespace fs = std::filesystem;
   using bench::ReplayFormat;
   bench::ReplayOptions opt;
-  opt.params = pick<bool>("--preset", a.preset, {{"experiments", true}, {"paper", false}})
-                   ? bench::experiment_tracker_params()
-                   : bench::paper_tracker_params();
+  opt.params = bench::preset_params(a.preset, "--preset").tracker;
   if (!a.circle.empty())
     opt.params.classification.circle_variant = pick<tracker::CircleVariant>(
         "--circle", a.circle, {{"chord", tracker::CircleVariant::chord_midpoint}, {"lsq", tracker::CircleVariant::least_squares}});
@@ -66,6 +66,7 @@ int run_track(const TrackArgs& a) {
         "--median", a.median,
         {{"centered", tracker::MedianMode::centered}, {"causal", tracker::MedianMode::causal},
          {"spatial", tracker::MedianMode::spatial}, {"off", tracker::MedianMode::off}});
+  opt.params = bench::with_tracker_sets(opt.params, a.sets);
   opt.scored = pick<bench::ScoredTracks>("--score", a.score,
                                          {{"dynamic", bench::ScoredTracks::dynamic}, {"confirmed", bench::ScoredTracks::confirmed}});
 
@@ -147,6 +148,8 @@ void register_track_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--circle", args->circle, "chord (paper) | lsq (least-squares fit; experiments)");
   cmd->add_option("--segmentation", args->segmentation, "growing (experiments) | printed (eq. 4 as printed; paper)");
   cmd->add_option("--median", args->median, "centered (paper and experiments) | causal | spatial | off");
+  cmd->add_option("--set", args->sets, "a tracker parameter, e.g. --set tracker.kalman.accel_std=0.8 (repeatable; "
+                                       "sidestep params lists them)");
   cmd->add_option("--score", args->score, "dynamic (default) | confirmed: which tracks are hypotheses");
   cmd->add_option("--background", args->background,
                   "none (default) | self: background map built from the log (cells hit in >= 15 scans)");

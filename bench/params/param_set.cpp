@@ -86,4 +86,18 @@ ParamSet resolve_params(const std::string& preset, const std::vector<sim::ParamV
   return set;
 }
 
+tracker::TrackerParams with_tracker_sets(tracker::TrackerParams params, const std::vector<std::string>& sets) {
+  std::vector<sim::ParamValue> values;
+  for (const std::string& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || s.rfind("tracker.", 0) != 0)
+      throw InputError(describe_input_error("command line", 0, "--set", "expects tracker.KEY=VALUE", s));
+    values.push_back({s.substr(0, eq), s.substr(eq + 1), true, 0});
+  }
+  sim::ParamReader reader("command line", values, "tracker");
+  params.serialize(reader);
+  reader.finish();
+  return params;
+}
+
 }  // namespace sidestep::bench

@@ -51,4 +51,9 @@ ParamSet preset_params(const std::string& name, const std::string& where = "pres
 ParamSet resolve_params(const std::string& preset, const std::vector<sim::ParamValue>& values,
                         const std::string& file);
 
+/// `--set tracker.KEY=VALUE` assignments over `params` (sidestep track). Throws InputError
+/// for a malformed assignment, a key outside `tracker.`, an unknown key, a wrong type or an
+/// out-of-range value, naming the assignment.
+tracker::TrackerParams with_tracker_sets(tracker::TrackerParams params, const std::vector<std::string>& sets);
+
 }  // namespace sidestep::bench

@@ -236,3 +236,15 @@ TEST_CASE("params: docs/parameters.md is the current listing") {
   const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   CHECK(file == bench::params_listing("experiments", "md"));
 }
+
+TEST_CASE("params: with_tracker_sets (sidestep track --set) sets tracker fields only") {
+  const tracker::TrackerParams p =
+      bench::with_tracker_sets(bench::preset_params("paper").tracker,
+                               {"tracker.kalman.accel_std=0.8", "tracker.preprocess.median_mode=causal"});
+  CHECK(p.kalman.accel_std == 0.8);
+  CHECK(p.preprocess.median_mode == tracker::MedianMode::causal);
+  CHECK(p.classification.safety_margin == 0.25);  // untouched: the paper preset's
+  CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"planner.teb.dt_ref=0.2"}), Catch::Contains("tracker.KEY=VALUE"));
+  CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"tracker.kalman.acel_std=1"}), Catch::Contains("unknown key"));
+  CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"tracker.kalman.accel_std=0"}), Catch::Contains("out of range"));
+}
