@@ -15,7 +15,7 @@ nlohmann::ordered_json parameters_in_effect(const ExperimentSpec& spec, const st
       const auto index = static_cast<std::size_t>(c.index);
       if (index >= scenarios.size() || scenarios[index] == nullptr) continue;
       const sim::Scenario& s = *scenarios[index];
-      std::vector<FieldInfo> fields = field_list(s.robot, "robot");
+      std::vector<FieldInfo> fields = scenario_fields(s);
       for (FieldInfo& f : field_list(resolve_params(registry.preset(method), s.params, s.file.string())))
         fields.push_back(std::move(f));
       out.push_back({{"method", method},

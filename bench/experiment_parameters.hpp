@@ -1,7 +1,7 @@
 #pragma once
 /// The parameters in effect for each method and condition of an experiment, as
-/// experiment.json records them: [{"method", "condition", "values": {"robot": ..,
-/// "tracker": .., "planner": ..}}]. Methods the registry does not hold, and conditions
+/// experiment.json records them: [{"method", "preset", "condition", "values": {"robot": ..,
+/// "delays": .., "social_force": .., "tracker": .., "planner": ..}}]. Methods the registry does not hold, and conditions
 /// without a scenario (tests), are left out.
 #include <nlohmann/json.hpp>
 

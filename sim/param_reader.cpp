@@ -93,7 +93,14 @@ void ParamReader::fail(const ParamValue& v, const std::string& message) const {
 
 void ParamReader::check_range(const ParamValue& v, double value, const char* range) const {
   if (!std::isfinite(value)) fail(v, "must be finite (NaN/inf given)");
-  if (!parse_interval(range).contains(value)) fail(v, std::string("out of range ") + range);
+  const Interval r = parse_interval(range);
+  if (r.contains(value)) return;
+  const std::string text = range;
+  if (!std::isinf(r.hi)) fail(v, "out of range " + text);
+  // Bounded below only: the scenario reader's words.
+  const std::string lo = text.substr(1, text.find(',') - 1);
+  if (r.lo == 0.0) fail(v, r.lo_open ? "must be positive" : "must not be negative");
+  fail(v, std::string(r.lo_open ? "must be above " : "must be at least ").append(lo));
 }
 
 void ParamReader::finish() const {

@@ -51,7 +51,9 @@ class KeyedArchive {
   }
 
  protected:
-  std::string key(const char* name) const { return prefix_.empty() ? name : prefix_ + "." + name; }
+  std::string key(const char* name) const {  // appends only: GCC 12 warns falsely (-Wrestrict) on operator+
+    return prefix_.empty() ? std::string(name) : std::string(prefix_).append(".").append(name);
+  }
   const std::string& prefix() const { return prefix_; }
 
  private:

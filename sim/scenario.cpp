@@ -144,6 +144,7 @@ class MapReader {
   MapReader child(const std::string& key) { return MapReader(src_, required(key), key_path(key)); }
   YAML::Node node(const std::string& key) { return node_[key]; }
   const YAML::Node& mapping() const { return node_; }
+  const std::string& path() const { return path_; }
   /// 1-based line of `key` itself (not of its value), 0 if absent.
   int key_line(const std::string& key) const {
     for (const auto& kv : node_)
@@ -184,6 +185,24 @@ class MapReader {
   std::set<std::string> used_;
 };
 
+/// A block read through its visitor (sim/param_reader.hpp): strict keys, types and ranges.
+template <class Spec>
+void read_visited(const MapReader& m, Spec& spec) {
+  const std::vector<ParamValue> values = flatten_params(m.mapping(), m.path());
+  ParamReader reader(m.source().file, values, m.path());
+  spec.serialize(reader);
+  reader.finish();
+}
+
+MotionSpec read_motion(const MapReader& m) {
+  MotionSpec motion;
+  read_visited(m, motion);
+  if (motion.turn_max >= 0.5 * std::numbers::pi)
+    m.source().fail(m.mapping()["turn_max"], m.key_path("turn_max"),
+                    "must be below pi/2 (the mover keeps heading along its route)");
+  return motion;
+}
+
 RouteSpec read_route(MapReader& r, const std::string& points_key, double default_speed) {
   RouteSpec route;
   route.points = r.points(points_key, 1);
@@ -191,6 +210,7 @@ RouteSpec read_route(MapReader& r, const std::string& points_key, double default
   route.at_end = r.word("at_end", "stop", {"stop", "loop"}) == "loop" ? PathEnd::loop : PathEnd::stop;
   route.start_delay_s = r.non_negative("start_delay_s", 0.0);
   route.trigger_distance = r.non_negative("trigger_distance", 0.0);
+  if (r.has("motion")) route.motion = read_motion(r.child("motion"));
   return route;
 }
 
@@ -236,9 +256,9 @@ void read_robot(MapReader r, RobotSpec& robot) {
   if (!start.IsSequence() || start.size() != 3) r.source().fail(start, r.key_path("start"), "expected [x, y, theta]");
   robot.start = {r.to_number(start[0], "robot.start.0"), r.to_number(start[1], "robot.start.1"),
                  r.to_number(start[2], "robot.start.2")};
-  std::vector<ParamValue> values = flatten_params(r.mapping(), "robot");
+  std::vector<ParamValue> values = flatten_params(r.mapping(), r.path());
   std::erase_if(values, [](const ParamValue& v) { return v.key.starts_with("robot.start"); });
-  ParamReader reader(r.source().file, values, "robot");
+  ParamReader reader(r.source().file, values, r.path());
   robot.serialize(reader);
   reader.finish();
 }
@@ -411,9 +431,18 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
     person.step_time = p.positive("step_time", person.step_time);
     person.body_radius = p.positive("body_radius", person.body_radius);
     person.heading = p.number("heading", person.heading);
+    person.behaviour = p.word("behaviour", "scripted", {"scripted", "social_force"}) == "social_force"
+                           ? PersonBehaviour::social_force
+                           : PersonBehaviour::scripted;
+    person.robot_awareness = p.non_negative("robot_awareness", person.robot_awareness);
+    if (person.behaviour == PersonBehaviour::social_force && person.route.motion.profile != MotionProfile::constant)
+      p.source().fail(p.node("motion")["profile"], p.key_path("motion.profile"),
+                      "social_force people steer themselves; only the constant profile applies");
     s.people.push_back(person);
   });
   if (top.has("randomization")) read_randomization(top.child("randomization"), s.randomization);
+  if (top.has("delays")) read_visited(top.child("delays"), s.delays);
+  if (top.has("social_force")) read_visited(top.child("social_force"), s.social_force);
   for (const char* block : {"tracker", "planner"})
     if (top.has(block)) std::ranges::move(flatten_params(top.node(block), block), std::back_inserter(s.params));
   if (top.has("experiment")) {

@@ -10,7 +10,7 @@ namespace sidestep::bench {
 namespace {
 
 std::vector<FieldInfo> all_fields(const ParamSet& set) {
-  std::vector<FieldInfo> out = field_list(sim::RobotSpec{}, "robot");
+  std::vector<FieldInfo> out = scenario_fields(sim::Scenario{});
   for (FieldInfo& f : field_list(set)) out.push_back(std::move(f));
   return out;
 }
@@ -41,8 +41,9 @@ std::string markdown(const std::string& preset, const std::vector<ListedField>& 
   std::ostringstream out;
   out << "# Parameters\n\n"
       << "Made by `build/sidestep params --preset " << preset << " --format md > docs/parameters.md`; regenerate, do not edit.\n\n"
-      << "Every field of the robot (`robot:`), tracker (`tracker:`) and planner (`planner:`) blocks of a\n"
-      << "scenario. A trial's values, later wins: the stack's preset (`proposed`, `baseline`, `direct`:\n"
+      << "Every field of a scenario's `robot:`, `delays:`, `social_force:`, `tracker:` and `planner:`\n"
+      << "blocks (a mover's `motion:` block: `sidestep schema`). Tracker and planner values, later wins:\n"
+      << "the stack's preset (`proposed`, `baseline`, `direct`:\n"
       << "experiments; `proposed-paper`: paper), then the scenario's `tracker:`/`planner:` blocks, then\n"
       << "`--set KEY=VALUE` and an experiment's sweep (both edit the scenario before it is read). The\n"
       << "`robot:` block is the one copy of the robot's limits; the planner takes them from it.\n"
@@ -103,6 +104,13 @@ nlohmann::ordered_json json_listing(const std::string& preset, const std::vector
 }
 
 }  // namespace
+
+std::vector<FieldInfo> scenario_fields(const sim::Scenario& scenario) {
+  std::vector<FieldInfo> out = field_list(scenario.robot, "robot");
+  for (FieldInfo& f : field_list(scenario.delays, "delays")) out.push_back(std::move(f));
+  for (FieldInfo& f : field_list(scenario.social_force, "social_force")) out.push_back(std::move(f));
+  return out;
+}
 
 std::vector<ListedField> listed_fields(const std::string& preset) {
   const std::vector<FieldInfo> values = all_fields(preset_params(preset, "--preset"));

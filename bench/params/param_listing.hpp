@@ -1,7 +1,7 @@
 #pragma once
 /// `sidestep params`: every parameter with its value (under a preset), default, unit, range
 /// and source, as a markdown table (docs/parameters.md is made from it), YAML (a valid
-/// scenario fragment: `tracker:`, `planner:` and `robot:` blocks) or JSON.
+/// scenario fragment: `robot:`, `delays:`, `social_force:`, `tracker:` and `planner:`) or JSON.
 #include <nlohmann/json.hpp>
 
 #include <string>
@@ -9,10 +9,14 @@
 
 #include "bench/params/field_list.hpp"
 #include "bench/params/param_set.hpp"
+#include "sim/scenario.hpp"
 
 namespace sidestep::bench {
 
-/// The listed fields: robot (the scenario's robot block, its defaults), then tracker, planner.
+/// A scenario's own visited blocks: robot (but start), delays, social_force.
+std::vector<FieldInfo> scenario_fields(const sim::Scenario& scenario);
+
+/// The listed fields: the scenario's blocks (their defaults), then tracker, planner.
 struct ListedField {
   FieldInfo field;           ///< value = under the preset
   nlohmann::ordered_json default_value;  ///< of a default-constructed struct

@@ -1,4 +1,5 @@
-// The scenario schema. Visitor-generated: robot (but start), tracker, planner. Table: the rest,
+// The scenario schema. Visitor-generated: robot (but start), delays, social_force, motion,
+// tracker, planner. Table: the rest,
 // mirroring sim/scenario.cpp's reader key by key (its defaults and checks).
 #include "bench/params/scenario_schema.hpp"
 
@@ -7,6 +8,7 @@
 #include <vector>
 
 #include "bench/params/field_list.hpp"
+#include "bench/params/param_listing.hpp"
 #include "bench/params/param_set.hpp"
 #include "sim/param_reader.hpp"
 #include "sim/scenario.hpp"
@@ -76,7 +78,8 @@ json visited_block(const std::vector<FieldInfo>& fields, const std::string& pref
 }
 
 json route_properties(const char* points_key, const std::string& speed) {
-  return {{points_key, list_of(vec2("[m] waypoint"), 1, "[m] waypoints; one point = standing still")},
+  return {{"motion", visited_block(field_list(sim::MotionSpec{}, "motion"), "motion", "how the mover walks its route")},
+          {points_key, list_of(vec2("[m] waypoint"), 1, "[m] waypoints; one point = standing still")},
           {"speed", number("[0, inf)", std::string("[m/s] default ").append(speed))},
           {"at_end", word({"stop", "loop"}, "after the last waypoint: stay, or drive back to the first")},
           {"start_delay_s", number("[0, inf)", "[s] after t = 0 (or after the trigger)")},
@@ -143,7 +146,9 @@ json person_item() {
                       {"leg_spacing", number("[0, inf)", "[m] lateral leg centre distance, default 0.2")},
                       {"step_time", number("(0, inf)", "[s] one step, default 0.6 (arena-rosnav)")},
                       {"body_radius", number("(0, inf)", "[m] cylinder model and metric radius, default 0.25")},
-                      {"heading", number("", "[rad] facing direction while standing, default 0")}}),
+                      {"heading", number("", "[rad] facing direction while standing, default 0")},
+                      {"behaviour", word({"scripted", "social_force"}, "walks its route blind, or reacts (social_force:)")},
+                      {"robot_awareness", number("[0, inf)", "[-] social_force: scales the robot's repulsion, default 1")}}),
                 {"route"});
 }
 
@@ -190,7 +195,7 @@ json experiment_block() {
 }  // namespace
 
 json scenario_schema() {
-  std::vector<FieldInfo> fields = field_list(sim::RobotSpec{}, "robot");
+  std::vector<FieldInfo> fields = scenario_fields(sim::Scenario{});
   for (FieldInfo& f : field_list(ParamSet{})) fields.push_back(std::move(f));
   json schema = object({{"map", map_block()},
                         {"robot", robot_block(fields)},
@@ -203,6 +208,8 @@ json scenario_schema() {
                         {"obstacles", list_of(obstacle_item(), 0, "rigid moving obstacles")},
                         {"people", list_of(person_item(), 0, "walking or standing people")},
                         {"randomization", randomization_block()},
+                        {"delays", visited_block(fields, "delays", "scan and command delays")},
+                        {"social_force", visited_block(fields, "social_force", "the social_force people's parameters")},
                         {"tracker", visited_block(fields, "tracker", "over the stack's preset (sidestep params)")},
                         {"planner", visited_block(fields, "planner", "over the stack's preset (sidestep params)")},
                         {"experiment", experiment_block()}},

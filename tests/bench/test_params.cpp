@@ -22,9 +22,10 @@ using bench::FieldInfo;
 
 namespace {
 
-/// robot (from the scenario), tracker and planner (resolved over `preset`) as one list.
+/// The scenario's blocks (robot, delays, social_force), tracker and planner (resolved over
+/// `preset`) as one list.
 std::vector<FieldInfo> effective_fields(const sim::Scenario& s, const std::string& preset = "experiments") {
-  std::vector<FieldInfo> out = bench::field_list(s.robot, "robot");
+  std::vector<FieldInfo> out = bench::scenario_fields(s);
   for (FieldInfo& f : bench::field_list(bench::resolve_params(preset, s.params, s.file.string())))
     out.push_back(std::move(f));
   return out;
@@ -76,7 +77,7 @@ std::string error_of(const std::vector<std::string>& lines, const std::vector<st
 TEST_CASE("params: every field round-trips through --set") {
   const sim::Scenario base = testing::scenario_from(testing::base_scenario_lines());
   const std::vector<FieldInfo> fields = effective_fields(base);
-  REQUIRE(fields.size() > 100);  // 9 robot + 33 tracker + 64 planner (listed by `sidestep params`)
+  REQUIRE(fields.size() > 120);  // 14 robot, 4 delays, 13 social_force, 33 tracker, 64 planner
   for (const FieldInfo& f : fields) {
     const std::string text = other_value(f);
     const sim::Scenario s = testing::scenario_from(testing::base_scenario_lines(), {f.key + "=" + text});
@@ -123,7 +124,8 @@ TEST_CASE("params: unknown key, wrong type and out of range name file, line, key
   CHECK_THAT(type, Catch::Contains("expected a number"));
   CHECK_THAT(type, Catch::Contains("value 'far'"));
   const std::string range = error_of(with("    min_obstacle_dist: -0.3"), {});
-  CHECK_THAT(range, Catch::Contains("out of range [0, inf)"));
+  CHECK_THAT(range, Catch::Contains("must not be negative"));
+  CHECK_THAT(error_of(lines, {"tracker.background.min_fraction=1.5"}), Catch::Contains("out of range [0, 1]"));
   CHECK_THAT(range, Catch::Contains("value '-0.3'"));
   const std::string integer = error_of(with("    max_samples: 2.5"), {});
   CHECK_THAT(integer, Catch::Contains("planner.teb.max_samples"));
@@ -246,5 +248,5 @@ TEST_CASE("params: with_tracker_sets (sidestep track --set) sets tracker fields 
   CHECK(p.classification.safety_margin == 0.25);  // untouched: the paper preset's
   CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"planner.teb.dt_ref=0.2"}), Catch::Contains("tracker.KEY=VALUE"));
   CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"tracker.kalman.acel_std=1"}), Catch::Contains("unknown key"));
-  CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"tracker.kalman.accel_std=0"}), Catch::Contains("out of range"));
+  CHECK_THROWS_WITH(bench::with_tracker_sets({}, {"tracker.kalman.accel_std=0"}), Catch::Contains("must be positive"));
 }

@@ -57,7 +57,7 @@ TEST_CASE("params_cli: run defaults to proposed and rejects bad parameters with 
   const std::vector<std::pair<std::string, std::string>> bad{
       {"--set planner.teb.min_obstacle_dst=0.3", "planner.teb.min_obstacle_dst': unknown key"},
       {"--set planner.teb.min_obstacle_dist=near", "expected a number (set on the command line) (value 'near')"},
-      {"--set planner.teb.min_obstacle_dist=-1", "out of range [0, inf)"},
+      {"--set planner.teb.min_obstacle_dist=-1", "must not be negative"},
       {"--set tracker.classification.circle_variant=fit", "expected one of chord_midpoint|least_squares"},
       {"--set tracker.management.confirmation_count=0", "tracker.management.confirmation_count"},
   };
