@@ -1,5 +1,6 @@
 #include "bench/experiment_parameters.hpp"
 
+#include "bench/experiment_grid.hpp"
 #include "bench/params/field_list.hpp"
 #include "bench/params/param_listing.hpp"
 #include "bench/params/param_set.hpp"

@@ -172,18 +172,20 @@ json randomization_block() {
 }
 
 json experiment_block() {
-  const json values = {{"oneOf", json::array({list_of({{"type", "number"}}, 1, "values"),
-                                              text("A:B:STEP or a comma list")})}};
+  const json value = {{"oneOf", json::array({json{{"type", "number"}}, text("a plain word")})}};
+  const json values = {{"oneOf", json::array({list_of(value, 1, "values"), text("A:B:STEP or a comma list")})}};
+  const json axis = object({{"key", text("a --set key, e.g. obstacles.0.speed or planner.teb.min_obstacle_dist")},
+                            {"label", text("record column name, default the key")},
+                            {"unit", text("display only")},
+                            {"values", values}},
+                           {"key", "values"});
   return object(
       {{"name", text("record key, default the file's stem")},
+       {"scenario", text("the scene file beside this one (the file then holds only experiment:)")},
        {"trials", integer("[1, inf)", "per method per condition, default 50")},
        {"methods", list_of(text("a stack: proposed, proposed-paper, baseline, direct"), 1, "default [proposed]")},
        {"seed", integer("[0, inf)", "base seed, default 1")},
-       {"sweep", object({{"key", text("a --set key, e.g. obstacles.0.speed or planner.teb.min_obstacle_dist")},
-                         {"label", text("record column name")},
-                         {"unit", text("display only")},
-                         {"values", values}},
-                        {"key", "values"})},
+       {"sweep", {{"oneOf", json::array({axis, list_of(axis, 1, "a grid: every combination of the axes")})}}},
        {"paper", object({{"text", text("the paper's claim")},
                          {"method", text("our method the claim is about")},
                          {"success_rate", number("[0, 1]", "the paper's overall rate")},
@@ -213,7 +215,10 @@ json scenario_schema() {
                         {"tracker", visited_block(fields, "tracker", "over the stack's preset (sidestep params)")},
                         {"planner", visited_block(fields, "planner", "over the stack's preset (sidestep params)")},
                         {"experiment", experiment_block()}},
-                       {"map", "robot", "goals"}, "a sidestep scenario (scenarios/*.yaml)");
+                       {}, "a sidestep scenario (scenarios/*.yaml)");
+  // A scene (map, robot, goals), or a study file that names its scene: experiment: only.
+  json study = object({{"experiment", with(experiment_block(), {{"required", {"scenario"}}})}}, {"experiment"});
+  schema["oneOf"] = json::array({json{{"required", {"map", "robot", "goals"}}}, study});
   json out{{"$schema", "https://json-schema.org/draft/2020-12/schema"},
            {"$id", "https://sidestep.invalid/scenario.schema.json"},
            {"title", "sidestep scenario"}};
