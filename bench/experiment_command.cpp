@@ -6,6 +6,7 @@
 
 #include "bench/experiment_figures.hpp"
 #include "bench/junit.hpp"
+#include "bench/params/param_set.hpp"
 #include "bench/summary_writer.hpp"
 #include "sim/bounded_input.hpp"
 #include "sim/input_error.hpp"
@@ -97,7 +98,8 @@ PreparedExperiment prepare_experiment(const ExperimentArgs& args, const std::vec
   const fs::path file = resolve_scenario_path(args.target);
   p.spec = parse_experiment_block(experiment_block_of(file), file, known_methods);
   const fs::path scene = p.spec.scene_file.empty() ? file : p.spec.scene_file;
-  (void)sim::load_scenario(scene, args.sets);  // the flags' validation before the sweep's
+  const sim::Scenario base = sim::load_scenario(scene, args.sets);  // the flags' validation before the sweep's
+  resolve_params("paper", base.params, scene.string());  // and the tracker:/planner: blocks'
   p.spec.overrides = args.sets;
   if (args.trials) p.spec.trials = *args.trials;
   if (args.seed) p.spec.seed = *args.seed;

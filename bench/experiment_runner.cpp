@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "bench/experiment_parameters.hpp"
 #include "bench/seed.hpp"
 #include "sim/input_error.hpp"
 #include "sim/output_error.hpp"
@@ -92,7 +93,10 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   if (options.jobs < 0)
     throw InputError(describe_input_error("<command line>", 0, "--jobs", "must be >= 1", std::to_string(options.jobs)));
   require_writable_dir(out_dir, "--out");
-  write_specs_file(out_dir / "experiment.json", {spec});
+  ExperimentSpec recorded = spec;
+  if (recorded.parameters.is_null())
+    recorded.parameters = parameters_in_effect(spec, scenarios, options.registry ? *options.registry : builtin_stacks());
+  write_specs_file(out_dir / "experiment.json", {recorded});
 
   const std::vector<TrialJob> plan = plan_trials(spec, scenarios, options.shard);
   std::map<TrialKey, const TrialJob*> by_key;

@@ -14,6 +14,7 @@
 
 #include "bench/global_path.hpp"
 #include "bench/stack_baseline.hpp"
+#include "bench/stack_context.hpp"
 #include "bench/trial_mot.hpp"
 #include "sim/delay_line.hpp"
 #include "sim/input_error.hpp"
@@ -138,8 +139,9 @@ class TrialLoop {
         rng_(rng),
         world_(scenario_, rng),
         grid_(to_planner_grid(world_.known_grid())),
-        stack_(registry.make(request.method, context())),
-        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, global_params_),
+        ctx_(make_stack_context(scenario_, registry.preset(request.method), &grid_, world_.control_period())),
+        stack_(registry.make(request.method, ctx_)),
+        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, ctx_.planner.global),
         score_tracks_(stack_.perception && stack_.perception->tracks_obstacles()),
         observing_(static_cast<bool>(request.observer)) {
     if (observing_) map_view_ = make_map_view(world_);
@@ -167,17 +169,6 @@ class TrialLoop {
   }
 
  private:
-  StackContext context() const {
-    StackContext ctx;
-    ctx.known_map = &grid_;
-    ctx.robot_radius = scenario_.robot.radius;
-    ctx.max_v = scenario_.robot.max_v;
-    ctx.max_omega = scenario_.robot.max_omega;
-    ctx.max_acc_v = scenario_.robot.max_acc_v;
-    ctx.max_acc_omega = scenario_.robot.max_acc_omega;
-    ctx.control_period = world_.control_period();
-    return ctx;
-  }
   Vec2 position(const sim::RobotTruth& t) const { return Vec2(t.pose.x, t.pose.y); }
 
   /// Clearance, goals reached; true (with the outcome set) on success, collision or time out.
@@ -253,7 +244,7 @@ class TrialLoop {
 
   planner::ObstacleSet perceive(const Scan& scan) {
     if (global_planner_.uses_sensed_obstacles()) {  // the global costmap's obstacle layer, same for every stack
-      scan_end_points(scan, global_params_.raytrace_range, layer_hits_, layer_no_returns_);
+      scan_end_points(scan, ctx_.planner.global.raytrace_range, layer_hits_, layer_no_returns_);
       global_planner_.observe(Vec2(scan.sensor_pose.x, scan.sensor_pose.y), layer_hits_);
     }
     if (!stack_.perception) return {};
@@ -327,8 +318,8 @@ class TrialLoop {
   std::mt19937_64& rng_;
   sim::World world_;
   const planner::OccupancyGrid grid_;
+  const StackContext ctx_;  // the robot's limits and the stack's parameters (bench/stack_context.hpp)
   Stack stack_;
-  const planner::GlobalPlannerParams global_params_;
   GlobalPathProvider global_planner_;
   const bool score_tracks_;
   const bool observing_;

@@ -2,9 +2,11 @@
 // cross-checks that need the whole scenario (start clear of walls, goals inside the map).
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
@@ -141,6 +143,8 @@ class MapReader {
   }
   MapReader child(const std::string& key) { return MapReader(src_, required(key), key_path(key)); }
   YAML::Node node(const std::string& key) { return node_[key]; }
+  const YAML::Node& mapping() const { return node_; }
+  const std::string& path() const { return path_; }
   /// 1-based line of `key` itself (not of its value), 0 if absent.
   int key_line(const std::string& key) const {
     for (const auto& kv : node_)
@@ -183,23 +187,21 @@ class MapReader {
   std::set<std::string> used_;
 };
 
-MotionSpec read_motion(MapReader m) {
+/// A block read through its visitor (sim/param_reader.hpp): strict keys, types and ranges.
+template <class Spec>
+void read_visited(const MapReader& m, Spec& spec) {
+  const std::vector<ParamValue> values = flatten_params(m.mapping(), m.path());
+  ParamReader reader(m.source().file, values, m.path());
+  spec.serialize(reader);
+  reader.finish();
+}
+
+MotionSpec read_motion(const MapReader& m) {
   MotionSpec motion;
-  const std::string profile = m.word("profile", "constant", {"constant", "stop_and_go", "weave", "random_turns"});
-  motion.profile = profile == "stop_and_go" ? MotionProfile::stop_and_go
-                   : profile == "weave"     ? MotionProfile::weave
-                   : profile == "random_turns" ? MotionProfile::random_turns
-                                               : MotionProfile::constant;
-  motion.walk_s = m.positive("walk_s", motion.walk_s);
-  motion.stop_s = m.non_negative("stop_s", motion.stop_s);
-  motion.amplitude = m.non_negative("amplitude", motion.amplitude);
-  motion.period_s = m.positive("period_s", motion.period_s);
-  motion.turn_interval_s = m.positive("turn_interval_s", motion.turn_interval_s);
-  motion.turn_max = m.non_negative("turn_max", motion.turn_max);
+  read_visited(m, motion);
   if (motion.turn_max >= 0.5 * std::numbers::pi)
-    m.source().fail(m.node("turn_max"), m.key_path("turn_max"), "must be below pi/2 (the mover keeps heading along its route)");
-  motion.speed_jitter = m.non_negative("speed_jitter", motion.speed_jitter);
-  m.finish();
+    m.source().fail(m.mapping()["turn_max"], m.key_path("turn_max"),
+                    "must be below pi/2 (the mover keeps heading along its route)");
   return motion;
 }
 
@@ -269,20 +271,11 @@ void read_robot(MapReader r, RobotSpec& robot) {
   if (!start.IsSequence() || start.size() != 3) r.source().fail(start, r.key_path("start"), "expected [x, y, theta]");
   robot.start = {r.to_number(start[0], "robot.start.0"), r.to_number(start[1], "robot.start.1"),
                  r.to_number(start[2], "robot.start.2")};
-  robot.radius = r.positive("radius", robot.radius);
-  robot.wheel_separation = r.positive("wheel_separation", robot.wheel_separation);
-  robot.max_v = r.within("max_v", robot.max_v, kMinRobotSpeed, kMaxSpeed);
-  robot.max_omega = r.within("max_omega", robot.max_omega, kMinRobotSpeed, kMaxSpeed);
-  robot.max_acc_v = r.positive("max_acc_v", robot.max_acc_v);
-  robot.max_acc_omega = r.positive("max_acc_omega", robot.max_acc_omega);
-  robot.pose_noise_xy = r.non_negative("pose_noise_xy", robot.pose_noise_xy);
-  robot.pose_noise_theta = r.non_negative("pose_noise_theta", robot.pose_noise_theta);
-  robot.odometry_noise_v = r.non_negative("odometry_noise_v", robot.odometry_noise_v);
-  robot.odometry_noise_omega = r.non_negative("odometry_noise_omega", robot.odometry_noise_omega);
-  robot.localization_error_sigma_xy = r.non_negative("localization_error_sigma_xy", robot.localization_error_sigma_xy);
-  robot.localization_error_sigma_theta = r.non_negative("localization_error_sigma_theta", robot.localization_error_sigma_theta);
-  robot.localization_error_tau_s = r.positive("localization_error_tau_s", robot.localization_error_tau_s);
-  r.finish();
+  std::vector<ParamValue> values = flatten_params(r.mapping(), r.path());
+  std::erase_if(values, [](const ParamValue& v) { return v.key.starts_with("robot.start"); });
+  ParamReader reader(r.source().file, values, r.path());
+  robot.serialize(reader);
+  reader.finish();
 }
 
 void read_lidar(MapReader l, LidarSpec& lidar) {
@@ -303,32 +296,6 @@ void read_lidar(MapReader l, LidarSpec& lidar) {
   lidar.dropout_prob = l.non_negative("dropout_prob", lidar.dropout_prob);
   if (lidar.dropout_prob >= 1.0) l.source().fail(l.node("dropout_prob"), l.key_path("dropout_prob"), "must be below 1");
   l.finish();
-}
-
-void read_delays(MapReader d, DelaySpec& delays) {
-  delays.perception_s = d.non_negative("perception_s", delays.perception_s);
-  delays.actuation_s = d.non_negative("actuation_s", delays.actuation_s);
-  delays.jitter_s = d.non_negative("jitter_s", delays.jitter_s);
-  delays.compute_scale = d.non_negative("compute_scale", delays.compute_scale);
-  d.finish();
-}
-
-void read_social_force(MapReader f, SocialForceSpec& sf) {
-  sf.force_factor_desired = f.non_negative("force_factor_desired", sf.force_factor_desired);
-  sf.force_factor_obstacle = f.non_negative("force_factor_obstacle", sf.force_factor_obstacle);
-  sf.force_factor_social = f.non_negative("force_factor_social", sf.force_factor_social);
-  sf.force_factor_robot = f.non_negative("force_factor_robot", sf.force_factor_robot);
-  sf.relaxation_time = f.positive("relaxation_time", sf.relaxation_time);
-  sf.force_sigma_obstacle = f.positive("force_sigma_obstacle", sf.force_sigma_obstacle);
-  sf.lambda_importance = f.non_negative("lambda_importance", sf.lambda_importance);
-  sf.gamma = f.positive("gamma", sf.gamma);
-  sf.n = f.non_negative("n", sf.n);
-  sf.n_prime = f.non_negative("n_prime", sf.n_prime);
-  sf.neighbourhood_range = f.positive("neighbourhood_range", sf.neighbourhood_range);
-  sf.max_speed_ratio = f.number("max_speed_ratio", sf.max_speed_ratio);
-  if (sf.max_speed_ratio < 1.0) f.source().fail(f.node("max_speed_ratio"), f.key_path("max_speed_ratio"), "must be at least 1");
-  sf.waypoint_radius = f.positive("waypoint_radius", sf.waypoint_radius);
-  f.finish();
 }
 
 void read_randomization(MapReader r, RandomizationSpec& rnd) {
@@ -507,8 +474,10 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
     s.people.push_back(person);
   });
   if (top.has("randomization")) read_randomization(top.child("randomization"), s.randomization);
-  if (top.has("delays")) read_delays(top.child("delays"), s.delays);
-  if (top.has("social_force")) read_social_force(top.child("social_force"), s.social_force);
+  if (top.has("delays")) read_visited(top.child("delays"), s.delays);
+  if (top.has("social_force")) read_visited(top.child("social_force"), s.social_force);
+  for (const char* block : {"tracker", "planner"})
+    if (top.has(block)) std::ranges::move(flatten_params(top.node(block), block), std::back_inserter(s.params));
   if (top.has("experiment")) {
     s.experiment = YAML::Clone(top.node("experiment"));
     s.experiment_line = top.key_line("experiment");

@@ -34,6 +34,14 @@ add_test(NAME tests/names_have_no_semicolon
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
 add_subdirectory(fuzz)
 
+# The installed libraries from outside: stage an install, build tests/install/consumer with
+# find_package(sidestep) against it and run it.
+find_program(_ccache ccache)
+add_test(NAME install/find_package_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install/consumer
+                 -DWORK_DIR=${CMAKE_BINARY_DIR}/install-test -DLAUNCHER=${_ccache}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer.cmake)
+
 # The README's tables are generated from results/ (scripts/readme-tables.sh); this fails when
 # a result changed and the README was not regenerated.
 add_test(NAME readme/tables_match_results COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/readme-tables.sh --check)
