@@ -2,11 +2,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 
 #include "bench/experiment_figures.hpp"
 #include "bench/junit.hpp"
+#include "bench/params/param_set.hpp"
 #include "bench/summary_writer.hpp"
+#include "sim/bounded_input.hpp"
 #include "sim/input_error.hpp"
+#include "sim/limits.hpp"
+#include "sim/output_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace sidestep::bench {
@@ -31,7 +36,8 @@ bool looks_like_file(const std::string& target) {
 YAML::Node experiment_block_of(const fs::path& file) {
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(read_file_bounded(file, kMaxDocumentBytes));
+    check_yaml_bounds(root, file.string());
   } catch (const YAML::Exception& e) {
     throw InputError(describe_input_error(file.string(), e.mark.line + 1, "experiment", e.msg));
   }
@@ -92,7 +98,8 @@ PreparedExperiment prepare_experiment(const ExperimentArgs& args, const std::vec
   const fs::path file = resolve_scenario_path(args.target);
   p.spec = parse_experiment_block(experiment_block_of(file), file, known_methods);
   const fs::path scene = p.spec.scene_file.empty() ? file : p.spec.scene_file;
-  (void)sim::load_scenario(scene, args.sets);  // the flags' validation before the sweep's
+  const sim::Scenario base = sim::load_scenario(scene, args.sets);  // the flags' validation before the sweep's
+  resolve_params("paper", base.params, scene.string());  // and the tracker:/planner: blocks'
   p.spec.overrides = args.sets;
   if (args.trials) p.spec.trials = *args.trials;
   if (args.seed) p.spec.seed = *args.seed;
@@ -140,8 +147,13 @@ ExperimentOutcome run_prepared_experiment(const PreparedExperiment& prepared, co
   options.stop_after = args.stop_after;
   options.trial = trial;
   options.progress = progress;
+  if (!args.junit.empty()) require_writable_file(args.junit, "--junit");  // before the first trial
   ExperimentOutcome outcome;
   outcome.report = run_experiment(prepared.spec, scenarios, prepared.out_dir, options);
+  if (outcome.report.dropped_partial_line)
+    std::cerr << "sidestep: --resume dropped the torn last line of " << (prepared.out_dir / "trials.jsonl").string()
+              << " (" << outcome.report.dropped_partial_bytes << " bytes after the last newline, a write cut short)"
+              << "; its trial runs again\n";
 
   SummaryHeader header{{"command", "`" + command_line + "`"}};
   if (prepared.shard.count > 1)

@@ -7,8 +7,12 @@
 #include <sstream>
 
 #include "bench/experiment_grid.hpp"
+#include "bench/json_bounds.hpp"
 #include "bench/record.hpp"
+#include "sim/bounded_input.hpp"
 #include "sim/input_error.hpp"
+#include "sim/limits.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 namespace {
@@ -41,25 +45,25 @@ struct FieldReader {
     const json& v = at(obj, key);
     if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
     if (!v.is_number())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a number", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a number", json_brief(v)));
     return v.get<double>();
   }
   long integer(const json& obj, const char* key) const {
     const json& v = at(obj, key);
     if (!v.is_number_integer())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected an integer", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected an integer", json_brief(v)));
     return v.get<long>();
   }
   std::string text(const json& obj, const char* key) const {
     const json& v = at(obj, key);
     if (!v.is_string())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected a string", json_brief(v)));
     return v.get<std::string>();
   }
   bool boolean(const json& obj, const char* key) const {
     const json& v = at(obj, key);
     if (!v.is_boolean())
-      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected true or false", v.dump()));
+      throw InputError(describe_input_error(file, static_cast<int>(line), key, "expected true or false", json_brief(v)));
     return v.get<bool>();
   }
 };
@@ -137,7 +141,7 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   if (!f.at(j, "condition_value").is_null()) r.condition_value = f.real(j, "condition_value");
   const json& seed = f.at(j, "seed");
   if (!seed.is_number_unsigned() && !(seed.is_number_integer() && seed.get<long long>() >= 0))
-    throw InputError(describe_input_error(file, static_cast<int>(line), "seed", "expected an unsigned integer", seed.dump()));
+    throw InputError(describe_input_error(file, static_cast<int>(line), "seed", "expected an unsigned integer", json_brief(seed)));
   r.seed = seed.get<std::uint64_t>();
   TrialResult& t = r.result;
   t.seed = r.seed;
@@ -148,7 +152,8 @@ TrialRecord record_from_json(const json& j, const std::string& file, long line) 
   if (j.contains("delays")) {  // records written before issue 11 have none: all 0
     const json& d = f.at(j, "delays");
     t.delays = {f.real(d, "perception_s"), f.real(d, "actuation_s"), f.real(d, "jitter_s"), f.real(d, "compute_scale")};
-    if (d.contains("compensation")) t.delays.compensate = f.text(d, "compensation") == "predict";
+    if (d.contains("compensation") && f.text(d, "compensation") == "predict")
+      t.delays.compensation = sim::LatencyCompensation::predict;
   }
   if (j.contains("deterministic")) t.deterministic = f.boolean(j, "deterministic");
   t.time_to_goal_s = f.real(j, "time_to_goal_s");
@@ -197,11 +202,8 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
 
 TrialsFile read_trials_file(const std::filesystem::path& path) {
   TrialsFile out;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return out;
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
+  if (!std::filesystem::exists(path)) return out;
+  const std::string text = read_file_bounded(path, kMaxRecordFileBytes);
   const auto last_newline = text.rfind('\n');
   out.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
   out.partial_tail = out.complete_bytes < text.size();
@@ -213,12 +215,13 @@ TrialsFile read_trials_file(const std::filesystem::path& path) {
     const std::string row = text.substr(start, end - start);
     start = end + 1;
     if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
+    check_json_depth(row, path.string(), line);
     json j;
     try {
       j = json::parse(row);
     } catch (const json::exception& e) {
       throw InputError(describe_input_error(path.string(), static_cast<int>(line), "",
-                                            std::string("malformed JSON record: ") + e.what()));
+                                            "malformed JSON record: " + shorten_for_message(e.what())));
     }
     out.records.push_back(record_from_json(j, path.string(), line));
   }
@@ -265,6 +268,7 @@ json spec_to_json(const ExperimentSpec& s) {
   if (s.paper.success_rate) p["success_rate"] = *s.paper.success_rate;
   if (s.paper.margin) p["margin"] = *s.paper.margin;
   j["paper"] = p;
+  if (!s.parameters.is_null()) j["parameters"] = s.parameters;
   return j;
 }
 
@@ -273,6 +277,10 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     ExperimentSpec s;
     s.name = j.at("name").get<std::string>();
     s.scenario_file = j.at("scenario_file").get<std::string>();
+    // get<integer>() of a JSON float casts it (undefined beyond the integer's range): check first.
+    if (!j.at("trials").is_number_integer() || !j.at("seed").is_number_unsigned())
+      throw InputError(describe_input_error(file, 0, "experiments", "trials and seed must be whole numbers >= 0",
+                                            json_brief(j.at("trials")) + ", " + json_brief(j.at("seed"))));
     s.trials = j.at("trials").get<long>();
     s.methods = j.at("methods").get<std::vector<std::string>>();
     s.seed = j.at("seed").get<std::uint64_t>();
@@ -287,9 +295,10 @@ ExperimentSpec spec_from_json(const json& j, const std::string& file) {
     s.paper.margin_over = p.at("margin_over").get<std::string>();
     if (p.contains("success_rate")) s.paper.success_rate = p.at("success_rate").get<double>();
     if (p.contains("margin")) s.paper.margin = p.at("margin").get<double>();
+    if (j.contains("parameters")) s.parameters = j.at("parameters");
     return s;
   } catch (const json::exception& e) {
-    throw InputError(describe_input_error(file, 0, "experiments", std::string("malformed spec: ") + e.what()));
+    throw InputError(describe_input_error(file, 0, "experiments", "malformed spec: " + shorten_for_message(e.what())));
   }
 }
 
@@ -299,17 +308,18 @@ void write_specs_file(const std::filesystem::path& path, const std::vector<Exper
   for (const auto& s : specs) j["experiments"].push_back(spec_to_json(s));
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << j.dump(2) << "\n";
-  if (!out) throw InputError(describe_input_error(path.string(), 0, "", "cannot write"));
+  if (!out) throw_output_error(path, "--out", "cannot write");
 }
 
 std::vector<ExperimentSpec> read_specs_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
+  if (!std::filesystem::exists(path)) return {};
+  const std::string text = read_file_bounded(path, kMaxDocumentBytes);
+  check_json_depth(text, path.string(), 0);
   json j;
   try {
-    j = json::parse(in);
+    j = json::parse(text);
   } catch (const json::exception& e) {
-    throw InputError(describe_input_error(path.string(), 0, "", std::string("malformed JSON: ") + e.what()));
+    throw InputError(describe_input_error(path.string(), 0, "", "malformed JSON: " + shorten_for_message(e.what())));
   }
   std::vector<ExperimentSpec> out;
   if (!j.contains("experiments") || !j["experiments"].is_array())

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 
 namespace sidestep::bench {
@@ -52,6 +53,9 @@ struct ExperimentSpec {
   PaperFigure paper;
   std::vector<std::string> overrides;  ///< extra --set KEY=VALUE applied to every condition
   std::filesystem::path scene_file;    ///< `experiment.scenario`: the scene the conditions load ("": scenario_file)
+  /// Every parameter in effect per method and condition (bench/experiment_parameters.hpp);
+  /// filled when experiment.json is first written, kept through merges. Null: not recorded.
+  nlohmann::ordered_json parameters;
 };
 
 /// One axis' value in one condition.

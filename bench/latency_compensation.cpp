@@ -28,8 +28,9 @@ planner::RobotState predict_state(const planner::RobotState& state, double horiz
     for (const auto& [issued, c] : schedule)
       if (issued + actuation_s <= t + 1e-12) cmd = &c;
     if (cmd != nullptr) {
-      s.v = step_toward(s.v, std::clamp(cmd->v, -ctx.max_v, ctx.max_v), ctx.max_acc_v * dt);
-      s.omega = step_toward(s.omega, std::clamp(cmd->omega, -ctx.max_omega, ctx.max_omega), ctx.max_acc_omega * dt);
+      s.v = step_toward(s.v, std::clamp(cmd->v, -ctx.robot.max_v_backwards, ctx.robot.max_v), ctx.robot.acc_v * dt);
+      s.omega = step_toward(s.omega, std::clamp(cmd->omega, -ctx.robot.max_omega, ctx.robot.max_omega),
+                            ctx.robot.acc_omega * dt);
     }
     s.position += dt * s.v * planner::Vec2(std::cos(s.theta), std::sin(s.theta));
     s.theta = std::remainder(s.theta + dt * s.omega, 2.0 * std::numbers::pi);

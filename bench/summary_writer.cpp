@@ -9,6 +9,7 @@
 
 #include "bench/experiment_grid.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 namespace sidestep::bench {
 namespace {
@@ -87,7 +88,7 @@ std::string axis_cell(const SummaryRow& r, const std::string& label) {
 
 std::ofstream open_or_throw(const std::filesystem::path& path) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw InputError(describe_input_error(path.string(), 0, "", "cannot write"));
+  if (!out) throw_output_error(path, "--out", "cannot write");
   return out;
 }
 

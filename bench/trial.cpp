@@ -15,6 +15,7 @@
 #include "bench/global_path.hpp"
 #include "bench/latency_compensation.hpp"
 #include "bench/stack_baseline.hpp"
+#include "bench/stack_context.hpp"
 #include "bench/trial_mot.hpp"
 #include "sim/delay_line.hpp"
 #include "sim/input_error.hpp"
@@ -139,8 +140,9 @@ class TrialLoop {
         rng_(rng),
         world_(scenario_, rng),
         grid_(to_planner_grid(world_.known_grid())),
+        ctx_(make_stack_context(scenario_, registry.preset(request.method), &grid_, world_.control_period())),
         stack_(make_stack(registry, request.method)),
-        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, global_params_),
+        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, ctx_.planner.global),
         score_tracks_(stack_.perception && stack_.perception->tracks_obstacles()),
         observing_(static_cast<bool>(request.observer)) {
     if (observing_) map_view_ = make_map_view(world_);
@@ -170,25 +172,14 @@ class TrialLoop {
  private:
   /// The method's stack; with delays.compensation: predict its planner knows the delays.
   Stack make_stack(const StackRegistry& registry, const std::string& method) const {
-    Stack stack = registry.make(method, context());
+    Stack stack = registry.make(method, ctx_);
     const sim::DelaySpec& d = scenario_.delays;
-    if (d.compensate && (d.perception_s > 0.0 || d.actuation_s > 0.0))
+    if (d.compensation == sim::LatencyCompensation::predict && (d.perception_s > 0.0 || d.actuation_s > 0.0))
       stack.local_planner = std::make_unique<LatencyCompensatedPlanner>(
-          std::move(stack.local_planner), KnownDelays{d.perception_s, d.actuation_s}, context());
+          std::move(stack.local_planner), KnownDelays{d.perception_s, d.actuation_s}, ctx_);
     return stack;
   }
 
-  StackContext context() const {
-    StackContext ctx;
-    ctx.known_map = &grid_;
-    ctx.robot_radius = scenario_.robot.radius;
-    ctx.max_v = scenario_.robot.max_v;
-    ctx.max_omega = scenario_.robot.max_omega;
-    ctx.max_acc_v = scenario_.robot.max_acc_v;
-    ctx.max_acc_omega = scenario_.robot.max_acc_omega;
-    ctx.control_period = world_.control_period();
-    return ctx;
-  }
   Vec2 position(const sim::RobotTruth& t) const { return Vec2(t.pose.x, t.pose.y); }
 
   /// Clearance, goals reached; true (with the outcome set) on success, collision or time out.
@@ -264,7 +255,7 @@ class TrialLoop {
 
   planner::ObstacleSet perceive(const Scan& scan) {
     if (global_planner_.uses_sensed_obstacles()) {  // the global costmap's obstacle layer, same for every stack
-      scan_end_points(scan, global_params_.raytrace_range, layer_hits_, layer_no_returns_);
+      scan_end_points(scan, ctx_.planner.global.raytrace_range, layer_hits_, layer_no_returns_);
       global_planner_.observe(Vec2(scan.sensor_pose.x, scan.sensor_pose.y), layer_hits_);
     }
     if (!stack_.perception) return {};
@@ -341,8 +332,8 @@ class TrialLoop {
   std::mt19937_64& rng_;
   sim::World world_;
   const planner::OccupancyGrid grid_;
+  const StackContext ctx_;  // the robot's limits and the stack's parameters (bench/stack_context.hpp)
   Stack stack_;
-  const planner::GlobalPlannerParams global_params_;
   GlobalPathProvider global_planner_;
   const bool score_tracks_;
   const bool observing_;

@@ -2,13 +2,18 @@
 // cross-checks that need the whole scenario (start clear of walls, goals inside the map).
 #include "sim/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sstream>
 
+#include "sim/bounded_input.hpp"
 #include "sim/geometry.hpp"
 #include "sim/input_error.hpp"
+#include "sim/limits.hpp"
 #include "sim/motion.hpp"
 
 namespace sidestep::sim {
@@ -20,24 +25,10 @@ int Scenario::ticks_per_control() const { return static_cast<int>(std::lround(ph
 
 namespace {
 
-void make_flow(YAML::Node n) {
-  if (n.IsScalar() || !n.IsDefined()) return;
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  if (n.IsSequence())
-    for (std::size_t i = 0; i < n.size(); ++i) make_flow(n[i]);
-  if (n.IsMap())
-    for (auto kv : n) make_flow(kv.second);
-}
-
-/// A value as one line of YAML, for error messages.
-std::string dump(const YAML::Node& n) {
-  if (!n.IsDefined() || n.IsNull()) return {};
-  if (n.IsScalar()) return n.Scalar();
-  YAML::Node copy = YAML::Clone(n);
-  make_flow(copy);
-  YAML::Emitter out;
-  out << copy;
-  return out.c_str();
+std::string shown_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
 }
 
 int line_of(const YAML::Node& n) {
@@ -57,7 +48,7 @@ struct Source {
     throw InputError(describe_input_error(file, line, key, msg, value));
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message) const {
-    fail(at, key, message, dump(at));
+    fail(at, key, message, yaml_brief(at));
   }
 };
 
@@ -102,6 +93,17 @@ class MapReader {
     }
     src_.fail(n, key_path(key), "expected an integer");
   }
+  /// A number in [lo, hi] (sim/limits.hpp bounds).
+  double within(const std::string& key, double fallback, double lo, double hi) {
+    const double v = number(key, fallback);
+    if (!(v >= lo && v <= hi)) src_.fail(node_[key], key_path(key), "must be in [" + shown_number(lo) + ", " + shown_number(hi) + "]");
+    return v;
+  }
+  int integer_within(const std::string& key, int fallback, int lo, int hi) {
+    const int v = integer(key, fallback);
+    if (v < lo || v > hi) src_.fail(node_[key], key_path(key), "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return v;
+  }
   std::string word(const std::string& key, const std::string& fallback, const std::set<std::string>& allowed) {
     if (!has(key)) return fallback;
     const YAML::Node n = node_[key];
@@ -141,6 +143,8 @@ class MapReader {
   }
   MapReader child(const std::string& key) { return MapReader(src_, required(key), key_path(key)); }
   YAML::Node node(const std::string& key) { return node_[key]; }
+  const YAML::Node& mapping() const { return node_; }
+  const std::string& path() const { return path_; }
   /// 1-based line of `key` itself (not of its value), 0 if absent.
   int key_line(const std::string& key) const {
     for (const auto& kv : node_)
@@ -167,6 +171,8 @@ class MapReader {
     }
     if (!ok) src_.fail(n, path, "expected a number");
     if (!std::isfinite(v)) src_.fail(n, path, "must be finite (NaN/inf given)");
+    if (std::abs(v) > kMaxScenarioMagnitude)
+      src_.fail(n, path, "magnitude above the limit of " + shown_number(kMaxScenarioMagnitude));
     return v;
   }
   Vec2 to_vec2(const YAML::Node& n, const std::string& path) const {
@@ -181,30 +187,28 @@ class MapReader {
   std::set<std::string> used_;
 };
 
-MotionSpec read_motion(MapReader m) {
+/// A block read through its visitor (sim/param_reader.hpp): strict keys, types and ranges.
+template <class Spec>
+void read_visited(const MapReader& m, Spec& spec) {
+  const std::vector<ParamValue> values = flatten_params(m.mapping(), m.path());
+  ParamReader reader(m.source().file, values, m.path());
+  spec.serialize(reader);
+  reader.finish();
+}
+
+MotionSpec read_motion(const MapReader& m) {
   MotionSpec motion;
-  const std::string profile = m.word("profile", "constant", {"constant", "stop_and_go", "weave", "random_turns"});
-  motion.profile = profile == "stop_and_go" ? MotionProfile::stop_and_go
-                   : profile == "weave"     ? MotionProfile::weave
-                   : profile == "random_turns" ? MotionProfile::random_turns
-                                               : MotionProfile::constant;
-  motion.walk_s = m.positive("walk_s", motion.walk_s);
-  motion.stop_s = m.non_negative("stop_s", motion.stop_s);
-  motion.amplitude = m.non_negative("amplitude", motion.amplitude);
-  motion.period_s = m.positive("period_s", motion.period_s);
-  motion.turn_interval_s = m.positive("turn_interval_s", motion.turn_interval_s);
-  motion.turn_max = m.non_negative("turn_max", motion.turn_max);
+  read_visited(m, motion);
   if (motion.turn_max >= 0.5 * std::numbers::pi)
-    m.source().fail(m.node("turn_max"), m.key_path("turn_max"), "must be below pi/2 (the mover keeps heading along its route)");
-  motion.speed_jitter = m.non_negative("speed_jitter", motion.speed_jitter);
-  m.finish();
+    m.source().fail(m.mapping()["turn_max"], m.key_path("turn_max"),
+                    "must be below pi/2 (the mover keeps heading along its route)");
   return motion;
 }
 
 RouteSpec read_route(MapReader& r, const std::string& points_key, double default_speed) {
   RouteSpec route;
   route.points = r.points(points_key, 1);
-  route.speed = r.non_negative("speed", default_speed);
+  route.speed = r.within("speed", default_speed, 0.0, kMaxSpeed);
   route.at_end = r.word("at_end", "stop", {"stop", "loop"}) == "loop" ? PathEnd::loop : PathEnd::stop;
   route.start_delay_s = r.non_negative("start_delay_s", 0.0);
   route.trigger_distance = r.non_negative("trigger_distance", 0.0);
@@ -216,6 +220,12 @@ void read_map(MapReader m, MapSpec& map) {
   if (m.has("walls")) {
     const YAML::Node walls = m.node("walls");
     if (!walls.IsSequence()) m.source().fail(walls, m.key_path("walls"), "expected a list of polylines");
+    std::size_t points = 0;  // counted before reading any: the whole scenario's bound holds them all
+    for (const auto& line : walls) points += line.IsSequence() ? line.size() : 0;
+    if (points > kMaxScenarioVertices)
+      m.source().fail(walls, m.key_path("walls"), "has " + std::to_string(points) +
+                      " [x, y] points, more than the scenario limit of " + std::to_string(kMaxScenarioVertices),
+                      "");
     for (std::size_t i = 0; i < walls.size(); ++i) {
       const std::string path = m.key_path("walls") + "." + std::to_string(i);
       if (!walls[i].IsSequence() || walls[i].size() < 2)
@@ -246,6 +256,13 @@ void read_map(MapReader m, MapSpec& map) {
   if (!(map.bounds_max.x() > map.bounds_min.x() && map.bounds_max.y() > map.bounds_min.y()))
     m.source().fail(m.node("bounds"), m.key_path("bounds"), "max must exceed min");
   map.grid_resolution = m.positive("grid_resolution", map.grid_resolution);
+  const Vec2 extent = map.bounds_max - map.bounds_min;
+  const double cells = std::ceil(extent.x() / map.grid_resolution) * std::ceil(extent.y() / map.grid_resolution);
+  if (!(cells <= kMaxGridCells))
+    m.source().fail(m.node("grid_resolution"), m.key_path("grid_resolution"),
+                    "map.bounds at this resolution make " + shown_number(cells) + " grid cells, more than the limit of " +
+                        shown_number(kMaxGridCells),
+                    shown_number(map.grid_resolution));
   m.finish();
 }
 
@@ -254,61 +271,31 @@ void read_robot(MapReader r, RobotSpec& robot) {
   if (!start.IsSequence() || start.size() != 3) r.source().fail(start, r.key_path("start"), "expected [x, y, theta]");
   robot.start = {r.to_number(start[0], "robot.start.0"), r.to_number(start[1], "robot.start.1"),
                  r.to_number(start[2], "robot.start.2")};
-  robot.radius = r.positive("radius", robot.radius);
-  robot.wheel_separation = r.positive("wheel_separation", robot.wheel_separation);
-  robot.max_v = r.positive("max_v", robot.max_v);
-  robot.max_omega = r.positive("max_omega", robot.max_omega);
-  robot.max_acc_v = r.positive("max_acc_v", robot.max_acc_v);
-  robot.max_acc_omega = r.positive("max_acc_omega", robot.max_acc_omega);
-  robot.pose_noise_xy = r.non_negative("pose_noise_xy", robot.pose_noise_xy);
-  robot.pose_noise_theta = r.non_negative("pose_noise_theta", robot.pose_noise_theta);
-  robot.odometry_noise_v = r.non_negative("odometry_noise_v", robot.odometry_noise_v);
-  robot.odometry_noise_omega = r.non_negative("odometry_noise_omega", robot.odometry_noise_omega);
-  robot.localization_error_sigma_xy = r.non_negative("localization_error_sigma_xy", robot.localization_error_sigma_xy);
-  robot.localization_error_sigma_theta = r.non_negative("localization_error_sigma_theta", robot.localization_error_sigma_theta);
-  robot.localization_error_tau_s = r.positive("localization_error_tau_s", robot.localization_error_tau_s);
-  r.finish();
+  std::vector<ParamValue> values = flatten_params(r.mapping(), r.path());
+  std::erase_if(values, [](const ParamValue& v) { return v.key.starts_with("robot.start"); });
+  ParamReader reader(r.source().file, values, r.path());
+  robot.serialize(reader);
+  reader.finish();
 }
 
 void read_lidar(MapReader l, LidarSpec& lidar) {
   lidar.fov_deg = l.positive("fov_deg", lidar.fov_deg);
   if (lidar.fov_deg > 360.0) l.source().fail(l.node("fov_deg"), l.key_path("fov_deg"), "must be at most 360");
   lidar.increment_deg = l.positive("increment_deg", lidar.increment_deg);
+  const double beams = lidar.fov_deg / lidar.increment_deg + 1.0;
+  if (!(beams <= kMaxBeams))
+    l.source().fail(l.node("increment_deg"), l.key_path("increment_deg"),
+                    "lidar.fov_deg / increment_deg + 1 is " + shown_number(beams) + " beams, more than the limit of " +
+                        shown_number(kMaxBeams),
+                    shown_number(lidar.increment_deg));
   lidar.range_min = l.non_negative("range_min", lidar.range_min);
   lidar.range_max = l.positive("range_max", lidar.range_max);
   if (!(lidar.range_max > lidar.range_min)) l.source().fail(l.node("range_max"), l.key_path("range_max"), "must exceed range_min");
-  lidar.rate_hz = l.positive("rate_hz", lidar.rate_hz);
+  lidar.rate_hz = l.within("rate_hz", lidar.rate_hz, 1e-3, kMaxPhysicsRateHz);
   lidar.noise_sigma = l.non_negative("noise_sigma", lidar.noise_sigma);
   lidar.dropout_prob = l.non_negative("dropout_prob", lidar.dropout_prob);
   if (lidar.dropout_prob >= 1.0) l.source().fail(l.node("dropout_prob"), l.key_path("dropout_prob"), "must be below 1");
   l.finish();
-}
-
-void read_delays(MapReader d, DelaySpec& delays) {
-  delays.perception_s = d.non_negative("perception_s", delays.perception_s);
-  delays.actuation_s = d.non_negative("actuation_s", delays.actuation_s);
-  delays.jitter_s = d.non_negative("jitter_s", delays.jitter_s);
-  delays.compute_scale = d.non_negative("compute_scale", delays.compute_scale);
-  delays.compensate = d.word("compensation", delays.compensate ? "predict" : "none", {"none", "predict"}) == "predict";
-  d.finish();
-}
-
-void read_social_force(MapReader f, SocialForceSpec& sf) {
-  sf.force_factor_desired = f.non_negative("force_factor_desired", sf.force_factor_desired);
-  sf.force_factor_obstacle = f.non_negative("force_factor_obstacle", sf.force_factor_obstacle);
-  sf.force_factor_social = f.non_negative("force_factor_social", sf.force_factor_social);
-  sf.force_factor_robot = f.non_negative("force_factor_robot", sf.force_factor_robot);
-  sf.relaxation_time = f.positive("relaxation_time", sf.relaxation_time);
-  sf.force_sigma_obstacle = f.positive("force_sigma_obstacle", sf.force_sigma_obstacle);
-  sf.lambda_importance = f.non_negative("lambda_importance", sf.lambda_importance);
-  sf.gamma = f.positive("gamma", sf.gamma);
-  sf.n = f.non_negative("n", sf.n);
-  sf.n_prime = f.non_negative("n_prime", sf.n_prime);
-  sf.neighbourhood_range = f.positive("neighbourhood_range", sf.neighbourhood_range);
-  sf.max_speed_ratio = f.number("max_speed_ratio", sf.max_speed_ratio);
-  if (sf.max_speed_ratio < 1.0) f.source().fail(f.node("max_speed_ratio"), f.key_path("max_speed_ratio"), "must be at least 1");
-  sf.waypoint_radius = f.positive("waypoint_radius", sf.waypoint_radius);
-  f.finish();
 }
 
 void read_randomization(MapReader r, RandomizationSpec& rnd) {
@@ -318,7 +305,7 @@ void read_randomization(MapReader r, RandomizationSpec& rnd) {
   rnd.timing_offset_s = r.non_negative("timing_offset_s", rnd.timing_offset_s);
   rnd.keep_clear = r.non_negative("keep_clear", rnd.keep_clear);
   rnd.min_gap = r.non_negative("min_gap", rnd.min_gap);
-  rnd.max_attempts = r.integer("max_attempts", rnd.max_attempts);
+  rnd.max_attempts = r.integer_within("max_attempts", rnd.max_attempts, 1, kMaxSpawnAttempts);
   r.each("spawn", [&](MapReader& s) {
     SpawnRegionSpec region;
     region.name = s.text("name", "area" + std::to_string(rnd.spawn.size()));
@@ -326,8 +313,7 @@ void read_randomization(MapReader r, RandomizationSpec& rnd) {
     region.max = s.vec2("max");
     if (!(region.max.x() >= region.min.x() && region.max.y() >= region.min.y()))
       s.source().fail(s.node("max"), s.key_path("max"), "must not be below min");
-    region.count = s.integer("count", 0);
-    if (region.count < 0) s.source().fail(s.node("count"), s.key_path("count"), "must not be negative");
+    region.count = s.integer_within("count", 0, 0, kMaxSpawnCount);
     region.circle_fraction = s.non_negative("circle_fraction", region.circle_fraction);
     if (region.circle_fraction > 1.0) s.source().fail(s.node("circle_fraction"), s.key_path("circle_fraction"), "must be at most 1");
     for (const char* key : {"radius", "side"}) {
@@ -393,6 +379,21 @@ void apply_override(const Source& src, YAML::Node root, const std::string& assig
   }
 }
 
+/// The bounds of sim/limits.hpp that concern the scenario as a whole.
+void check_scenario_limits(const Source& src, const Scenario& s) {
+  std::size_t points = s.goals.points.size();
+  for (const auto& wall : s.map.walls) points += wall.size();
+  for (const auto& o : s.obstacles) points += o.route.points.size();
+  for (const auto& p : s.people) points += p.route.points.size();
+  if (points > kMaxScenarioVertices)
+    throw InputError(describe_input_error(src.file, 0, "", "the scenario has " + std::to_string(points) +
+                                          " [x, y] points (walls, paths, routes, goals), more than the limit of " +
+                                          std::to_string(kMaxScenarioVertices)));
+  if (s.ticks_per_control() < 1)
+    throw InputError(describe_input_error(src.file, 0, "lidar.rate_hz", "must not exceed physics.rate_hz",
+                                          shown_number(s.lidar.rate_hz)));
+}
+
 void check_start_and_goals(const Source& src, const YAML::Node& root, const Scenario& s) {
   const Vec2 start(s.robot.start.x, s.robot.start.y);
   const YAML::Node start_node = root["robot"]["start"];
@@ -437,11 +438,9 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
   if (top.has("lidar")) read_lidar(top.child("lidar"), s.lidar);
   if (top.has("physics")) {
     MapReader p = top.child("physics");
-    s.physics.rate_hz = p.positive("rate_hz", s.physics.rate_hz);
-    s.physics.velocity_iterations = p.integer("velocity_iterations", s.physics.velocity_iterations);
-    s.physics.position_iterations = p.integer("position_iterations", s.physics.position_iterations);
-    if (s.physics.velocity_iterations < 1) src.fail(p.node("velocity_iterations"), "physics.velocity_iterations", "must be at least 1");
-    if (s.physics.position_iterations < 1) src.fail(p.node("position_iterations"), "physics.position_iterations", "must be at least 1");
+    s.physics.rate_hz = p.within("rate_hz", s.physics.rate_hz, 1e-3, kMaxPhysicsRateHz);
+    s.physics.velocity_iterations = p.integer_within("velocity_iterations", s.physics.velocity_iterations, 1, kMaxSolverIterations);
+    s.physics.position_iterations = p.integer_within("position_iterations", s.physics.position_iterations, 1, kMaxSolverIterations);
     const double ratio = s.physics.rate_hz / s.lidar.rate_hz;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0)
       src.fail(p.node("rate_hz"), "physics.rate_hz", "must be a whole multiple of lidar.rate_hz");
@@ -475,13 +474,16 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
     s.people.push_back(person);
   });
   if (top.has("randomization")) read_randomization(top.child("randomization"), s.randomization);
-  if (top.has("delays")) read_delays(top.child("delays"), s.delays);
-  if (top.has("social_force")) read_social_force(top.child("social_force"), s.social_force);
+  if (top.has("delays")) read_visited(top.child("delays"), s.delays);
+  if (top.has("social_force")) read_visited(top.child("social_force"), s.social_force);
+  for (const char* block : {"tracker", "planner"})
+    if (top.has(block)) std::ranges::move(flatten_params(top.node(block), block), std::back_inserter(s.params));
   if (top.has("experiment")) {
     s.experiment = YAML::Clone(top.node("experiment"));
     s.experiment_line = top.key_line("experiment");
   }
   top.finish();
+  check_scenario_limits(src, s);
   check_start_and_goals(src, root, s);
   return s;
 }
@@ -499,17 +501,14 @@ Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::pat
   }
   if (!root.IsMap()) throw InputError(describe_input_error(src.file, 0, "", "expected a mapping at the top level"));
   for (const auto& o : overrides) apply_override(src, root, o);
+  check_yaml_bounds(root, src.file);
   Scenario s = read_scenario(src, root);
   s.file = file;
   return s;
 }
 
 Scenario load_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
-  std::ifstream in(file);
-  if (!in) throw InputError(describe_input_error(file.string(), 0, "", "cannot open scenario file"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file, overrides);
+  return parse_scenario(read_file_bounded(file, kMaxDocumentBytes), file, overrides);
 }
 
 }  // namespace sidestep::sim

@@ -5,11 +5,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <array>
 #include <filesystem>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "sim/param_reader.hpp"
 #include "tracker/scan.hpp"
 
 namespace sidestep::sim {
@@ -40,12 +43,14 @@ struct MapSpec {
   double grid_resolution = 0.05;         ///< `map.grid_resolution` [m] occupancy grid cell side
 };
 
-/// Turtlebot-2 (Kobuki); anchors.md "Hardware the paper used".
+/// Turtlebot-2 (Kobuki); anchors.md "Hardware the paper used". The one copy of the robot's
+/// limits: a trial's planner and global planner take theirs from here (bench/stack_context).
 struct RobotSpec {
   Pose2 start;                    ///< `robot.start: [x, y, theta]` [m, m, rad]
   double radius = 0.177;          ///< `robot.radius` [m] circular footprint
   double wheel_separation = 0.23; ///< `robot.wheel_separation` [m] (recorded; the model is a unicycle)
   double max_v = 0.7;             ///< `robot.max_v` [m/s] Kobuki limit
+  double max_v_backwards = 0.2;   ///< `robot.max_v_backwards` [m/s] the planner's (TEB max_vel_x_backwards)
   double max_omega = std::numbers::pi;  ///< `robot.max_omega` [rad/s]
   double max_acc_v = 1.0;         ///< `robot.max_acc_v` [m/s^2] chosen (Kobuki is about 1)
   double max_acc_omega = 2.0;     ///< `robot.max_acc_omega` [rad/s^2] chosen
@@ -59,6 +64,29 @@ struct RobotSpec {
   double localization_error_sigma_theta = 0.0;  ///< `robot.localization_error_sigma_theta` [rad] likewise for heading
   double localization_error_tau_s = 5.0;        ///< `robot.localization_error_tau_s` [s] its correlation time (ours:
                                                 ///< AMCL corrects over seconds)
+
+  /// Every field but `start` (scenario geometry, read and checked with the goals).
+  template <class A>
+  void serialize(A& a) {
+    a.field("radius", radius, "m", "(0, inf)", "Turtlebot-2 footprint (anchors.md)");
+    a.field("wheel_separation", wheel_separation, "m", "(0, inf)", "Kobuki; recorded, the model is a unicycle");
+    // max_v and max_omega: [kMinRobotSpeed, kMaxSpeed] of sim/limits.hpp
+    a.field("max_v", max_v, "m/s", "[0.01, 100]", "Kobuki limit (paper: 0.7 m/s)");
+    a.field("max_v_backwards", max_v_backwards, "m/s", "[0, inf)", "TEB max_vel_x_backwards, upstream 0.2");
+    a.field("max_omega", max_omega, "rad/s", "[0.01, 100]", "Kobuki, about pi");
+    a.field("max_acc_v", max_acc_v, "m/s^2", "(0, inf)", "chosen; the Kobuki's is about 1");
+    a.field("max_acc_omega", max_acc_omega, "rad/s^2", "(0, inf)", "chosen");
+    a.field("pose_noise_xy", pose_noise_xy, "m", "[0, inf)", "ours: sigma of the estimated pose (paper: AMCL)");
+    a.field("pose_noise_theta", pose_noise_theta, "rad", "[0, inf)", "ours: sigma of the estimated heading");
+    a.field("odometry_noise_v", odometry_noise_v, "m/s", "[0, inf)", "ours: sigma of the odometry velocity");
+    a.field("odometry_noise_omega", odometry_noise_omega, "rad/s", "[0, inf)", "ours: sigma, likewise");
+    a.field("localization_error_sigma_xy", localization_error_sigma_xy, "m", "[0, inf)",
+            "ours: Gauss-Markov pose error per axis (AMCL-like drift; 0 = off)");
+    a.field("localization_error_sigma_theta", localization_error_sigma_theta, "rad", "[0, inf)",
+            "ours: likewise for the heading");
+    a.field("localization_error_tau_s", localization_error_tau_s, "s", "(0, inf)",
+            "ours: its correlation time (AMCL corrects over seconds)");
+  }
 };
 
 struct GoalSpec {
@@ -90,6 +118,10 @@ enum class PathEnd { stop, loop };  ///< after the last waypoint: stay, or drive
 
 /// How a mover walks its route (sim/motion_profile.hpp); random parts come from the trial's generator.
 enum class MotionProfile { constant, stop_and_go, weave, random_turns };
+constexpr std::array<std::pair<MotionProfile, const char*>, 4> enum_names(MotionProfile) {
+  return {{{MotionProfile::constant, "constant"}, {MotionProfile::stop_and_go, "stop_and_go"},
+           {MotionProfile::weave, "weave"}, {MotionProfile::random_turns, "random_turns"}}};
+}
 
 /// `motion:` of an obstacle or person. Offsets are taken across the current route segment.
 struct MotionSpec {
@@ -101,6 +133,19 @@ struct MotionSpec {
   double turn_interval_s = 2.0;  ///< `turn_interval_s` [s] random_turns: mean time between turns (Poisson), ours
   double turn_max = 0.5;         ///< `turn_max` [rad] random_turns: heading off the route, uniform in +-, below pi/2
   double speed_jitter = 0.0;     ///< `speed_jitter` [m/s] per-trial speed change, uniform in +-, floored at 0
+
+  /// turn_max must also stay below pi/2 (checked by the reader).
+  template <class A>
+  void serialize(A& a) {
+    a.field("profile", profile, "", "", "how the mover walks its route (sim/motion_profile.hpp)");
+    a.field("walk_s", walk_s, "s", "(0, inf)", "ours: stop_and_go walks this long (T1)");
+    a.field("stop_s", stop_s, "s", "[0, inf)", "ours: stop_and_go then stands this long (T2)");
+    a.field("amplitude", amplitude, "m", "[0, inf)", "ours: weave's peak lateral offset");
+    a.field("period_s", period_s, "s", "(0, inf)", "ours: weave's full sway");
+    a.field("turn_interval_s", turn_interval_s, "s", "(0, inf)", "ours: random_turns' mean time between turns");
+    a.field("turn_max", turn_max, "rad", "[0, inf)", "ours: random_turns' heading off the route, below pi/2");
+    a.field("speed_jitter", speed_jitter, "m/s", "[0, inf)", "ours: per-trial speed change, uniform in +-");
+  }
 };
 
 /// A waypoint route walked at constant speed, shared by moving obstacles and people.
@@ -160,20 +205,52 @@ struct SocialForceSpec {
   double neighbourhood_range = 10.0;   ///< `neighbourhood_range` [m] others farther away are ignored (ours)
   double max_speed_ratio = 1.3;        ///< `max_speed_ratio` [-] speed cap over the route speed (Helbing & Molnar 1995)
   double waypoint_radius = 0.3;        ///< `waypoint_radius` [m] a route point counts as reached (ours)
+
+  template <class A>
+  void serialize(A& a) {
+    a.field("force_factor_desired", force_factor_desired, "-", "[0, inf)", "arena-rosnav: goal attraction");
+    a.field("force_factor_obstacle", force_factor_obstacle, "-", "[0, inf)", "arena-rosnav: walls and static shapes");
+    a.field("force_factor_social", force_factor_social, "-", "[0, inf)", "arena-rosnav: other people and movers");
+    a.field("force_factor_robot", force_factor_robot, "-", "[0, inf)", "the robot as one more pedestrian (srl pedsim)");
+    a.field("relaxation_time", relaxation_time, "s", "(0, inf)", "pedsim: tau of the goal attraction");
+    a.field("force_sigma_obstacle", force_sigma_obstacle, "m", "(0, inf)", "pedsim: decay of the obstacle force");
+    a.field("lambda_importance", lambda_importance, "-", "[0, inf)", "pedsim: velocity vs position");
+    a.field("gamma", gamma, "-", "(0, inf)", "pedsim: interaction range per interaction length");
+    a.field("n", n, "-", "[0, inf)", "pedsim: angular width of the sideways force");
+    a.field("n_prime", n_prime, "-", "[0, inf)", "pedsim: angular width of the braking force");
+    a.field("neighbourhood_range", neighbourhood_range, "m", "(0, inf)", "ours: others farther away are ignored");
+    a.field("max_speed_ratio", max_speed_ratio, "-", "[1, inf)", "Helbing & Molnar 1995: speed cap over the route's");
+    a.field("waypoint_radius", waypoint_radius, "m", "(0, inf)", "ours: a route point counts as reached");
+  }
 };
 
 /// `delays:` what the stack sees and commands arrives late. Whole physics ticks: a delay of
 /// d seconds is round(d * physics.rate_hz) ticks, halves away from zero (sim/delay_line.hpp).
+/// Whether the stack knows the delays and predicts across them (DelaySpec::compensation).
+enum class LatencyCompensation { none, predict };
+constexpr std::array<std::pair<LatencyCompensation, const char*>, 2> enum_names(LatencyCompensation) {
+  return {{{LatencyCompensation::none, "none"}, {LatencyCompensation::predict, "predict"}}};
+}
+
 struct DelaySpec {
   double perception_s = 0.0;   ///< `perception_s` [s] a scan reaches the stack this late (keeps its capture stamp)
   double actuation_s = 0.0;    ///< `actuation_s` [s] a command reaches the wheels this late
   double jitter_s = 0.0;       ///< `jitter_s` [s] each delay varies uniformly by +- this, per scan and per command
   double compute_scale = 0.0;  ///< `compute_scale` [-] commands also wait this times the measured perceive + plan
                                ///< wall time; > 0 makes the trial non-deterministic (ours, issue 11)
-  /// `compensation: none|predict` (ours, issue 12): with `predict` the stack is told the
-  /// nominal perception_s and actuation_s and plans from the state its command will meet
+  /// `compensation` (ours, issue 12): with `predict` the stack is told the nominal
+  /// perception_s and actuation_s and plans from the state its command will meet
   /// (bench/latency_compensation.hpp); `none` (default) leaves the stack unaware.
-  bool compensate = false;
+  LatencyCompensation compensation = LatencyCompensation::none;
+
+  template <class A>
+  void serialize(A& a) {
+    a.field("perception_s", perception_s, "s", "[0, inf)", "ours: a scan reaches the stack this late");
+    a.field("actuation_s", actuation_s, "s", "[0, inf)", "ours: a command reaches the wheels this late");
+    a.field("jitter_s", jitter_s, "s", "[0, inf)", "ours: each delay varies uniformly by +- this");
+    a.field("compute_scale", compute_scale, "-", "[0, inf)", "ours: x measured compute time; > 0 not deterministic");
+    a.field("compensation", compensation, "", "", "ours: none, or predict across the known delays");
+  }
 };
 
 /// New static obstacles NOT in the known map, spawned at random in a named region.
@@ -214,6 +291,9 @@ struct Scenario {
   SocialForceSpec social_force;               ///< `social_force`
   YAML::Node experiment;         ///< `experiment:` kept verbatim for the experiment runner (null if absent)
   int experiment_line = 0;       ///< its 1-based line, 0 if absent
+  /// The leaves of the `tracker:` and `planner:` blocks (keys "tracker.x.y"), `--set`s
+  /// included; bench/params applies them over a stack's preset and rejects unknown keys.
+  std::vector<ParamValue> params;
 
   int ticks_per_control() const;  ///< physics ticks per 10 Hz control period
 };

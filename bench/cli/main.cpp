@@ -5,6 +5,7 @@
 
 #include "bench/cli/commands.hpp"
 #include "sim/input_error.hpp"
+#include "sim/output_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"sidestep: a seeded, lockstep 2D simulator and benchmark harness for dynamic "
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   sidestep::cli::register_run_command(app, exit_code);
   sidestep::cli::register_track_command(app, exit_code);
   sidestep::cli::register_experiment_commands(app, exit_code);
+  sidestep::cli::register_params_commands(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
@@ -25,6 +27,9 @@ int main(int argc, char** argv) {
   } catch (const sidestep::InputError& e) {
     std::cerr << "sidestep: error: " << e.what() << "\n";
     return 2;
+  } catch (const sidestep::OutputError& e) {
+    std::cerr << "sidestep: I/O error: " << e.what() << "\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "sidestep: internal error: " << e.what() << "\n";
     return 1;

@@ -26,7 +26,7 @@ struct RecordingPlanner : bench::LocalPlanner {
 }  // namespace
 
 TEST_CASE("latency_compensation predict_state follows the in-flight commands under the acceleration limit") {
-  bench::StackContext ctx;  // max_acc_v 1 m/s^2
+  bench::StackContext ctx;  // robot.acc_v 1 m/s^2
   planner::RobotState s;    // at rest at the origin, facing +x
   // A command v = 0.5 issued 0.1 s ago with a 0.2 s actuation delay reaches the wheels 0.1 s
   // from now; over the 0.2 s horizon the robot then accelerates at 1 m/s^2 for 0.1 s:

@@ -3,14 +3,14 @@
 #include "bench/replay.hpp"
 #include "bench/stack_proposed.hpp"
 #include "tests/shared_data.hpp"
+#include "tests/skip.hpp"
 
 using namespace sidestep;
 
 TEST_CASE("replay_moving1: general_tracking_moving_1 replays with sane CLEAR MOT for both circle variants") {
   const auto shared = sidestep::testing::shared_dir();
   if (!shared) {
-    WARN("skipped: ../shared absent");
-    return;
+    SIDESTEP_SKIP("../shared absent (set SIDESTEP_SHARED_DIR to the shared data)");
   }
   const auto seq = *shared / "data" / "real" / "leg-tracker" / "general_tracking_moving_1";
   bench::LegTrackerInputs in;
@@ -31,7 +31,9 @@ TEST_CASE("replay_moving1: general_tracking_moving_1 replays with sane CLEAR MOT
     CHECK(s.mot->frames == 123);
     CHECK(s.mot->gt_objects == 153);
     // Sane, not tuned: some people are tracked, matches are within the gate, bookkeeping adds up.
-    CHECK(s.mot->matches >= 20);
+    // With motion evidence (free_space) 13-14 of the 153 match, against 31-39 with the speed gate
+    // alone, which also had twice the false positives: results/tracking_moving1.txt.
+    CHECK(s.mot->matches >= 10);
     CHECK(s.mot->motp > 0.0);
     CHECK(s.mot->motp < 0.75);
     CHECK(s.mot->matches + s.mot->misses == s.mot->gt_objects);

@@ -79,7 +79,7 @@ TEST_CASE("motion_evidence seen_free: free before the return, not on or behind i
   CHECK_FALSE(tracker::seen_free({21.0, 0.0}, open, margin, lateral));
 }
 
-TEST_CASE("motion_evidence static structure seen from a driving, turning robot stays static; a walker turns dynamic") {
+TEST_CASE("motion_evidence static structure seen from a driving, turning robot stays static, a walker turns dynamic") {
   // The robot drives +x at 0.6 m/s from (0, 0) while its heading swings +-0.3 rad; a 0.2 m
   // post stands at (4, 1.2), walls make an inner corner at (10, 4), and a 0.15 m disc walks
   // from (9, -1) toward -x at 0.8 m/s. With the speed gate alone the corner's fitted circle

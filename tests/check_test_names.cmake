@@ -1,0 +1,16 @@
+# cmake -DEXECUTABLES=a,b,... -P check_test_names.cmake: fails if a Catch2 test name holds ';'.
+string(REPLACE "," ";" _exes "${EXECUTABLES}")
+foreach(exe IN LISTS _exes)
+  execute_process(COMMAND "${exe}" --list-test-names-only OUTPUT_VARIABLE out RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0 AND out STREQUAL "")
+    message(FATAL_ERROR "${exe} --list-test-names-only failed (${rc})")
+  endif()
+  # Each ';' starts a new CMake list element: the element before it ends the bad name.
+  string(REPLACE "\n" "|" out "${out}")
+  string(REGEX MATCHALL "[^|]*;[^|]*" bad "${out}")
+  if(bad)
+    string(REPLACE ";" "<;>" bad "${bad}")
+    message(FATAL_ERROR "${exe}: test names contain ';' (CTest would split them): ${bad}")
+  endif()
+  message(STATUS "${exe}: no ';' in test names")
+endforeach()
