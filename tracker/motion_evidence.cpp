@@ -46,22 +46,26 @@ SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan
                              const std::vector<double>& unfiltered_ranges, double max_median_change) {
   // eq. (5)'s compensated points are interpolated and the median mixes scans from other poses,
   // so both may lie in free space: the sample is the scan's own returns at the block's beams.
-  std::vector<Vec2> measured;
-  measured.reserve(points.size());
-  for (const ScanPoint& q : points) {
-    if (q.compensated) continue;
+  auto measured_range = [&](const ScanPoint& q) {  // 0 when the point is not a measured return
+    if (q.compensated) return 0.0;
     const long beam = std::lround((q.angle - scan.angle_min) / scan.angle_increment);
-    if (beam < 0 || beam >= static_cast<long>(unfiltered_ranges.size())) continue;
+    if (beam < 0 || beam >= static_cast<long>(unfiltered_ranges.size())) return 0.0;
     const double r = unfiltered_ranges[static_cast<std::size_t>(beam)];
-    if (r > 0.0 && std::abs(r - q.range) <= max_median_change)  // else the median made this point up
-      measured.emplace_back(r * std::cos(q.angle), r * std::sin(q.angle));
-  }
+    return r > 0.0 && std::abs(r - q.range) <= max_median_change ? r : 0.0;  // else the median made it up
+  };
+  std::size_t n = 0;
+  for (const ScanPoint& q : points) n += measured_range(q) > 0.0;
   SurfacePoints s;
-  const std::size_t n = measured.size(), take = std::min<std::size_t>(n, SurfacePoints::kCapacity);
+  const std::size_t take = std::min<std::size_t>(n, SurfacePoints::kCapacity);
   const double c = std::cos(scan.sensor_pose.theta), sn = std::sin(scan.sensor_pose.theta);
-  for (std::size_t k = 0; k < take; ++k) {
-    const Vec2& q = measured[take == 1 ? 0 : k * (n - 1) / (take - 1)];  // evenly spread, both ends
-    s.p[k] = Vec2(c * q.x() - sn * q.y() + scan.sensor_pose.x, sn * q.x() + c * q.y() + scan.sensor_pose.y);
+  std::size_t k = 0, index = 0;  // sample k is measured point k (n-1) / (take-1): evenly spread, both ends
+  for (const ScanPoint& q : points) {
+    if (k == take) break;
+    const double r = measured_range(q);
+    if (!(r > 0.0)) continue;
+    if (index++ != (take == 1 ? 0 : k * (n - 1) / (take - 1))) continue;
+    const Vec2 local(r * std::cos(q.angle), r * std::sin(q.angle));
+    s.p[k++] = Vec2(c * local.x() - sn * local.y() + scan.sensor_pose.x, sn * local.x() + c * local.y() + scan.sensor_pose.y);
   }
   s.n = static_cast<int>(take);
   return s;
