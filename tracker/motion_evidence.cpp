@@ -36,10 +36,13 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double l
   return true;
 }
 
-int count_seen_free(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p) {
+bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p) {
   int count = 0;
-  for (int k = 0; k < surface.n; ++k) count += seen_free(surface.p[static_cast<std::size_t>(k)], scan, p.margin, p.lateral_clearance);
-  return count;
+  for (int k = 0; k < surface.n; ++k)
+    if (seen_free(surface.p[static_cast<std::size_t>(k)], scan, p.margin, p.lateral_clearance) &&
+        ++count >= p.min_free_points)
+      return true;  // enough: the rest need not be cast
+  return false;
 }
 
 SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan,
@@ -108,13 +111,13 @@ const FreeSpaceScan* FreeSpaceHistory::at(double stamp) const {
 bool violates_free_space(const Track& t, const Circle& c, double stamp, const FreeSpaceHistory& history,
                          const TrackerParams::MotionEvidence& p) {
   for (const FreeSpaceScan* earlier : history.window(stamp, p))  // it came: now where it was free
-    if (count_seen_free(c.surface, *earlier, p) >= p.min_free_points) return true;
+    if (seen_free_enough(c.surface, *earlier, p)) return true;
   const FreeSpaceScan* now = history.at(stamp);
   if (now == nullptr) return false;
   for (const Track::StampedSurface& past : t.past_surfaces) {  // it left: was where it is free now
     const double age = stamp - past.stamp;
     if (age < p.min_age - 1e-9 || age > p.max_age + 1e-9) continue;
-    if (count_seen_free(past.surface, *now, p) >= p.min_free_points) return true;
+    if (seen_free_enough(past.surface, *now, p)) return true;
   }
   return false;
 }

@@ -32,8 +32,8 @@ struct FreeSpaceScan {
 /// that ended before p, gives no evidence.
 bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance);
 
-/// Points of `surface` that `scan` saw free.
-int count_seen_free(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p);
+/// True when `scan` saw at least min_free_points of `surface` free.
+bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p);
 
 /// Up to SurfacePoints::kCapacity of a block's measured points, evenly spread with both ends
 /// included, moved to the world frame by scan.sensor_pose. Only points whose range before the
