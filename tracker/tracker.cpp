@@ -26,6 +26,10 @@ const char* to_string(ScanStatus s) {
 
 namespace {
 
+/// [s] the free-space history keeps max_age plus this: the detections describe an older scan
+/// than the newest (the centred median's one period), at any scan rate down to 2 Hz.
+constexpr double kFreeSpaceLatencyAllowance = 0.5;
+
 struct Rigid {
   double c, s, x, y;
   explicit Rigid(const Pose2& pose) : c(std::cos(pose.theta)), s(std::sin(pose.theta)), x(pose.x), y(pose.y) {}
@@ -171,7 +175,7 @@ TrackerOutput Tracker::process(const Scan& scan) {
   if (params_.motion_evidence.variant == MotionEvidenceVariant::free_space)  // the median's latency on top
     free_space_.push(FreeSpaceScan{scan.stamp, scan.sensor_pose, scan.angle_min, scan.angle_increment, scan.range_max,
                                    scan.ranges},
-                     params_.motion_evidence.max_age + 0.5);
+                     params_.motion_evidence.max_age + kFreeSpaceLatencyAllowance);
   if (!history_.empty() && history_.back().ranges.size() != row.ranges.size()) history_.clear();
   history_.push_back(std::move(row));
   while (history_.size() > 3) history_.pop_front();

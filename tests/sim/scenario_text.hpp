@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/input_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace sidestep::testing {
@@ -35,6 +36,16 @@ inline std::string join_lines(const std::vector<std::string>& lines) {
 
 inline sim::Scenario scenario_from(const std::vector<std::string>& lines, const std::vector<std::string>& sets = {}) {
   return sim::parse_scenario(join_lines(lines), "test.yaml", sets);
+}
+
+/// The InputError message for `lines` (with `sets`), or "" if it loaded.
+inline std::string error_of(const std::vector<std::string>& lines, const std::vector<std::string>& sets = {}) {
+  try {
+    scenario_from(lines, sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace sidestep::testing

@@ -9,18 +9,9 @@
 #include "sim/input_error.hpp"
 
 using namespace sidestep;
+using sidestep::testing::error_of;
 
 namespace {
-
-/// The InputError message for `lines` (with `sets`), or "" if it loaded.
-std::string error_of(const std::vector<std::string>& lines, const std::vector<std::string>& sets = {}) {
-  try {
-    testing::scenario_from(lines, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::vector<std::string> with_line(int line, const std::string& text) {
   auto lines = testing::base_scenario_lines();

@@ -8,17 +8,9 @@
 #include "sim/input_error.hpp"
 
 using namespace sidestep;
+using sidestep::testing::error_of;
 
 namespace {
-
-std::string error_of(const std::vector<std::string>& lines, const std::vector<std::string>& sets = {}) {
-  try {
-    testing::scenario_from(lines, sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::vector<std::string> with_lines(const std::vector<std::string>& extra) {
   auto lines = testing::base_scenario_lines();
