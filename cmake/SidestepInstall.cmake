@@ -1,11 +1,11 @@
-# `cmake --install build --prefix P`: the tracker, planner and sim libraries, their headers
+# `cmake --install build --prefix P`: the core, tracker, planner and sim libraries, their headers
 # (P/include/sidestep/<module>/*.hpp) and sidestepConfig.cmake with the targets
-# sidestep::tracker, sidestep::planner and sidestep::sim.
+# sidestep::core, sidestep::tracker, sidestep::planner and sidestep::sim.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-set(_sidestep_libs sidestep_tracker sidestep_planner sidestep_sim)
-foreach(_lib tracker planner sim)
+set(_sidestep_libs sidestep_core sidestep_tracker sidestep_planner sidestep_sim)
+foreach(_lib core tracker planner sim)
   set_target_properties(sidestep_${_lib} PROPERTIES EXPORT_NAME ${_lib})
   add_library(sidestep::${_lib} ALIAS sidestep_${_lib})
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/${_lib} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/sidestep

@@ -1,2 +1,2 @@
-# planner/: global planner, compact TEB, costmap converter baseline. Pure library: Eigen only.
-sidestep_module(sidestep_planner planner Eigen3::Eigen)
+# planner/: global planner, compact TEB, costmap converter baseline. Pure library: core and Eigen only.
+sidestep_module(sidestep_planner planner sidestep_core)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry.hpp"
+
 namespace sidestep::planner {
 
 namespace {
@@ -50,13 +52,6 @@ double cross(const Vec2& o, const Vec2& a, const Vec2& b) {
   return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
 }
 
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double u = len2 > 1e-18 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + u * ab)).norm();
-}
-
 /// Douglas-Peucker on an open chain [first, last], keeps both ends.
 void douglas_peucker(const std::vector<Vec2>& pts, std::size_t first, std::size_t last, double eps,
                      std::vector<char>& keep) {
@@ -64,7 +59,7 @@ void douglas_peucker(const std::vector<Vec2>& pts, std::size_t first, std::size_
   double dmax = -1.0;
   std::size_t at = first;
   for (std::size_t i = first + 1; i < last; ++i) {
-    const double d = segment_distance(pts[i], pts[first], pts[last]);
+    const double d = sidestep::distance_to_segment(pts[i], pts[first], pts[last]);
     if (d > dmax) { dmax = d; at = i; }
   }
   if (dmax < eps) return;

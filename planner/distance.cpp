@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "core/geometry.hpp"
+
 namespace sidestep::planner {
 
 namespace {
@@ -17,11 +19,7 @@ PointDistance from_offset(const Vec2& offset, double shift) {
 }  // namespace
 
 PointDistance distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double s = 0.0;
-  if (len2 > 1e-18) s = std::clamp((p - a).dot(ab) / len2, 0.0, 1.0);
-  return from_offset(p - (a + s * ab), 0.0);
+  return from_offset(p - closest_point_on_segment(p, a, b), 0.0);
 }
 
 PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radius) {

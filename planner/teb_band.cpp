@@ -18,13 +18,6 @@ std::vector<double> Band::pose_times() const {
   return t;
 }
 
-double wrap_angle(double a) {
-  constexpr double kPi = std::numbers::pi;
-  if (a > kPi || a <= -kPi) a = std::remainder(a, 2.0 * kPi);
-  if (a <= -kPi) a += 2.0 * kPi;
-  return a;
-}
-
 namespace {
 double estimate_dt(const BandPose& a, const BandPose& b, const RobotLimits& robot) {
   const double dist = std::hypot(b.x - a.x, b.y - a.y);

@@ -7,6 +7,7 @@
 
 #include "planner/params.hpp"
 #include "planner/types.hpp"
+#include "core/angle.hpp"
 
 namespace sidestep::planner {
 
@@ -26,9 +27,6 @@ struct Band {
   /// [s] time of pose k from the band start (sum of dts before k).
   std::vector<double> pose_times() const;
 };
-
-/// Wraps an angle to (-pi, pi].
-double wrap_angle(double a);
 
 /// A band along `path` (polyline from the robot towards the goal) from `start` to `goal`,
 /// sampled every max_v * dt_ref, headings along the path, dT estimated from the limits

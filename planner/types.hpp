@@ -4,9 +4,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/grid.hpp"
+#include "core/pose.hpp"
+
 namespace sidestep::planner {
 
-using Vec2 = Eigen::Vector2d;
+using sidestep::OccupancyGrid;
+using sidestep::Vec2;
 
 /// The robot's state as the planner sees it (world frame).
 struct RobotState {
@@ -71,21 +75,6 @@ struct LocalPlan {
   PlanStatus status = PlanStatus::ok;
   std::vector<TimedPose> trajectory;  ///< predicted poses, for rendering and metrics
   int iterations = 0;                 ///< solver iterations spent this cycle
-};
-
-/// A known static map as an occupancy grid; cell (ix, iy) covers
-/// [origin + ix*resolution, origin + (ix+1)*resolution).
-struct OccupancyGrid {
-  Vec2 origin = Vec2::Zero();    ///< [m] world position of cell (0,0)'s corner
-  double resolution = 0.05;      ///< [m] cell side
-  int width = 0;                 ///< cells along x
-  int height = 0;                ///< cells along y
-  std::vector<std::uint8_t> occupied;  ///< width*height, row-major (iy*width+ix), 1 = occupied
-
-  bool in_bounds(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
-  bool is_occupied(int ix, int iy) const {
-    return !in_bounds(ix, iy) || occupied[static_cast<std::size_t>(iy) * width + ix] != 0;
-  }
 };
 
 }  // namespace sidestep::planner

@@ -50,7 +50,7 @@ experiment:
   name: zshape6
   trials: 50             # paper Sec. IV-A-1a: 50 trials per obstacle count
   methods: [proposed]
-  seed: 1                # base seed of the per-trial seeds (bench/seed.hpp)
+  seed: 1                # base seed of the per-trial seeds (bench/experiment/seed.hpp)
   paper:
     text: "Z-shape, 6 new obstacles, 22 m route, 50 trials: all shown runs succeed (no rate given)"
     method: proposed

@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "sim/input_error.hpp"
-#include "sim/limits.hpp"
+#include "core/input_error.hpp"
+#include "core/limits.hpp"
 
 namespace sidestep {
 

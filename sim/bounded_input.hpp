@@ -1,5 +1,5 @@
 #pragma once
-/// Readers' guards against inputs that would exhaust memory, stack or time (sim/limits.hpp):
+/// Readers' guards against inputs that would exhaust memory, stack or time (core/limits.hpp):
 /// whole-file reads with a size cap, and YAML trees with a node and depth cap that holds
 /// with aliases expanded. Each throws InputError naming the file.
 #include <cstddef>

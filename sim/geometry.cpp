@@ -16,14 +16,6 @@ std::vector<Vec2> BoxShape::corners() const {
   return out;
 }
 
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  double t = len2 > 0.0 ? (p - a).dot(ab) / len2 : 0.0;
-  t = std::clamp(t, 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
-
 double distance_to_convex_polygon(const Vec2& p, const std::vector<Vec2>& corners) {
   bool inside = true;
   double best = std::numeric_limits<double>::infinity();

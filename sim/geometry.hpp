@@ -2,12 +2,11 @@
 /// Small exact 2D geometry for validation, clearance metrics and rasterization.
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "sim/scenario.hpp"
 
 namespace sidestep::sim {
 
-/// [m] distance from p to the segment ab.
-double distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 /// [m] distance from p to a filled convex polygon (CCW corners); 0 inside.
 double distance_to_convex_polygon(const Vec2& p, const std::vector<Vec2>& corners);
 /// [m] distance from p to a filled disc; 0 inside.

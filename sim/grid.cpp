@@ -6,8 +6,8 @@
 
 namespace sidestep::sim {
 
-KnownMapGrid rasterize_known_map(const MapSpec& map) {
-  KnownMapGrid g;
+OccupancyGrid rasterize_known_map(const MapSpec& map) {
+  OccupancyGrid g;
   g.origin = map.bounds_min;
   g.resolution = map.grid_resolution;
   g.width = static_cast<int>(std::ceil((map.bounds_max.x() - map.bounds_min.x()) / g.resolution - 1e-9));

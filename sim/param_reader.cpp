@@ -1,7 +1,7 @@
 // Flattening a YAML block into leaves, and the strict reader's checks.
 #include "sim/param_reader.hpp"
 
-#include "sim/limits.hpp"
+#include "core/limits.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -9,7 +9,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace sidestep::sim {
 

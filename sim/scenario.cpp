@@ -12,8 +12,8 @@
 
 #include "sim/bounded_input.hpp"
 #include "sim/geometry.hpp"
-#include "sim/input_error.hpp"
-#include "sim/limits.hpp"
+#include "core/input_error.hpp"
+#include "core/limits.hpp"
 #include "sim/motion.hpp"
 
 namespace sidestep::sim {
@@ -93,7 +93,7 @@ class MapReader {
     }
     src_.fail(n, key_path(key), "expected an integer");
   }
-  /// A number in [lo, hi] (sim/limits.hpp bounds).
+  /// A number in [lo, hi] (core/limits.hpp bounds).
   double within(const std::string& key, double fallback, double lo, double hi) {
     const double v = number(key, fallback);
     if (!(v >= lo && v <= hi)) src_.fail(node_[key], key_path(key), "must be in [" + shown_number(lo) + ", " + shown_number(hi) + "]");
@@ -379,7 +379,7 @@ void apply_override(const Source& src, YAML::Node root, const std::string& assig
   }
 }
 
-/// The bounds of sim/limits.hpp that concern the scenario as a whole.
+/// The bounds of core/limits.hpp that concern the scenario as a whole.
 void check_scenario_limits(const Source& src, const Scenario& s) {
   std::size_t points = s.goals.points.size();
   for (const auto& wall : s.map.walls) points += wall.size();

@@ -13,11 +13,11 @@
 #include <vector>
 
 #include "sim/param_reader.hpp"
-#include "tracker/scan.hpp"
+#include "core/scan.hpp"
 
 namespace sidestep::sim {
 
-using Vec2 = Eigen::Vector2d;
+using sidestep::Vec2;
 
 /// A filled, possibly rotated rectangle.
 struct BoxShape {
@@ -44,7 +44,7 @@ struct MapSpec {
 };
 
 /// Turtlebot-2 (Kobuki); anchors.md "Hardware the paper used". The one copy of the robot's
-/// limits: a trial's planner and global planner take theirs from here (bench/stack_context).
+/// limits: a trial's planner and global planner take theirs from here (bench/trial/stack_context).
 struct RobotSpec {
   Pose2 start;                    ///< `robot.start: [x, y, theta]` [m, m, rad]
   double radius = 0.177;          ///< `robot.radius` [m] circular footprint
@@ -70,7 +70,7 @@ struct RobotSpec {
   void serialize(A& a) {
     a.field("radius", radius, "m", "(0, inf)", "Turtlebot-2 footprint (anchors.md)");
     a.field("wheel_separation", wheel_separation, "m", "(0, inf)", "Kobuki; recorded, the model is a unicycle");
-    // max_v and max_omega: [kMinRobotSpeed, kMaxSpeed] of sim/limits.hpp
+    // max_v and max_omega: [kMinRobotSpeed, kMaxSpeed] of core/limits.hpp
     a.field("max_v", max_v, "m/s", "[0.01, 100]", "Kobuki limit (paper: 0.7 m/s)");
     a.field("max_v_backwards", max_v_backwards, "m/s", "[0, inf)", "TEB max_vel_x_backwards, upstream 0.2");
     a.field("max_omega", max_omega, "rad/s", "[0.01, 100]", "Kobuki, about pi");
@@ -240,7 +240,7 @@ struct DelaySpec {
                                ///< wall time; > 0 makes the trial non-deterministic (ours, issue 11)
   /// `compensation` (ours, issue 12): with `predict` the stack is told the nominal
   /// perception_s and actuation_s and plans from the state its command will meet
-  /// (bench/latency_compensation.hpp); `none` (default) leaves the stack unaware.
+  /// (bench/trial/latency_compensation.hpp); `none` (default) leaves the stack unaware.
   LatencyCompensation compensation = LatencyCompensation::none;
 
   template <class A>

@@ -3,7 +3,7 @@
 #include <numbers>
 
 #include "sim/geometry.hpp"
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 #include "sim/motion.hpp"
 #include "sim/world_internal.hpp"
 

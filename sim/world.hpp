@@ -13,23 +13,17 @@
 #include "sim/localization_error.hpp"
 #include "sim/scenario.hpp"
 #include "sim/social_force.hpp"
-#include "tracker/scan.hpp"
+#include "core/grid.hpp"
+#include "core/scan.hpp"
 
 class b2World;
 class b2Body;
 
 namespace sidestep::sim {
 
-/// The KNOWN map rasterized (cells whose centre lies within half a cell diagonal of a
-/// wall, box or circle are occupied). Cell (ix, iy) covers [origin + ix*res, +res).
-struct KnownMapGrid {
-  Vec2 origin = Vec2::Zero();          ///< [m] corner of cell (0, 0) = map.bounds.min
-  double resolution = 0.05;            ///< [m]
-  int width = 0;                       ///< cells along x
-  int height = 0;                      ///< cells along y
-  std::vector<std::uint8_t> occupied;  ///< row-major iy*width+ix, 1 = occupied
-};
-KnownMapGrid rasterize_known_map(const MapSpec& map);
+/// The KNOWN map rasterized: cells whose centre lies within half a cell diagonal of a
+/// wall, box or circle are occupied.
+OccupancyGrid rasterize_known_map(const MapSpec& map);
 
 /// Ground truth of the robot.
 struct RobotTruth {
@@ -118,7 +112,7 @@ class World {
   double control_period() const;                 ///< [s]
   const Scenario& scenario() const { return scenario_; }
   Pose2 start_pose() const { return start_; }    ///< after the start jitter
-  const KnownMapGrid& known_grid() const { return grid_; }
+  const OccupancyGrid& known_grid() const { return grid_; }
   const MapSpec& known_map() const { return scenario_.map; }
   const std::vector<CircleShape>& spawned_circles() const { return spawned_circles_; }
   const std::vector<BoxShape>& spawned_boxes() const { return spawned_boxes_; }
@@ -152,7 +146,7 @@ class World {
   std::vector<BoxShape> spawned_boxes_;
   std::vector<RouteSpec> obstacle_routes_;
   StaticGeometry social_geometry_;  // what social_force people keep off (known map and spawned shapes)
-  KnownMapGrid grid_;
+  OccupancyGrid grid_;
   std::vector<Vec2> beam_directions_;  // unit vectors of the beams in the sensor frame
   Vec2 reach_min_ = Vec2::Zero();      // box holding every shape that can ever be hit
   Vec2 reach_max_ = Vec2::Zero();

@@ -1,2 +1,2 @@
-# tracker/: the paper's Section III. Pure library: Eigen and value types only.
-sidestep_module(sidestep_tracker tracker Eigen3::Eigen)
+# tracker/: the paper's Section III. Pure library: core and Eigen only.
+sidestep_module(sidestep_tracker tracker sidestep_core)

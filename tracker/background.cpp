@@ -5,7 +5,7 @@
 
 namespace sidestep::tracker {
 
-bool on_background(const BackgroundMap& map, const Vec2& q, double tolerance) {
+bool on_background(const OccupancyGrid& map, const Vec2& q, double tolerance) {
   if (map.width <= 0 || map.height <= 0 || !(map.resolution > 0.0) || !q.allFinite()) return false;
   if (map.occupied.size() < static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height)) return false;
   const double res = map.resolution;
@@ -29,7 +29,7 @@ bool on_background(const BackgroundMap& map, const Vec2& q, double tolerance) {
   return false;
 }
 
-bool is_background(const BackgroundMap& map, const std::vector<Vec2>& world_points,
+bool is_background(const OccupancyGrid& map, const std::vector<Vec2>& world_points,
                    const TrackerParams::Background& p) {
   if (world_points.empty() || map.width <= 0 || map.height <= 0) return false;
   int on = 0;

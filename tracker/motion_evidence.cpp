@@ -1,4 +1,5 @@
 #include "tracker/motion_evidence.hpp"
+#include "core/angle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -22,7 +23,7 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double l
   const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
   const double distance = std::hypot(dx, dy);
   if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
-  const double bearing = std::remainder(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min, 2.0 * std::numbers::pi);
+  const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
   const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
   const long nearest = std::lround(beam);
   const long n = static_cast<long>(scan.ranges.size());

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "tracker/params.hpp"
-#include "tracker/scan.hpp"
+#include "core/scan.hpp"
 #include "tracker/types.hpp"
 
 namespace sidestep::tracker {

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "tracker/scan.hpp"
+#include "core/scan.hpp"
 #include "tracker/types.hpp"
 
 namespace sidestep::tracker {

@@ -57,7 +57,7 @@ void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const 
 }  // namespace
 
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
-                            const TrackerParams& p, const BackgroundMap* background,
+                            const TrackerParams& p, const OccupancyGrid* background,
                             const std::vector<double>* unfiltered_ranges) {
   const PointRuns segmented = find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation);
   const PointRuns merged = merge_runs(segmented, p.segmentation);
@@ -146,7 +146,7 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
   tracks = std::move(next);
 }
 
-Tracker::Tracker(TrackerParams params, std::optional<BackgroundMap> background)
+Tracker::Tracker(TrackerParams params, std::optional<OccupancyGrid> background)
     : params_(params), background_(std::move(background)) {}
 
 TrackerOutput Tracker::process(const Scan& scan) {

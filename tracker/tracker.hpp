@@ -12,7 +12,7 @@
 #include "tracker/motion_evidence.hpp"
 #include "tracker/params.hpp"
 #include "tracker/preprocess.hpp"
-#include "tracker/scan.hpp"
+#include "core/scan.hpp"
 #include "tracker/types.hpp"
 
 namespace sidestep::tracker {
@@ -28,7 +28,7 @@ struct Detections {
 /// `unfiltered_ranges` (the same scan before the median; may be null) give each circle its
 /// surface sample for the free-space test: the median mixes scans taken from other poses.
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
-                            const TrackerParams& p, const BackgroundMap* background,
+                            const TrackerParams& p, const OccupancyGrid* background,
                             const std::vector<double>* unfiltered_ranges = nullptr);
 
 /// Tracking (III-B) of one scan's detections at `stamp`: predicts every track, associates,
@@ -40,7 +40,7 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
 
 class Tracker {
  public:
-  explicit Tracker(TrackerParams params = {}, std::optional<BackgroundMap> background = std::nullopt);
+  explicit Tracker(TrackerParams params = {}, std::optional<OccupancyGrid> background = std::nullopt);
 
   /// One scan in (its sensor_pose in the world frame). With the centred median the output
   /// describes the PREVIOUS scan (status warming_up for the first one). Bad scans (NaN pose,
@@ -58,7 +58,7 @@ class Tracker {
   };
 
   TrackerParams params_;
-  std::optional<BackgroundMap> background_;
+  std::optional<OccupancyGrid> background_;
   std::deque<FilteredRow> history_;  ///< at most 3, oldest first
   FreeSpaceHistory free_space_;      ///< raw scans for the free-space test (free_space variant only)
   BeamTable beams_;

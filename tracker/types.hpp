@@ -7,9 +7,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/grid.hpp"
+#include "core/pose.hpp"
+
 namespace sidestep::tracker {
 
-using Vec2 = Eigen::Vector2d;
+using sidestep::OccupancyGrid;
+using sidestep::Vec2;
 
 /// One laser return in the sensor frame (x forward, y left).
 struct ScanPoint {
@@ -64,15 +68,6 @@ struct Circle {
   bool background = false;     ///< lies on the known static map (not tracked)
   int num_points = 0;          ///< returns in the block (compensated ones included)
   SurfacePoints surface;       ///< [m] world: up to kCapacity of the block's returns, evenly spread
-};
-
-/// A known static map; cell (ix, iy) covers [origin + ix*res, origin + (ix+1)*res).
-struct BackgroundMap {
-  Vec2 origin = Vec2::Zero();          ///< [m] world position of cell (0,0)'s corner
-  double resolution = 0.05;            ///< [m]
-  int width = 0;                       ///< cells along x
-  int height = 0;                      ///< cells along y
-  std::vector<std::uint8_t> occupied;  ///< width*height, row-major (iy*width+ix), nonzero = occupied
 };
 
 /// Kalman state [x, xd, y, yd, r, rd] (eq. 6) and its covariance.

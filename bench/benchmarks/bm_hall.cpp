@@ -17,7 +17,7 @@
 #include <random>
 #include <string>
 
-#include "bench/trial.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 

@@ -15,10 +15,10 @@
 #include <memory>
 #include <numbers>
 
-#include "bench/frame_recorder.hpp"
+#include "bench/experiment/frame_recorder.hpp"
 #include "bench/render/frame_renderer.hpp"
 #include "bench/render/png_io.hpp"
-#include "bench/trial.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 
 namespace {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "bench/replay.hpp"
-#include "bench/stack_proposed.hpp"
-#include "tests/tracker/synthetic_scan.hpp"
+#include "bench/logs/replay.hpp"
+#include "bench/trial/stack_proposed.hpp"
+#include "bench/fixtures/synthetic_scan.hpp"
 #include "tracker/association.hpp"
 #include "tracker/classify.hpp"
 #include "tracker/kalman.hpp"

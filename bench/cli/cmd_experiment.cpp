@@ -4,12 +4,12 @@
 #include <sstream>
 
 #include "bench/cli/commands.hpp"
-#include "bench/experiment_command.hpp"
-#include "bench/experiment_merge.hpp"
-#include "bench/experiment_reproduce.hpp"
-#include "bench/progress.hpp"
-#include "bench/stack.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/experiment_command.hpp"
+#include "bench/experiment/experiment_merge.hpp"
+#include "bench/experiment/experiment_reproduce.hpp"
+#include "bench/experiment/progress.hpp"
+#include "bench/trial/stack.hpp"
+#include "core/input_error.hpp"
 
 namespace sidestep::cli {
 namespace {

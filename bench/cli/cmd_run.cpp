@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "bench/cli/commands.hpp"
-#include "bench/frame_recorder.hpp"
-#include "bench/record.hpp"
-#include "bench/trial.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/frame_recorder.hpp"
+#include "bench/logs/record.hpp"
+#include "bench/trial/trial.hpp"
+#include "core/input_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace sidestep::cli {

@@ -10,10 +10,10 @@
 
 #include "bench/cli/commands.hpp"
 #include "bench/params/param_set.hpp"
-#include "bench/replay.hpp"
-#include "bench/stack_proposed.hpp"
-#include "sim/input_error.hpp"
-#include "sim/output_error.hpp"
+#include "bench/logs/replay.hpp"
+#include "bench/trial/stack_proposed.hpp"
+#include "core/input_error.hpp"
+#include "core/output_error.hpp"
 
 namespace sidestep::cli {
 

@@ -4,8 +4,8 @@
 #include <iostream>
 
 #include "bench/cli/commands.hpp"
-#include "sim/input_error.hpp"
-#include "sim/output_error.hpp"
+#include "core/input_error.hpp"
+#include "core/output_error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"sidestep: a seeded, lockstep 2D simulator and benchmark harness for dynamic "

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 #include "sim/scenario.hpp"
 
 namespace sidestep::bench {

@@ -2,7 +2,7 @@
 // strict reader as a scenario's blocks, so a preset cannot name a field that does not exist.
 #include "bench/params/param_set.hpp"
 
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 
 namespace sidestep::bench {
 
@@ -12,7 +12,7 @@ std::vector<Preset> presets() {
       {"experiments",
        "the tracker variants the experiments run (docs/variants.md); planner defaults",
        {
-           // (Moved verbatim from bench/stack_proposed.cpp experiment_tracker_params().)
+           // (Moved verbatim from bench/trial/stack_proposed.cpp experiment_tracker_params().)
            // Eq. (4) as printed shrinks the split threshold beyond T_d although III-A-2 says it grows
            // with range; `growing` does what the text says (docs/variants.md).
            {"tracker.segmentation.variant", "growing"},

@@ -1,5 +1,7 @@
 #include "bench/render/figure_inputs.hpp"
 
+#include "core/statistics.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -8,8 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/json_bounds.hpp"  // header-only, as the error type below
-#include "sim/input_error.hpp"  // header-only error type; no sim code is linked
+#include "bench/io/json_bounds.hpp"  // header-only, as the error type below
+#include "core/input_error.hpp"  // header-only error type; no sim code is linked
 
 namespace sidestep::render {
 
@@ -172,17 +174,6 @@ MotionPanel motion_panel(const TrialRecording& rec, const std::string& title) {
   return panel;
 }
 
-std::pair<double, double> wilson_bounds(long successes, long trials, double z) {
-  if (trials <= 0) return {0.0, 1.0};
-  const double n = static_cast<double>(trials);
-  const double p = static_cast<double>(successes) / n;
-  const double z2 = z * z;
-  const double denom = 1.0 + z2 / n;
-  const double centre = (p + z2 / (2.0 * n)) / denom;
-  const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / denom;
-  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
 std::vector<SpeedSeries> speed_series_from_trials(const std::filesystem::path& file,
                                                   const std::string& experiment) {
   std::vector<std::string> methods;  // first appearance order
@@ -212,7 +203,7 @@ std::vector<SpeedSeries> speed_series_from_trials(const std::filesystem::path& f
   for (const auto& m : methods) {
     SpeedSeries s{m, {}};
     for (const auto& [speed, c] : counts[m]) {
-      const auto [lo, hi] = wilson_bounds(c.first, c.second);
+      const auto [lo, hi] = wilson_interval(c.first, c.second);
       s.points.push_back({speed, c.first, c.second, lo, hi});
     }
     out.push_back(std::move(s));

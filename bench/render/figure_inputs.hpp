@@ -1,7 +1,7 @@
 #pragma once
 /// Builds the figures' plain-data inputs from files: a recorded trial (`sidestep run
-/// --record FILE.jsonl`, format in bench/record.hpp) for Fig. 7 and Fig. 8, and
-/// trials.jsonl (bench/experiment_record.hpp) for the success-rate figure.
+/// --record FILE.jsonl`, format in bench/logs/record.hpp) for Fig. 7 and Fig. 8, and
+/// trials.jsonl (bench/experiment/experiment_record.hpp) for the success-rate figure.
 /// Bad input throws sidestep::InputError naming the file, the line and the key.
 #include <cstdint>
 #include <filesystem>
@@ -10,7 +10,7 @@
 
 #include "bench/render/figures.hpp"
 #include "planner/types.hpp"
-#include "tracker/scan.hpp"
+#include "core/scan.hpp"
 
 namespace sidestep::render {
 
@@ -59,10 +59,5 @@ MotionPanel motion_panel(const TrialRecording& recording, const std::string& tit
 /// else "condition_value". Methods in order of first appearance, speeds ascending.
 std::vector<SpeedSeries> speed_series_from_trials(const std::filesystem::path& trials_jsonl,
                                                   const std::string& experiment = {});
-
-/// Wilson score interval of successes/trials at z (1.96 for 95 %), as fractions;
-/// trials == 0 gives [0, 1]. The project's one Wilson formula: bench::wilson_interval
-/// (bench/summary_stats.hpp) calls it.
-std::pair<double, double> wilson_bounds(long successes, long trials, double z = 1.959963984540054);
 
 }  // namespace sidestep::render

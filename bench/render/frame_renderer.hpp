@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "bench/render/colors.hpp"
-#include "bench/snapshot.hpp"
+#include "bench/snapshot/snapshot.hpp"
 
 namespace sidestep::render {
 

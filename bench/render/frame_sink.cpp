@@ -6,8 +6,8 @@
 #include <ostream>
 #include <system_error>
 
-#include "sim/input_error.hpp"
-#include "sim/output_error.hpp"  // header-only error type; no sim code is linked
+#include "core/input_error.hpp"
+#include "core/output_error.hpp"  // header-only error type; no sim code is linked
 
 namespace sidestep::render {
 

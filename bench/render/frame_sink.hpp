@@ -20,7 +20,7 @@
 #include "bench/render/frame_renderer.hpp"
 #include "bench/render/png_io.hpp"
 #include "bench/render/video_pipe.hpp"
-#include "bench/snapshot.hpp"
+#include "bench/snapshot/snapshot.hpp"
 
 namespace sidestep::render {
 

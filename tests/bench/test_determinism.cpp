@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <random>
 
-#include "bench/trial.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/world.hpp"
 
 using namespace sidestep;

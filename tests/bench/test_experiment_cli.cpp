@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "bench/experiment_record.hpp"
+#include "bench/experiment/experiment_record.hpp"
 #include "tests/bench/cli_runner.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 

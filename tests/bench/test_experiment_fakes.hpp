@@ -6,8 +6,8 @@
 #include <random>
 #include <string>
 
-#include "bench/experiment_runner.hpp"
-#include "bench/seed.hpp"
+#include "bench/experiment/experiment_runner.hpp"
+#include "bench/experiment/seed.hpp"
 
 namespace sidestep::testing {
 

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <set>
 
-#include "bench/experiment_command.hpp"
-#include "bench/experiment_figures.hpp"
-#include "bench/summary_writer.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/experiment_command.hpp"
+#include "bench/experiment/experiment_figures.hpp"
+#include "bench/experiment/summary_writer.hpp"
+#include "core/input_error.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;

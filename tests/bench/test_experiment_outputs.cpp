@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <fstream>
 
-#include "bench/junit.hpp"
-#include "bench/progress.hpp"
-#include "bench/summary_writer.hpp"
+#include "bench/experiment/junit.hpp"
+#include "bench/experiment/progress.hpp"
+#include "bench/experiment/summary_writer.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;

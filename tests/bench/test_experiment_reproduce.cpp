@@ -2,8 +2,8 @@
 // trials in full, exactly 380 with --quick; --extended adds the stress grids.
 #include <catch2/catch.hpp>
 
-#include "bench/experiment_command.hpp"
-#include "bench/experiment_reproduce.hpp"
+#include "bench/experiment/experiment_command.hpp"
+#include "bench/experiment/experiment_reproduce.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;

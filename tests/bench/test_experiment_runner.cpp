@@ -4,10 +4,10 @@
 
 #include <fstream>
 
-#include "bench/experiment_command.hpp"
-#include "bench/summary_stats.hpp"
-#include "bench/summary_writer.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/experiment_command.hpp"
+#include "bench/experiment/summary_stats.hpp"
+#include "bench/experiment/summary_writer.hpp"
+#include "core/input_error.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;

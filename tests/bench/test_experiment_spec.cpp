@@ -2,9 +2,9 @@
 // the documented spec, bad input is an InputError that names file, key, line and value.
 #include <catch2/catch.hpp>
 
-#include "bench/experiment_runner.hpp"
-#include "bench/experiment_spec.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/experiment_runner.hpp"
+#include "bench/experiment/experiment_spec.hpp"
+#include "core/input_error.hpp"
 
 using namespace sidestep::bench;
 using Catch::Matchers::Contains;

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "bench/frame_recorder.hpp"
-#include "bench/trial.hpp"
+#include "bench/experiment/frame_recorder.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 #include "tests/render/video_probe.hpp"
 #include "tests/skip.hpp"

@@ -15,8 +15,8 @@
 #include <sstream>
 #include <string>
 
-#include "bench/seed.hpp"
-#include "bench/trial.hpp"
+#include "bench/experiment/seed.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 
 using namespace sidestep;

@@ -1,4 +1,4 @@
-// Stage: input limits (sim/limits.hpp) end to end through build/sidestep. Every input class
+// Stage: input limits (core/limits.hpp) end to end through build/sidestep. Every input class
 // of issue 13 that crashed, aborted or hung ends within 10 s with exit 2 and one line
 // naming the limit, or, at the limit itself, with a result.
 #include <catch2/catch.hpp>

@@ -1,9 +1,9 @@
-// Latency compensation (bench/latency_compensation.hpp): the state a command will meet.
+// Latency compensation (bench/trial/latency_compensation.hpp): the state a command will meet.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "bench/latency_compensation.hpp"
+#include "bench/trial/latency_compensation.hpp"
 
 using namespace sidestep;
 

@@ -4,8 +4,8 @@
 
 #include <fstream>
 
-#include "bench/experiment_merge.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/experiment_merge.hpp"
+#include "core/input_error.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;

@@ -8,7 +8,7 @@
 #include <fstream>
 #include <string>
 
-#include "bench/experiment_record.hpp"
+#include "bench/experiment/experiment_record.hpp"
 #include "tests/bench/cli_runner.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 

@@ -12,9 +12,9 @@
 #include "bench/params/field_list.hpp"
 #include "bench/params/param_listing.hpp"
 #include "bench/params/param_set.hpp"
-#include "bench/stack.hpp"
-#include "bench/stack_context.hpp"
-#include "sim/input_error.hpp"
+#include "bench/trial/stack.hpp"
+#include "bench/trial/stack_context.hpp"
+#include "core/input_error.hpp"
 #include "tests/sim/scenario_text.hpp"
 
 using namespace sidestep;

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "bench/record.hpp"
-#include "bench/trial.hpp"
+#include "bench/logs/record.hpp"
+#include "bench/trial/trial.hpp"
 
 using namespace sidestep;
 

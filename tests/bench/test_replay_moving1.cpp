@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
-#include "bench/replay.hpp"
-#include "bench/stack_proposed.hpp"
+#include "bench/logs/replay.hpp"
+#include "bench/trial/stack_proposed.hpp"
 #include "tests/shared_data.hpp"
 #include "tests/skip.hpp"
 

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "bench/replay.hpp"
-#include "bench/replay_readers.hpp"
-#include "sim/input_error.hpp"
+#include "bench/logs/replay.hpp"
+#include "bench/logs/replay_readers.hpp"
+#include "core/input_error.hpp"
 
 namespace fs = std::filesystem;
 using namespace sidestep;

@@ -5,7 +5,7 @@
 #include <fstream>
 #include <set>
 
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 #include "tests/bench/test_experiment_fakes.hpp"
 
 using namespace sidestep::bench;

@@ -1,9 +1,9 @@
 // Seed derivation is part of the record format: these golden values must never change.
 // They were worked out independently with a 15-line Python transcription of the
-// documented recipe (FNV-1a 64 + splitmix64, see bench/seed.hpp).
+// documented recipe (FNV-1a 64 + splitmix64, see bench/experiment/seed.hpp).
 #include <catch2/catch.hpp>
 
-#include "bench/seed.hpp"
+#include "bench/experiment/seed.hpp"
 
 using namespace sidestep::bench;
 

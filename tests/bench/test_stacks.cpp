@@ -5,9 +5,9 @@
 #include <cmath>
 #include <limits>
 
-#include "bench/stack_baseline.hpp"
-#include "bench/stack_proposed.hpp"
-#include "bench/trial.hpp"
+#include "bench/trial/stack_baseline.hpp"
+#include "bench/trial/stack_proposed.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 
 using namespace sidestep;

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <string>
 
-#include "bench/stack_proposed.hpp"
+#include "bench/trial/stack_proposed.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
 #include "tracker/clear_mot.hpp"
@@ -75,8 +75,8 @@ Result run_scene(const tracker::TrackerParams& params) {
   const sim::Scenario sc = sim::parse_scenario(kScene, "tracker_accuracy.yaml");
   std::mt19937_64 rng(7);
   sim::World world(sc, rng);
-  const sim::KnownMapGrid& g = world.known_grid();
-  tracker::Tracker trk(params, tracker::BackgroundMap{g.origin, g.resolution, g.width, g.height, g.occupied});
+  const OccupancyGrid& g = world.known_grid();
+  tracker::Tracker trk(params, g);
   tracker::ClearMot mot(0.75);
   std::map<double, std::vector<tracker::MotObject>> truth_at;  // scan stamp -> visible moving people
   for (int tick = 0; tick < 100; ++tick) {  // 10 s

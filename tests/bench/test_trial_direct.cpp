@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "bench/trial.hpp"
-#include "sim/input_error.hpp"
+#include "bench/trial/trial.hpp"
+#include "core/input_error.hpp"
 #include "sim/scenario.hpp"
 
 using namespace sidestep;

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "bench/experiment_record.hpp"
-#include "bench/record.hpp"
-#include "bench/summary_stats.hpp"
-#include "bench/trial.hpp"
+#include "bench/experiment/experiment_record.hpp"
+#include "bench/logs/record.hpp"
+#include "bench/experiment/summary_stats.hpp"
+#include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 
 using namespace sidestep;

@@ -8,9 +8,11 @@ add_library(sidestep_fuzz_input STATIC fuzz_input.cpp)
 target_include_directories(sidestep_fuzz_input PUBLIC ${CMAKE_SOURCE_DIR})
 
 set(_fuzz_libs_scenario sidestep_sim)
-foreach(t leg_tracker carmen record trials)
-  set(_fuzz_libs_${t} sidestep_bench_lib)
+foreach(t leg_tracker carmen record)
+  set(_fuzz_libs_${t} sidestep_logs)
 endforeach()
+set(_fuzz_libs_trials sidestep_experiment)
+sidestep_layer(fuzz_targets tests/fuzz sidestep_sim sidestep_logs sidestep_experiment)
 
 foreach(t scenario leg_tracker carmen record trials)
   add_executable(fuzz_${t} fuzz_${t}.cpp)

@@ -1,6 +1,6 @@
 // Fuzz target: the CARMEN log reader (bench::read_carmen). Input: the log text.
-#include "bench/replay_readers.hpp"
-#include "sim/input_error.hpp"
+#include "bench/logs/replay_readers.hpp"
+#include "core/input_error.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

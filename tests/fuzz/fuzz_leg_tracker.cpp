@@ -1,7 +1,7 @@
 // Fuzz target: the leg_tracker reader (bench::read_leg_tracker): meta.json, one scans CSV,
 // odom.csv and the ground-truth CSV. Input: those four files, separated by lines "#--".
-#include "bench/replay_readers.hpp"
-#include "sim/input_error.hpp"
+#include "bench/logs/replay_readers.hpp"
+#include "core/input_error.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

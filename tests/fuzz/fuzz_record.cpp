@@ -1,8 +1,8 @@
 // Fuzz target: the sidestep-record JSONL reader (bench::read_sidestep_jsonl), and the
 // self-built background map of `track --background self` on what it read.
-#include "bench/replay.hpp"
-#include "bench/replay_readers.hpp"
-#include "sim/input_error.hpp"
+#include "bench/logs/replay.hpp"
+#include "bench/logs/replay_readers.hpp"
+#include "core/input_error.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

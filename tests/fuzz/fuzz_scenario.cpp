@@ -2,7 +2,7 @@
 // Input: the YAML text, then after a line "#--" one --set assignment per line.
 #include <sstream>
 
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 #include "sim/scenario.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 

@@ -1,8 +1,8 @@
 // Fuzz target: the experiment output readers: trials.jsonl (bench::read_trials_file, as
 // merge and --resume read it) and experiment.json (bench::read_specs_file). Input: the two
 // files, separated by a line "#--".
-#include "bench/experiment_record.hpp"
-#include "sim/input_error.hpp"
+#include "bench/experiment/experiment_record.hpp"
+#include "core/input_error.hpp"
 #include "tests/fuzz/fuzz_input.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

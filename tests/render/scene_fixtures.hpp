@@ -3,7 +3,7 @@
 /// frame, so one pixel is 0.1 m and pixel (col, row-from-top) covers world
 /// x in [0.1 col, 0.1 col + 0.1), y in [10 - 0.1 (row + 1), 10 - 0.1 row).
 #include "bench/render/frame_renderer.hpp"
-#include "bench/snapshot.hpp"
+#include "bench/snapshot/snapshot.hpp"
 
 namespace sidestep::render::testing {
 

@@ -6,7 +6,8 @@
 #include <numbers>
 
 #include "bench/render/figure_inputs.hpp"
-#include "sim/input_error.hpp"
+#include "core/statistics.hpp"
+#include "core/input_error.hpp"
 
 namespace sidestep::render {
 namespace {
@@ -86,16 +87,6 @@ TEST_CASE("figure_inputs names the file, line and key of a broken recording") {
   CHECK_THROWS_AS(read_trial_recording("/nonexistent/rec.jsonl"), InputError);
 }
 
-TEST_CASE("figure_inputs wilson_bounds matches the closed form") {
-  // 8 of 10, z = 1.96: centre (0.8 + 0.19208) / 1.38416 = 0.71679,
-  // half 1.96 sqrt(0.016 + 0.0096040) / 1.38416 = 0.22664 -> [0.4902, 0.9434].
-  const auto [lo, hi] = wilson_bounds(8, 10);
-  CHECK(lo == Approx(0.4902).margin(1e-4));
-  CHECK(hi == Approx(0.9434).margin(1e-4));
-  CHECK(wilson_bounds(0, 0) == std::pair<double, double>(0.0, 1.0));
-  CHECK(wilson_bounds(10, 10).second == Approx(1.0));
-}
-
 TEST_CASE("figure_inputs counts successes per method and speed from trials.jsonl") {
   std::string text;
   auto rec = [](const char* exp, const char* method, double speed, const char* outcome) {
@@ -120,7 +111,7 @@ TEST_CASE("figure_inputs counts successes per method and speed from trials.jsonl
   CHECK(series[0].points[0].successes == 2);
   CHECK(series[0].points[0].trials == 2);
   CHECK(series[0].points[1].successes == 1);
-  CHECK(series[0].points[1].lo == Approx(wilson_bounds(1, 2).first));
+  CHECK(series[0].points[1].lo == Approx(sidestep::wilson_interval(1, 2).low));
   CHECK(series[1].method == "baseline");
   CHECK(series[1].points.at(0).successes == 0);
   // Without a filter, the forest record (no speed) is skipped: same counts.

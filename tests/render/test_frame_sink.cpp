@@ -9,8 +9,8 @@
 #include <sstream>
 
 #include "bench/render/frame_sink.hpp"
-#include "sim/input_error.hpp"
-#include "sim/output_error.hpp"
+#include "core/input_error.hpp"
+#include "core/output_error.hpp"
 #include "tests/render/scene_fixtures.hpp"
 #include "tests/render/video_probe.hpp"
 #include "tests/skip.hpp"

@@ -11,7 +11,7 @@ using namespace sidestep;
 
 TEST_CASE("grid marks the wall and leaves free space free") {
   const sim::Scenario s = testing::scenario_from(testing::base_scenario_lines());
-  const sim::KnownMapGrid g = sim::rasterize_known_map(s.map);
+  const OccupancyGrid g = sim::rasterize_known_map(s.map);
   // bounds 20 m x 20 m at 0.05 m -> 400 x 400 cells, origin at (-10, -10).
   REQUIRE(g.width == 400);
   REQUIRE(g.height == 400);
@@ -29,7 +29,7 @@ TEST_CASE("grid marks the wall and leaves free space free") {
 
 TEST_CASE("grid of the Z map keeps the three legs free and the route connected") {
   const sim::Scenario s = sim::load_scenario(std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios/zshape3.yaml");
-  const sim::KnownMapGrid g = sim::rasterize_known_map(s.map);
+  const OccupancyGrid g = sim::rasterize_known_map(s.map);
   auto free_at = [&](const sim::Vec2& p) {
     const int ix = static_cast<int>(std::floor((p.x() - g.origin.x()) / g.resolution));
     const int iy = static_cast<int>(std::floor((p.y() - g.origin.y()) / g.resolution));

@@ -6,7 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "scenario_text.hpp"
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace sidestep;
 using sidestep::testing::error_of;

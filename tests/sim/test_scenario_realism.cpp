@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "scenario_text.hpp"
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 
 using namespace sidestep;
 using sidestep::testing::error_of;

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "sim/geometry.hpp"
-#include "sim/input_error.hpp"
+#include "core/input_error.hpp"
 #include "sim/world.hpp"
 
 using namespace sidestep;
@@ -61,7 +61,7 @@ TEST_CASE("spawn obstacles are in the world but not in the known map grid") {
   const sim::Scenario s = sim::load_scenario(std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios/zshape3.yaml");
   std::mt19937_64 rng(2);
   sim::World world(s, rng);
-  const sim::KnownMapGrid& g = world.known_grid();
+  const OccupancyGrid& g = world.known_grid();
   std::vector<sim::Vec2> centres;
   for (const auto& c : world.spawned_circles()) centres.push_back(c.center);
   for (const auto& b : world.spawned_boxes()) centres.push_back(b.center);

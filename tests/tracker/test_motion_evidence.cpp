@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "tests/tracker/synthetic_scan.hpp"
+#include "bench/fixtures/synthetic_scan.hpp"
 #include "tracker/motion_evidence.hpp"
 #include "tracker/tracker.hpp"
 

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "tracker/preprocess.hpp"
-#include "tests/tracker/synthetic_scan.hpp"
+#include "bench/fixtures/synthetic_scan.hpp"
 #include "tracker/segmentation.hpp"
 
 using namespace sidestep::tracker;

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <limits>
 
-#include "tests/tracker/synthetic_scan.hpp"
+#include "bench/fixtures/synthetic_scan.hpp"
 #include "tracker/tracker.hpp"
 
 using namespace sidestep;
@@ -89,7 +89,7 @@ TEST_CASE("Tracker: sensor pose puts detections in the world frame") {
 }
 
 TEST_CASE("Tracker: detections on the known background map are not tracked") {
-  tracker::BackgroundMap map;
+  OccupancyGrid map;
   map.origin = tracker::Vec2(1.5, 0.0);
   map.resolution = 0.05;
   map.width = 20;

@@ -1,0 +1,193 @@
+#include "bench/experiment/experiment_runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <exception>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <thread>
+
+#include "bench/experiment/experiment_parameters.hpp"
+#include "bench/experiment/seed.hpp"
+#include "core/input_error.hpp"
+#include "core/output_error.hpp"
+
+namespace sidestep::bench {
+namespace fs = std::filesystem;
+
+Shard parse_shard(const std::string& text) {
+  auto fail = [&](const std::string& msg) {
+    throw InputError(describe_input_error("<command line>", 0, "--shard", msg, text));
+  };
+  const auto slash = text.find('/');
+  if (slash == std::string::npos) fail("expected K/N");
+  Shard s;
+  try {
+    std::size_t used_k = 0, used_n = 0;
+    const std::string k = text.substr(0, slash), n = text.substr(slash + 1);
+    s.index = std::stoi(k, &used_k);
+    s.count = std::stoi(n, &used_n);
+    if (used_k != k.size() || used_n != n.size()) fail("expected K/N with integers");
+  } catch (const std::logic_error&) {
+    fail("expected K/N with integers");
+  }
+  if (s.count < 1 || s.index < 1 || s.index > s.count) fail("need 1 <= K <= N");
+  return s;
+}
+
+std::vector<TrialJob> plan_trials(const ExperimentSpec& spec,
+                                  const std::vector<const sim::Scenario*>& scenarios, Shard shard) {
+  std::vector<TrialJob> jobs;
+  long global = 0;
+  for (const Condition& c : conditions_of(spec)) {
+    for (const std::string& method : spec.methods) {
+      for (long t = 0; t < spec.trials; ++t, ++global) {
+        if (global % shard.count != shard.index - 1) continue;
+        TrialJob job;
+        job.identity.key = TrialKey{spec.name, method, c.label, t};
+        job.identity.condition_index = c.index;
+        job.identity.condition_value = c.value;
+        job.identity.axes = c.axes;
+        job.identity.seed = derive_trial_seed(spec.seed, spec.name, c.label, static_cast<std::uint64_t>(t));
+        job.scenario = static_cast<std::size_t>(c.index) < scenarios.size() ? scenarios[c.index] : nullptr;
+        jobs.push_back(std::move(job));
+      }
+    }
+  }
+  return jobs;
+}
+
+namespace {
+
+/// Keeps the planned records already in the file; checks they match the plan.
+std::vector<TrialRecord> planned_records_in_file(const std::vector<TrialRecord>& in_file,
+                                                 const std::map<TrialKey, const TrialJob*>& plan,
+                                                 const fs::path& file) {
+  std::map<TrialKey, TrialRecord> kept;
+  for (const TrialRecord& r : in_file) {
+    const auto p = plan.find(r.key);
+    if (p == plan.end()) continue;
+    if (r.seed != p->second->identity.seed)
+      throw InputError(describe_input_error(
+          file.string(), 0, "seed",
+          "record " + r.key.experiment + "/" + r.key.method + "/" + r.key.condition + "/" +
+              std::to_string(r.key.trial) + " has another seed than this run derives (was it written with "
+              "another --seed?)",
+          std::to_string(r.seed)));
+    const auto [it, inserted] = kept.emplace(r.key, r);
+    if (!inserted && !same_deterministic_fields(it->second, r))
+      throw InputError(describe_input_error(file.string(), 0, "trial",
+                                            "conflicting duplicate records for trial " + std::to_string(r.key.trial)));
+  }
+  std::vector<TrialRecord> out;
+  for (auto& [k, r] : kept) out.push_back(std::move(r));
+  return out;
+}
+
+}  // namespace
+
+RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim::Scenario*>& scenarios,
+                         const fs::path& out_dir, const RunOptions& options) {
+  if (options.jobs < 0)
+    throw InputError(describe_input_error("<command line>", 0, "--jobs", "must be >= 1", std::to_string(options.jobs)));
+  require_writable_dir(out_dir, "--out");
+  ExperimentSpec recorded = spec;
+  if (recorded.parameters.is_null())
+    recorded.parameters = parameters_in_effect(spec, scenarios, options.registry ? *options.registry : builtin_stacks());
+  write_specs_file(out_dir / "experiment.json", {recorded});
+
+  const std::vector<TrialJob> plan = plan_trials(spec, scenarios, options.shard);
+  std::map<TrialKey, const TrialJob*> by_key;
+  for (const TrialJob& j : plan) by_key.emplace(j.identity.key, &j);
+
+  const fs::path file = out_dir / "trials.jsonl";
+  RunReport report;
+  report.planned = static_cast<long>(plan.size());
+  if (options.resume) {
+    const TrialsFile existing = read_trials_file(file);
+    report.dropped_partial_line = existing.partial_tail;
+    report.dropped_partial_bytes = existing.partial_tail ? fs::file_size(file) - existing.complete_bytes : 0;
+    if (existing.partial_tail) fs::resize_file(file, existing.complete_bytes);
+    report.records = planned_records_in_file(existing.records, by_key, file);
+  } else {
+    std::ofstream(file, std::ios::binary | std::ios::trunc);
+  }
+  report.resumed = static_cast<long>(report.records.size());
+
+  std::vector<const TrialJob*> pending;
+  {
+    std::map<TrialKey, bool> done;
+    for (const TrialRecord& r : report.records) done[r.key] = true;
+    for (const TrialJob& j : plan)
+      if (!done.count(j.identity.key)) pending.push_back(&j);
+  }
+
+  std::ofstream out(file, std::ios::binary | std::ios::app);
+  if (!out) throw_output_error(file, "--out", "cannot open for appending");
+  const TrialFunction trial = options.trial ? options.trial : TrialFunction(run_trial);
+  long successes = 0;
+  for (const TrialRecord& r : report.records) successes += r.result.outcome == Outcome::success ? 1 : 0;
+  if (options.progress)
+    options.progress->start(spec.name, report.planned, report.resumed, successes);
+
+  std::mutex mutex;
+  std::size_t next = 0;
+  long started = 0;
+  bool abort = false;
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const TrialJob* job = nullptr;
+      {
+        std::lock_guard lock(mutex);
+        if (abort || next >= pending.size()) return;
+        if (options.stop_after >= 0 && started >= options.stop_after) return;
+        job = pending[next++];
+        ++started;
+      }
+      TrialRecord record = job->identity;
+      try {
+        TrialRequest request;
+        request.scenario = job->scenario;
+        request.method = record.key.method;
+        request.seed = record.seed;
+        request.registry = options.registry;
+        const auto t0 = std::chrono::steady_clock::now();
+        record.result = trial(request);
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (!(record.result.wall_time_s > 0.0)) record.result.wall_time_s = wall;
+        record.result.seed = record.seed;
+        record.result.method = record.key.method;
+      } catch (...) {
+        std::lock_guard lock(mutex);
+        if (!error) error = std::current_exception();
+        abort = true;
+        return;
+      }
+      std::lock_guard lock(mutex);
+      out << record_line(record);
+      out.flush();
+      if (record.result.outcome == Outcome::success) ++successes;
+      report.records.push_back(std::move(record));
+      ++report.ran;
+      if (options.progress) options.progress->update(static_cast<long>(report.records.size()), successes);
+    }
+  };
+
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t wanted = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : hw;
+  const std::size_t workers = std::max<std::size_t>(1, std::min(wanted, pending.size()));
+  std::vector<std::thread> threads;
+  for (std::size_t i = 1; i < workers; ++i) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  if (options.progress) options.progress->finish();
+  if (error) std::rethrow_exception(error);
+  if (!out) throw_output_error(file, "--out", "write failed");
+  std::sort(report.records.begin(), report.records.end(), record_order);
+  return report;
+}
+
+}  // namespace sidestep::bench

@@ -1,0 +1,69 @@
+// The trial's global planner: A* replanned at a fixed tick rate over known map + sensed cells.
+#include "bench/trial/global_path.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sidestep::bench {
+
+std::vector<planner::Vec2> straight_path(const planner::Vec2& start, const planner::Vec2& goal, double step) {
+  const double length = (goal - start).norm();
+  const int n = std::max(1, static_cast<int>(std::ceil(length / step)));
+  std::vector<planner::Vec2> path;
+  path.reserve(static_cast<std::size_t>(n) + 1);
+  for (int i = 0; i <= n; ++i) path.push_back(start + (static_cast<double>(i) / n) * (goal - start));
+  return path;
+}
+
+namespace {
+planner::GlobalPlannerParams inflated_by(planner::GlobalPlannerParams p, double robot_radius) {
+  p.inflation_radius = robot_radius;
+  return p;
+}
+}  // namespace
+
+GlobalPathProvider::GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
+                                       const GlobalPathParams& params,
+                                       const planner::GlobalPlannerParams& planner_params)
+    : known_(known_map, inflated_by(planner_params, robot_radius)),
+      sensed_(planner_params.plan_with_sensed_obstacles ? known_map : planner::OccupancyGrid{},
+              inflated_by(planner_params, robot_radius)),
+      layer_(planner_params.plan_with_sensed_obstacles ? known_map : planner::OccupancyGrid{}, planner_params),
+      use_sensed_(planner_params.plan_with_sensed_obstacles),
+      params_(params) {}
+
+void GlobalPathProvider::observe(const planner::Vec2& sensor_origin, const std::vector<planner::Vec2>& hits) {
+  if (use_sensed_) layer_.update(sensor_origin, hits);
+}
+
+const std::vector<planner::Vec2>& GlobalPathProvider::path(std::int64_t control_tick, const planner::Vec2& position,
+                                                           const planner::Vec2& goal) {
+  const bool new_goal = goal != goal_;
+  const bool due = last_plan_tick_ < 0 || control_tick - last_plan_tick_ >= params_.replan_every_ticks;
+  if (!new_goal && !due) return path_;
+  if (new_goal) have_path_ = false;
+  goal_ = goal;
+  last_plan_tick_ = control_tick;
+  planner::GlobalPlanResult r;
+  // Known map: the goal's cost-to-go field is computed once per goal; each replan walks it.
+  planner::GlobalPlanResult known = known_.plan_with_goal_field(position, goal);
+  if (use_sensed_ && known.status == planner::GlobalPlanStatus::ok) {
+    // Known map + sensed cells: A* guided by the known field (a lower bound of these costs),
+    // so only the detours around sensed obstacles are searched.
+    sensed_.set_sensed_cells(layer_.marked_cells());
+    r = sensed_.plan_guided(position, goal, known_.goal_field());
+    if (r.status != planner::GlobalPlanStatus::ok) ++sensed_fallbacks_;
+  }
+  // Without an obstacle layer, or when the sensed cells leave no way: the known-map path.
+  if (!use_sensed_ || r.status != planner::GlobalPlanStatus::ok) r = std::move(known);
+  if (r.status == planner::GlobalPlanStatus::ok) {
+    path_ = std::move(r.path);
+    have_path_ = true;
+  } else {
+    ++failures_;
+    if (!have_path_) path_ = straight_path(position, goal, params_.path_step);
+  }
+  return path_;
+}
+
+}  // namespace sidestep::bench
