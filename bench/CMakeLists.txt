@@ -1,10 +1,9 @@
 # bench/: wires sim, tracker and planner into trials, experiments and the CLI, as layers
 # (docs/design.md): each directory is one target and links only the layers below it;
 # cmake/check_layering.cmake fails the build on an include from a layer not linked.
-sidestep_module(sidestep_io bench/io sidestep_core nlohmann_json::nlohmann_json)
+sidestep_module(sidestep_io bench/io sidestep_core nlohmann_json::nlohmann_json Threads::Threads)
 sidestep_module(sidestep_snapshot bench/snapshot sidestep_core sidestep_planner)
-sidestep_module(sidestep_render bench/render sidestep_snapshot sidestep_io PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB
-                Threads::Threads)
+sidestep_module(sidestep_render bench/render sidestep_snapshot sidestep_io PkgConfig::OSMESA PNG::PNG ZLIB::ZLIB)
 sidestep_module(sidestep_params bench/params sidestep_sim sidestep_tracker sidestep_planner
                 nlohmann_json::nlohmann_json)
 sidestep_module(sidestep_trial bench/trial sidestep_params sidestep_snapshot)

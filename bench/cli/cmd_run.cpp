@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench/cli/commands.hpp"
+#include "bench/experiment/experiment_record.hpp"
 #include "bench/experiment/frame_recorder.hpp"
 #include "bench/logs/record.hpp"
 #include "bench/trial/trial.hpp"
@@ -97,7 +98,9 @@ int run_one(const RunOptions& o) {
       std::cerr << "frames: " << frames->stats().pngs_written << " PNG frames in " << o.frames << "\n";
     }
   }
-  std::cout << bench::trial_result_json(result, o.scenario, o.timing).dump() << std::endl;
+  nlohmann::ordered_json line{{"method", result.method}, {"scenario", o.scenario}, {"seed", result.seed}};
+  line.update(bench::trial_result_json(result, o.timing));
+  std::cout << line.dump() << std::endl;
   std::cerr << "wall_time_s=" << result.wall_time_s << "\n";
   return 0;
 }

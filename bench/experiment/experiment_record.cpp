@@ -80,6 +80,13 @@ bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0 || (std::isnan(a) && std::isnan(b));
 }
 
+/// A trial's `delays:` as a JSON object (keys as in the scenario).
+nlohmann::ordered_json delays_json(const sim::DelaySpec& d) {
+  return {{"perception_s", d.perception_s}, {"actuation_s", d.actuation_s}, {"jitter_s", d.jitter_s},
+          {"compute_scale", d.compute_scale},
+          {"compensation", d.compensation == sim::LatencyCompensation::predict ? "predict" : "none"}};
+}
+
 }  // namespace
 
 bool record_order(const TrialRecord& a, const TrialRecord& b) {
@@ -87,17 +94,8 @@ bool record_order(const TrialRecord& a, const TrialRecord& b) {
          std::tie(b.key.experiment, b.key.method, b.condition_index, b.key.condition, b.key.trial);
 }
 
-nlohmann::ordered_json record_to_json(const TrialRecord& r) {
-  const TrialResult& t = r.result;
+nlohmann::ordered_json trial_result_json(const TrialResult& t, bool with_timing) {
   nlohmann::ordered_json j;
-  j["experiment"] = r.key.experiment;
-  j["method"] = r.key.method;
-  j["condition"] = r.key.condition;
-  j["condition_index"] = r.condition_index;
-  j["condition_value"] = r.condition_value ? nlohmann::ordered_json(*r.condition_value) : nlohmann::ordered_json(nullptr);
-  j["axes"] = axes_to_json(r.axes);
-  j["trial"] = r.key.trial;
-  j["seed"] = r.seed;
   j["outcome"] = to_string(t.outcome);
   j["collision_with"] = t.collision_with;
   j["collision_kind"] = t.collision_kind;
@@ -108,17 +106,33 @@ nlohmann::ordered_json record_to_json(const TrialRecord& r) {
                      {"angular_velocity_variation", number_or_null(t.angular_velocity_variation)}};
   j["time_intimate_s"] = number_or_null(t.time_intimate_s);
   j["time_personal_s"] = number_or_null(t.time_personal_s);
-  j["perception_us_median"] = number_or_null(t.perception_us_median);
-  j["planning_us_median"] = number_or_null(t.planning_us_median);
+  if (with_timing) {
+    j["perception_us_median"] = number_or_null(t.perception_us_median);
+    j["planning_us_median"] = number_or_null(t.planning_us_median);
+  }
   j["mot"] = nlohmann::ordered_json{{"gt_objects", t.mot.gt_objects},       {"misses", t.mot.misses},
               {"false_positives", t.mot.false_positives}, {"id_switches", t.mot.id_switches},
               {"matches", t.mot.matches},             {"mota", number_or_null(t.mot.mota)},
               {"motp", number_or_null(t.mot.motp)},   {"velocity_rmse", number_or_null(t.mot.velocity_rmse)}};
   if (std::isfinite(t.phantom_dynamic_per_scan)) j["phantom_dynamic_per_scan"] = t.phantom_dynamic_per_scan;
   j["sim_time_s"] = number_or_null(t.sim_time_s);
-  j["wall_time_s"] = number_or_null(t.wall_time_s);
+  if (with_timing) j["wall_time_s"] = number_or_null(t.wall_time_s);
   j["delays"] = delays_json(t.delays);
   j["deterministic"] = t.deterministic;
+  return j;
+}
+
+nlohmann::ordered_json record_to_json(const TrialRecord& r) {
+  nlohmann::ordered_json j;
+  j["experiment"] = r.key.experiment;
+  j["method"] = r.key.method;
+  j["condition"] = r.key.condition;
+  j["condition_index"] = r.condition_index;
+  j["condition_value"] = r.condition_value ? nlohmann::ordered_json(*r.condition_value) : nlohmann::ordered_json(nullptr);
+  j["axes"] = axes_to_json(r.axes);
+  j["trial"] = r.key.trial;
+  j["seed"] = r.seed;
+  j.update(trial_result_json(r.result, true));
   return j;
 }
 

@@ -37,7 +37,12 @@ struct TrialRecord {
 /// Orders by experiment, method, condition index, trial: the order of summaries and merges.
 bool record_order(const TrialRecord& a, const TrialRecord& b);
 
-/// Fields in the documented order (bench/SHARDING.md lists them).
+/// A TrialResult's fields, the one shape `run` prints and trials.jsonl holds (after the key
+/// fields). The wall-clock fields (perception/planning_us_median, wall_time_s) only when
+/// `with_timing`, so `run`'s default line is bit-stable.
+nlohmann::ordered_json trial_result_json(const TrialResult& t, bool with_timing);
+/// Fields in the documented order (bench/SHARDING.md lists them): the key, the seed, then
+/// trial_result_json with timing.
 nlohmann::ordered_json record_to_json(const TrialRecord& r);
 /// Throws InputError naming file, line and the missing/bad field.
 TrialRecord record_from_json(const nlohmann::json& j, const std::string& file, long line);

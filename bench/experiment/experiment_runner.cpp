@@ -11,6 +11,7 @@
 
 #include "bench/experiment/experiment_parameters.hpp"
 #include "bench/experiment/seed.hpp"
+#include "bench/io/work_queue.hpp"
 #include "core/input_error.hpp"
 #include "core/output_error.hpp"
 
@@ -132,57 +133,44 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   if (options.progress)
     options.progress->start(spec.name, report.planned, report.resumed, successes);
 
-  std::mutex mutex;
-  std::size_t next = 0;
-  long started = 0;
-  bool abort = false;
-  std::exception_ptr error;
-  auto worker = [&] {
-    for (;;) {
-      const TrialJob* job = nullptr;
-      {
-        std::lock_guard lock(mutex);
-        if (abort || next >= pending.size()) return;
-        if (options.stop_after >= 0 && started >= options.stop_after) return;
-        job = pending[next++];
-        ++started;
-      }
-      TrialRecord record = job->identity;
-      try {
-        TrialRequest request;
-        request.scenario = job->scenario;
-        request.method = record.key.method;
-        request.seed = record.seed;
-        request.registry = options.registry;
-        const auto t0 = std::chrono::steady_clock::now();
-        record.result = trial(request);
-        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        if (!(record.result.wall_time_s > 0.0)) record.result.wall_time_s = wall;
-        record.result.seed = record.seed;
-        record.result.method = record.key.method;
-      } catch (...) {
-        std::lock_guard lock(mutex);
-        if (!error) error = std::current_exception();
-        abort = true;
-        return;
-      }
-      std::lock_guard lock(mutex);
-      out << record_line(record);
-      out.flush();
-      if (record.result.outcome == Outcome::success) ++successes;
-      report.records.push_back(std::move(record));
-      ++report.ran;
-      if (options.progress) options.progress->update(static_cast<long>(report.records.size()), successes);
-    }
+  std::mutex mutex;  // guards out, successes and report
+  auto run_one = [&](const TrialJob& job) {
+    TrialRecord record = job.identity;
+    TrialRequest request;
+    request.scenario = job.scenario;
+    request.method = record.key.method;
+    request.seed = record.seed;
+    request.registry = options.registry;
+    const auto t0 = std::chrono::steady_clock::now();
+    record.result = trial(request);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!(record.result.wall_time_s > 0.0)) record.result.wall_time_s = wall;
+    record.result.seed = record.seed;
+    record.result.method = record.key.method;
+    std::lock_guard lock(mutex);
+    out << record_line(record);  // each finished trial is on disk before the next is counted
+    out.flush();
+    if (record.result.outcome == Outcome::success) ++successes;
+    report.records.push_back(std::move(record));
+    ++report.ran;
+    if (options.progress) options.progress->update(static_cast<long>(report.records.size()), successes);
   };
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const std::size_t wanted = options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : hw;
   const std::size_t workers = std::max<std::size_t>(1, std::min(wanted, pending.size()));
-  std::vector<std::thread> threads;
-  for (std::size_t i = 1; i < workers; ++i) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  std::size_t to_run = pending.size();
+  if (options.stop_after >= 0) to_run = std::min(to_run, static_cast<std::size_t>(options.stop_after));
+  std::exception_ptr error;
+  {
+    WorkQueue queue(static_cast<int>(workers), static_cast<int>(workers));
+    try {
+      for (std::size_t i = 0; i < to_run; ++i) queue.submit([&run_one, job = pending[i]] { run_one(*job); });
+      queue.wait();
+    } catch (...) {  // the first failed trial; those queued behind it are dropped
+      error = std::current_exception();
+    }
+  }
   if (options.progress) options.progress->finish();
   if (error) std::rethrow_exception(error);
   if (!out) throw_output_error(file, "--out", "write failed");

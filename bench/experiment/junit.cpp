@@ -7,6 +7,7 @@
 
 #include "core/input_error.hpp"
 #include "core/output_error.hpp"
+#include "core/xml_escape.hpp"
 
 namespace sidestep::bench {
 namespace {
@@ -40,22 +41,6 @@ void write_case(std::ostream& xml, const TrialRecord& r) {
 }
 
 }  // namespace
-
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) >= 0x20 || c == '\t' || c == '\n') out += c;
-    }
-  }
-  return out;
-}
 
 std::string junit_xml(std::vector<TrialRecord> records) {
   std::sort(records.begin(), records.end(), record_order);

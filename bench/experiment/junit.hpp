@@ -9,9 +9,6 @@
 
 namespace sidestep::bench {
 
-/// &, <, >, " and ' escaped; control characters other than tab/newline dropped.
-std::string xml_escape(const std::string& text);
-
 /// The XML document for `records` (any order; written in record_order).
 std::string junit_xml(std::vector<TrialRecord> records);
 

@@ -58,41 +58,4 @@ void TrialRecorder::write(const FrameSnapshot& f) {
   if (!out_) throw_output_error(path_, "--record", "write failed");
 }
 
-nlohmann::ordered_json delays_json(const sim::DelaySpec& d) {
-  return {{"perception_s", d.perception_s}, {"actuation_s", d.actuation_s}, {"jitter_s", d.jitter_s},
-          {"compute_scale", d.compute_scale}, {"compensation", d.compensation == sim::LatencyCompensation::predict ? "predict" : "none"}};
-}
-
-nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string& scenario, bool with_timing) {
-  auto number_or_null = [](double x) { return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(); };
-  nlohmann::ordered_json j;
-  j["outcome"] = to_string(r.outcome);
-  j["time_to_goal_s"] = number_or_null(r.time_to_goal_s);
-  j["path_length_m"] = r.path_length_m;
-  j["min_clearance_m"] = number_or_null(r.min_clearance_m);
-  j["sim_time_s"] = r.sim_time_s;
-  if (with_timing) j["wall_time_s"] = r.wall_time_s;
-  j["seed"] = r.seed;
-  j["method"] = r.method;
-  j["scenario"] = scenario;
-  if (!r.collision_with.empty()) j["collision_with"] = r.collision_with;
-  if (!r.collision_kind.empty()) j["collision_kind"] = r.collision_kind;
-  j["mean_abs_jerk"] = r.mean_abs_jerk;
-  j["angular_velocity_variation"] = r.angular_velocity_variation;
-  j["time_intimate_s"] = r.time_intimate_s;
-  j["time_personal_s"] = r.time_personal_s;
-  if (with_timing) {
-    j["perception_us_median"] = r.perception_us_median;
-    j["planning_us_median"] = r.planning_us_median;
-  }
-  j["delays"] = delays_json(r.delays);
-  j["deterministic"] = r.deterministic;
-  if (std::isfinite(r.phantom_dynamic_per_scan)) j["phantom_dynamic_per_scan"] = r.phantom_dynamic_per_scan;
-  if (r.mot.gt_objects > 0)
-    j["mot"] = {{"gt_objects", r.mot.gt_objects}, {"misses", r.mot.misses}, {"false_positives", r.mot.false_positives},
-                {"id_switches", r.mot.id_switches}, {"matches", r.mot.matches}, {"mota", r.mot.mota},
-                {"motp", r.mot.motp}, {"velocity_rmse", r.mot.velocity_rmse}};
-  return j;
-}
-
 }  // namespace sidestep::bench

@@ -40,11 +40,4 @@ class TrialRecorder {
 /// A range as the record writes it: +inf -> -1, NaN -> 0, otherwise itself.
 double record_range(double r);
 
-/// A trial's `delays:` as a JSON object (keys as in the scenario).
-nlohmann::ordered_json delays_json(const sim::DelaySpec& d);
-
-/// The `sidestep run` result object, keys in a fixed order. The wall-clock fields
-/// (wall_time_s, *_us_median) only when `with_timing`, so the default line is bit-stable.
-nlohmann::ordered_json trial_result_json(const TrialResult& r, const std::string& scenario, bool with_timing);
-
 }  // namespace sidestep::bench

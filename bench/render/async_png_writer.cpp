@@ -1,27 +1,10 @@
 #include "bench/render/async_png_writer.hpp"
 
-#include <algorithm>
-#include <stdexcept>
+#include <memory>
 
 namespace sidestep::render {
 
-AsyncPngWriter::AsyncPngWriter(PngOptions options, int max_pending)
-    : encoder_(options), max_pending_(static_cast<std::size_t>(std::max(1, max_pending))) {
-  worker_ = std::thread([this] { work(); });
-}
-
-AsyncPngWriter::~AsyncPngWriter() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-  }
-  changed_.notify_all();
-  if (worker_.joinable()) worker_.join();
-}
-
-void AsyncPngWriter::throw_if_failed_locked() {
-  if (!error_.empty()) throw std::runtime_error(error_);
-}
+AsyncPngWriter::AsyncPngWriter(PngOptions options, int max_pending) : encoder_(options), queue_(1, max_pending) {}
 
 void AsyncPngWriter::submit(const std::filesystem::path& file, int width, int height,
                             const std::vector<std::uint8_t>& rgba) {
@@ -32,58 +15,29 @@ void AsyncPngWriter::submit(const std::filesystem::path& file, int width, int he
 
 void AsyncPngWriter::submit(const std::filesystem::path& file, int width, int height,
                             std::vector<std::uint8_t>&& rgba) {
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return queue_.size() < max_pending_ || !error_.empty(); });
-  throw_if_failed_locked();
-  queue_.push_back(Job{file, width, height, std::move(rgba)});
-  lock.unlock();
-  changed_.notify_all();
+  auto frame = std::make_shared<std::vector<std::uint8_t>>(std::move(rgba));
+  queue_.submit([this, file, width, height, frame] {
+    encoder_.write(file, width, height, *frame);
+    ++written_;
+    recycle(std::move(*frame));
+  });
 }
 
 std::vector<std::uint8_t> AsyncPngWriter::recycled_buffer() {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::lock_guard<std::mutex> lock(spare_mutex_);
   if (spare_.empty()) return {};
   std::vector<std::uint8_t> buffer = std::move(spare_.back());
   spare_.pop_back();
   return buffer;
 }
 
-void AsyncPngWriter::drain() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return (queue_.empty() && !busy_) || !error_.empty(); });
-  throw_if_failed_locked();
+void AsyncPngWriter::recycle(std::vector<std::uint8_t>&& buffer) {
+  std::lock_guard<std::mutex> lock(spare_mutex_);
+  spare_.push_back(std::move(buffer));
 }
 
-long AsyncPngWriter::written() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return written_;
-}
+void AsyncPngWriter::drain() { queue_.wait(); }
 
-void AsyncPngWriter::work() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  for (;;) {
-    changed_.wait(lock, [this] { return !queue_.empty() || stopping_; });
-    if (queue_.empty()) return;  // stopping and drained
-    Job job = std::move(queue_.front());
-    queue_.pop_front();
-    busy_ = true;
-    lock.unlock();
-    std::string failure;
-    try {
-      encoder_.write(job.file, job.width, job.height, job.rgba);
-    } catch (const std::exception& e) {
-      failure = e.what();
-    }
-    lock.lock();
-    busy_ = false;
-    if (failure.empty()) {
-      ++written_;
-    } else if (error_.empty()) {
-      error_ = failure;
-    }
-    spare_.push_back(std::move(job.rgba));
-    changed_.notify_all();
-  }
-}
+long AsyncPngWriter::written() const { return written_.load(); }
 
 }  // namespace sidestep::render

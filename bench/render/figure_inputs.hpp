@@ -1,10 +1,8 @@
 #pragma once
-/// Builds the figures' plain-data inputs from files: a recorded trial (`sidestep run
-/// --record FILE.jsonl`, format in bench/logs/record.hpp) for Fig. 7 and Fig. 8, and
-/// trials.jsonl (bench/experiment/experiment_record.hpp) for the success-rate figure.
-/// Bad input throws sidestep::InputError naming the file, the line and the key.
+/// The Fig. 7 and Fig. 8 panels from a trial's ticks (bench/experiment/paper_figures.cpp
+/// records them in memory). No file format is read here: the codecs live in bench/logs and
+/// bench/experiment.
 #include <cstdint>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,14 +33,10 @@ struct RecordedTick {
 };
 
 struct TrialRecording {
-  std::string method;                ///< from the header ("" if absent)
-  std::string scenario;              ///< from the header
-  std::vector<RecordedTick> ticks;   ///< in file order
+  std::string method;
+  std::string scenario;
+  std::vector<RecordedTick> ticks;   ///< in time order
 };
-
-/// Reads a sidestep-record JSONL file. Line 1 must be the header; "tick" lines are kept,
-/// other types skipped. A partial (unterminated, unparsable) last line is an error too.
-TrialRecording read_trial_recording(const std::filesystem::path& file);
 
 /// Fig. 7 panel: the robot's footprint (radius `robot_radius`) and each agent's, at the
 /// first tick at or after every multiple of `interval_s` (0.2 s in the paper).
@@ -53,11 +47,5 @@ TrajectoryPanel trajectory_panel(const TrialRecording& recording, const std::str
 /// Fig. 8 panel: the robot's v and omega at every tick and its heading unwrapped to a
 /// continuous curve (no jumps at +-pi).
 MotionPanel motion_panel(const TrialRecording& recording, const std::string& title);
-
-/// Success counts per method and speed from trials.jsonl, with 95 % Wilson intervals.
-/// Only records of `experiment` (all when empty) that carry a speed: the "speed" field,
-/// else "condition_value". Methods in order of first appearance, speeds ascending.
-std::vector<SpeedSeries> speed_series_from_trials(const std::filesystem::path& trials_jsonl,
-                                                  const std::string& experiment = {});
 
 }  // namespace sidestep::render

@@ -9,8 +9,8 @@
 /// inline, so the README and results/summary.md can link the files directly; and the
 /// figures are plain data -> shapes, small enough to test by counting their marks.
 ///
-/// The inputs are plain data, so `reproduce` can fill them from its summaries; the
-/// builders in figure_inputs.hpp fill them from a recorded trial or from trials.jsonl.
+/// The inputs are plain data: `reproduce` fills them from its summaries and from trials it
+/// records in memory (figure_inputs.hpp).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -87,47 +87,26 @@ void FrameSink::consume(const bench::FrameSnapshot& snapshot) {
     draw_and_write(snapshot);
     return;
   }
-  OwnedSnapshot owned{snapshot, std::nullopt, std::nullopt, {snapshot.robot_trail.begin(), snapshot.robot_trail.end()}};
-  if (snapshot.map) owned.map.emplace(*snapshot.map);
-  if (snapshot.scan) owned.scan.emplace(*snapshot.scan);
-  std::unique_lock<std::mutex> lock(mutex_);
-  if (!render_thread_.joinable()) render_thread_ = std::thread([this] { render_loop(); });
-  const auto max_pending = static_cast<std::size_t>(std::max(1, options_.max_pending_snapshots));
-  changed_.wait(lock, [&] { return pending_.size() < max_pending || !error_.empty(); });
-  if (!error_.empty()) {
-    error_thrown_ = true;
-    throw OutputError(error_);
+  auto owned = std::make_shared<OwnedSnapshot>(
+      OwnedSnapshot{snapshot, std::nullopt, std::nullopt, {snapshot.robot_trail.begin(), snapshot.robot_trail.end()}});
+  if (snapshot.map) owned->map.emplace(*snapshot.map);
+  if (snapshot.scan) owned->scan.emplace(*snapshot.scan);
+  // Point the snapshot at its own copies.
+  if (owned->map) owned->snapshot.map = &*owned->map;
+  if (owned->scan) owned->snapshot.scan = &*owned->scan;
+  owned->snapshot.robot_trail = owned->robot_trail;
+  if (!render_queue_) render_queue_ = std::make_unique<bench::WorkQueue>(1, options_.max_pending_snapshots);
+  try {
+    render_queue_->submit([this, owned] { draw_and_write(owned->snapshot); });
+  } catch (const std::exception& e) {  // an earlier frame failed: the rest are dropped
+    latch_error(e.what());
+    throw_if_failed();
   }
-  pending_.push_back(std::move(owned));
-  lock.unlock();
-  changed_.notify_all();
 }
 
-void FrameSink::render_loop() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  for (;;) {
-    changed_.wait(lock, [this] { return !pending_.empty() || stopping_; });
-    if (pending_.empty()) return;  // stopping and drained
-    OwnedSnapshot job = std::move(pending_.front());
-    pending_.pop_front();
-    // Point the snapshot at its own copies (where they are now, after the moves).
-    if (job.map) job.snapshot.map = &*job.map;
-    if (job.scan) job.snapshot.scan = &*job.scan;
-    job.snapshot.robot_trail = job.robot_trail;
-    const bool failed = !error_.empty();
-    lock.unlock();
-    std::string failure;
-    if (!failed) {  // after a failure the remaining snapshots are dropped
-      try {
-        draw_and_write(job.snapshot);
-      } catch (const std::exception& e) {
-        failure = e.what();
-      }
-    }
-    lock.lock();
-    if (!failure.empty() && error_.empty()) error_ = failure;
-    changed_.notify_all();
-  }
+void FrameSink::latch_error(const std::string& message) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (error_.empty()) error_ = message;
 }
 
 void FrameSink::draw_and_write(const bench::FrameSnapshot& snapshot) {
@@ -168,24 +147,24 @@ void FrameSink::draw_and_write(const bench::FrameSnapshot& snapshot) {
   if (png_written) ++stats_.pngs_written;
 }
 
-void FrameSink::stop_render_thread() {
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
-  }
-  changed_.notify_all();
-  if (render_thread_.joinable()) render_thread_.join();
-}
-
 void FrameSink::finish() {
   if (finished_) return;
   finished_ = true;
-  stop_render_thread();  // draws what is queued first
+  try {
+    if (render_queue_) render_queue_->wait();  // draws what is queued first
+  } catch (const std::exception& e) {
+    latch_error(e.what());
+  }
+  render_queue_.reset();
   if (video_) {
     video_->finish();
     if (log_) *log_ << "sidestep: " << video_->status() << "\n";
   }
-  if (writer_) writer_->drain();
+  try {
+    if (writer_) writer_->drain();
+  } catch (const std::exception& e) {
+    latch_error(e.what());
+  }
   throw_if_failed();
 }
 

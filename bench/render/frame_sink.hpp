@@ -5,17 +5,15 @@
 /// never fed costs nothing. By default a due snapshot is copied and drawn on a render
 /// thread, so the trial runs on while llvmpipe draws; only pixels and files are made
 /// there, no simulated value is touched, so trials keep their bits.
-#include <condition_variable>
-#include <deque>
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
-#include <thread>
 #include <utility>
 
+#include "bench/io/work_queue.hpp"
 #include "bench/render/async_png_writer.hpp"
 #include "bench/render/frame_renderer.hpp"
 #include "bench/render/png_io.hpp"
@@ -79,8 +77,8 @@ class FrameSink {
   };
   /// Renders `snapshot` and hands the frame to the PNG writer and the video.
   void draw_and_write(const bench::FrameSnapshot& snapshot);
-  void render_loop();
-  void stop_render_thread();
+  /// Keeps the first failure's message (later ones are consequences).
+  void latch_error(const std::string& message);
   void throw_if_failed();
 
   FrameSinkOptions options_;
@@ -92,13 +90,10 @@ class FrameSink {
   std::unique_ptr<AsyncPngWriter> writer_;  // background_png == true, made with the renderer
   std::unique_ptr<VideoPipe> video_;
   mutable std::mutex mutex_;                // guards what follows
-  std::condition_variable changed_;
   FrameSinkStats stats_;
-  std::deque<OwnedSnapshot> pending_;
-  bool stopping_ = false;
-  std::string error_;                       // the first failure on the render thread
+  std::string error_;                       // the first failure
   bool error_thrown_ = false;               // error_ already left as an exception (report it once)
-  std::thread render_thread_;               // background_render, started at the first due frame
+  std::unique_ptr<bench::WorkQueue> render_queue_;  // background_render, made at the first due frame
 };
 
 /// Parses "WxH" (e.g. "800x600", 16..8192 per side) for `--size`. Throws

@@ -5,23 +5,9 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace sidestep::render {
+#include "core/xml_escape.hpp"
 
-std::string xml_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+namespace sidestep::render {
 
 std::string svg_number(double v, int decimals) {
   if (!std::isfinite(v)) return "0";

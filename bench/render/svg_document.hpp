@@ -43,8 +43,6 @@ class SvgDocument {
   int open_groups_ = 0;
 };
 
-/// `s` with &, <, >, " and ' replaced by XML entities.
-std::string xml_escape(const std::string& s);
 
 /// A number as SVG text: fixed, `decimals` places, trailing zeros trimmed, no "-0".
 std::string svg_number(double v, int decimals = 2);

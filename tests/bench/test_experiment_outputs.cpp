@@ -51,7 +51,6 @@ TEST_CASE("junit: one testcase per trial, a failure per collision or timeout") {
   CHECK(count_of(xml, "<testsuite ") == 4);  // 2 methods x 2 speeds
   CHECK_THAT(xml, Contains("<testsuites name=\"sidestep\" tests=\"20\" failures=\"" + std::to_string(failures) + "\""));
   CHECK_THAT(xml, Contains("classname=\"fake.baseline.speed=0.4\""));
-  CHECK(xml_escape("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
 }
 
 TEST_CASE("progress: without a terminal, one line per 10 %") {

@@ -86,7 +86,7 @@ TEST_CASE("trial_realism without delays the results carry zeros and stay determi
   observe(open_floor({}), &r);
   CHECK(r.deterministic);
   CHECK(r.delays.actuation_s == 0.0);
-  const auto j = bench::trial_result_json(r, "floor.yaml", false);
+  const auto j = bench::trial_result_json(r, false);
   CHECK(j.at("delays").at("actuation_s") == 0.0);
   CHECK(j.at("deterministic") == true);
 }
@@ -127,7 +127,7 @@ TEST_CASE("trial_realism collision kinds: driving into a wall is active, being r
   REQUIRE(passive.outcome == bench::Outcome::collision);
   CHECK(passive.collision_with == "obstacle 0");
   CHECK(passive.collision_kind == "passive");
-  const auto j = bench::trial_result_json(passive, "floor.yaml", false);
+  const auto j = bench::trial_result_json(passive, false);
   CHECK(j.at("collision_kind") == "passive");
   // Records carry the kind; summaries count both kinds, and both as failures.
   std::vector<bench::TrialRecord> records(3);

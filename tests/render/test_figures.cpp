@@ -129,7 +129,6 @@ TEST_CASE("figures svg numbers are fixed, trimmed and never -0") {
   CHECK(svg_number(1.2345) == "1.23");
   CHECK(svg_number(-0.001) == "0");
   CHECK(svg_number(2.50) == "2.5");
-  CHECK(xml_escape("a<b & \"c\"") == "a&lt;b &amp; &quot;c&quot;");
 }
 
 TEST_CASE("figures write_svg creates the directory and the file") {
