@@ -279,23 +279,14 @@ void read_robot(MapReader r, RobotSpec& robot) {
 }
 
 void read_lidar(MapReader l, LidarSpec& lidar) {
-  lidar.fov_deg = l.positive("fov_deg", lidar.fov_deg);
-  if (lidar.fov_deg > 360.0) l.source().fail(l.node("fov_deg"), l.key_path("fov_deg"), "must be at most 360");
-  lidar.increment_deg = l.positive("increment_deg", lidar.increment_deg);
+  read_visited(l, lidar);
   const double beams = lidar.fov_deg / lidar.increment_deg + 1.0;
   if (!(beams <= kMaxBeams))
     l.source().fail(l.node("increment_deg"), l.key_path("increment_deg"),
                     "lidar.fov_deg / increment_deg + 1 is " + shown_number(beams) + " beams, more than the limit of " +
                         shown_number(kMaxBeams),
                     shown_number(lidar.increment_deg));
-  lidar.range_min = l.non_negative("range_min", lidar.range_min);
-  lidar.range_max = l.positive("range_max", lidar.range_max);
   if (!(lidar.range_max > lidar.range_min)) l.source().fail(l.node("range_max"), l.key_path("range_max"), "must exceed range_min");
-  lidar.rate_hz = l.within("rate_hz", lidar.rate_hz, 1e-3, kMaxPhysicsRateHz);
-  lidar.noise_sigma = l.non_negative("noise_sigma", lidar.noise_sigma);
-  lidar.dropout_prob = l.non_negative("dropout_prob", lidar.dropout_prob);
-  if (lidar.dropout_prob >= 1.0) l.source().fail(l.node("dropout_prob"), l.key_path("dropout_prob"), "must be below 1");
-  l.finish();
 }
 
 void read_randomization(MapReader r, RandomizationSpec& rnd) {
@@ -438,13 +429,10 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
   if (top.has("lidar")) read_lidar(top.child("lidar"), s.lidar);
   if (top.has("physics")) {
     MapReader p = top.child("physics");
-    s.physics.rate_hz = p.within("rate_hz", s.physics.rate_hz, 1e-3, kMaxPhysicsRateHz);
-    s.physics.velocity_iterations = p.integer_within("velocity_iterations", s.physics.velocity_iterations, 1, kMaxSolverIterations);
-    s.physics.position_iterations = p.integer_within("position_iterations", s.physics.position_iterations, 1, kMaxSolverIterations);
+    read_visited(p, s.physics);
     const double ratio = s.physics.rate_hz / s.lidar.rate_hz;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0)
       src.fail(p.node("rate_hz"), "physics.rate_hz", "must be a whole multiple of lidar.rate_hz");
-    p.finish();
   }
   top.each("obstacles", [&](MapReader& o) {
     MovingObstacleSpec ob;

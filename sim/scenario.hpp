@@ -106,12 +106,34 @@ struct LidarSpec {
   int beam_count() const;        ///< round(fov/increment) + 1 (751 for 270/0.36)
   double angle_min() const;      ///< [rad] -fov/2
   double angle_increment() const;  ///< [rad]
+
+  /// Every field; the reader also checks the beam count (kMaxBeams) and range_max > range_min.
+  template <class A>
+  void serialize(A& a) {
+    a.field("fov_deg", fov_deg, "deg", "(0, 360]", "Hokuyo UTM-30LX 270 deg (anchors.md)");
+    a.field("increment_deg", increment_deg, "deg", "(0, inf)", "paper Sec. IV: 0.36 deg");
+    a.field("range_min", range_min, "m", "[0, inf)", "Hokuyo UTM-30LX 0.02 m");
+    a.field("range_max", range_max, "m", "(0, inf)", "paper Sec. IV: 20 m");
+    // rate_hz: at most kMaxPhysicsRateHz of core/limits.hpp
+    a.field("rate_hz", rate_hz, "Hz", "[0.001, 10000]", "paper Sec. IV: 100 ms scans; the control rate");
+    a.field("noise_sigma", noise_sigma, "m", "[0, inf)", "ours: Gaussian range noise (UTM-30LX: about 0.01-0.03)");
+    a.field("dropout_prob", dropout_prob, "-", "[0, 1)", "ours: a beam reads NaN");
+  }
 };
 
 struct PhysicsSpec {
   double rate_hz = 100.0;        ///< `physics.rate_hz` [Hz] fixed Box2D step; a multiple of lidar.rate_hz
   int velocity_iterations = 8;   ///< `physics.velocity_iterations` (Box2D manual's suggestion)
   int position_iterations = 3;   ///< `physics.position_iterations`
+
+  /// Every field; the reader also checks that rate_hz is a whole multiple of lidar.rate_hz.
+  template <class A>
+  void serialize(A& a) {
+    // rate_hz: at most kMaxPhysicsRateHz, iterations at most kMaxSolverIterations (core/limits.hpp)
+    a.field("rate_hz", rate_hz, "Hz", "[0.001, 10000]", "ours: a fixed Box2D step, 10 per scan");
+    a.field("velocity_iterations", velocity_iterations, "-", "[1, 100]", "Box2D manual's suggestion, 8");
+    a.field("position_iterations", position_iterations, "-", "[1, 100]", "Box2D manual's suggestion, 3");
+  }
 };
 
 enum class PathEnd { stop, loop };  ///< after the last waypoint: stay, or drive back to the first

@@ -41,7 +41,7 @@ std::string markdown(const std::string& preset, const std::vector<ListedField>& 
   std::ostringstream out;
   out << "# Parameters\n\n"
       << "Made by `build/sidestep params --preset " << preset << " --format md > docs/parameters.md`; regenerate, do not edit.\n\n"
-      << "Every field of a scenario's `robot:`, `delays:`, `social_force:`, `tracker:` and `planner:`\n"
+      << "Every field of a scenario's `robot:`, `delays:`, `social_force:`, `lidar:`, `physics:`, `tracker:` and `planner:`\n"
       << "blocks (a mover's `motion:` block: `sidestep schema`). Tracker and planner values, later wins:\n"
       << "the stack's preset (`proposed`, `baseline`, `direct`:\n"
       << "experiments; `proposed-paper`: paper), then the scenario's `tracker:`/`planner:` blocks, then\n"
@@ -109,6 +109,8 @@ std::vector<FieldInfo> scenario_fields(const sim::Scenario& scenario) {
   std::vector<FieldInfo> out = field_list(scenario.robot, "robot");
   for (FieldInfo& f : field_list(scenario.delays, "delays")) out.push_back(std::move(f));
   for (FieldInfo& f : field_list(scenario.social_force, "social_force")) out.push_back(std::move(f));
+  for (FieldInfo& f : field_list(scenario.lidar, "lidar")) out.push_back(std::move(f));
+  for (FieldInfo& f : field_list(scenario.physics, "physics")) out.push_back(std::move(f));
   return out;
 }
 

@@ -1,4 +1,4 @@
-// The scenario schema. Visitor-generated: robot (but start), delays, social_force, motion,
+// The scenario schema. Visitor-generated: robot (but start), delays, social_force, lidar, physics, motion,
 // tracker, planner. Table: the rest,
 // mirroring sim/scenario.cpp's reader key by key (its defaults and checks).
 #include "bench/params/scenario_schema.hpp"
@@ -114,23 +114,6 @@ json robot_block(const std::vector<FieldInfo>& fields) {
   return robot;
 }
 
-json lidar_block() {
-  return object({{"fov_deg", number("(0, 360]", "[deg] centred on the heading, default 270")},
-                 {"increment_deg", number("(0, inf)", "[deg] default 0.36")},
-                 {"range_min", number("[0, inf)", "[m] default 0.02")},
-                 {"range_max", number("(0, inf)", "[m] above range_min, default 20")},
-                 {"rate_hz", number("(0, inf)", "[Hz] = the control rate, default 10")},
-                 {"noise_sigma", number("[0, inf)", "[m] Gaussian range noise, default 0.01")},
-                 {"dropout_prob", number("[0, 1)", "[-] a beam reads NaN, default 0")}},
-                {}, "Hokuyo UTM-30LX-like scanner");
-}
-
-json physics_block() {
-  return object({{"rate_hz", number("(0, inf)", "[Hz] fixed Box2D step, a multiple of lidar.rate_hz; default 100")},
-                 {"velocity_iterations", integer("[1, inf)", "Box2D, default 8")},
-                 {"position_iterations", integer("[1, inf)", "Box2D, default 3")}});
-}
-
 json obstacle_item() {
   return object(with(route_properties("path", "0.8"),
                      {{"shape", word({"cylinder", "box"}, "default cylinder")},
@@ -205,8 +188,8 @@ json scenario_schema() {
                                           {"tolerance", number("(0, inf)", "[m] robot centre to goal, default 0.3")}},
                                          {"points"})},
                         {"time_limit_s", number("(0, inf)", "[s] sim time, default 60")},
-                        {"lidar", lidar_block()},
-                        {"physics", physics_block()},
+                        {"lidar", visited_block(fields, "lidar", "Hokuyo UTM-30LX-like scanner")},
+                        {"physics", visited_block(fields, "physics", "the fixed Box2D step")},
                         {"obstacles", list_of(obstacle_item(), 0, "rigid moving obstacles")},
                         {"people", list_of(person_item(), 0, "walking or standing people")},
                         {"randomization", randomization_block()},

@@ -48,7 +48,8 @@ std::string other_value(const FieldInfo& f) {
   const sim::Interval range = sim::parse_interval(f.range);
   const double d = f.value.get<double>();
   const double finite_hi = std::isfinite(range.hi) ? range.hi : d + 10.0;
-  const double candidates[] = {d + 1.0, d - 1.0, d * 0.5, 0.5 * (std::max(range.lo, -10.0) + finite_hi)};
+  // Halving first: it keeps physics.rate_hz a whole multiple of lidar.rate_hz (100 -> 50, 10 -> 5).
+  const double candidates[] = {d * 0.5, d + 1.0, d - 1.0, 0.5 * (std::max(range.lo, -10.0) + finite_hi)};
   for (double c : candidates) {
     if (f.type == "integer") c = std::round(c);
     if (c != d && range.contains(c)) {
@@ -77,7 +78,7 @@ std::string error_of(const std::vector<std::string>& lines, const std::vector<st
 TEST_CASE("params: every field round-trips through --set") {
   const sim::Scenario base = testing::scenario_from(testing::base_scenario_lines());
   const std::vector<FieldInfo> fields = effective_fields(base);
-  REQUIRE(fields.size() > 120);  // 14 robot, 4 delays, 13 social_force, 33 tracker, 64 planner
+  REQUIRE(fields.size() > 130);  // 14 robot, 5 delays, 13 social_force, 7 lidar, 3 physics, 46 tracker, 64 planner
   for (const FieldInfo& f : fields) {
     const std::string text = other_value(f);
     const sim::Scenario s = testing::scenario_from(testing::base_scenario_lines(), {f.key + "=" + text});
