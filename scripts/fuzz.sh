@@ -9,8 +9,8 @@
 #       each target for SECONDS on its regression corpus only (what .ci/run runs).
 #   --build DIR: use the builtin-engine targets already built in DIR (e.g. build/, the
 #       Release tree: crashes and hangs only, no sanitizer) instead of building one.
-# Engines: libfuzzer (clang, coverage-guided; installs Debian's clang and libfuzzer-14-dev
-# if missing) builds into build-fuzz/; builtin (tests/fuzz/driver.cpp, seeded mutations, gcc)
+# Engines: libfuzzer (clang, coverage-guided; installs Debian 12's clang and libclang-rt-14-dev,
+# which holds libFuzzer and the sanitizer runtimes, if missing) builds into build-fuzz/ at -O2; builtin (tests/fuzz/driver.cpp, seeded mutations, gcc)
 # builds into build-sanitize/, the tree scripts/check-sanitizers.sh uses. Default: libfuzzer
 # when clang++ is installed, else builtin. A crash, a leak, an escaped exception or an input
 # slower than 1 s fails the run; its input lands in BUILD/fuzz-artifacts/. Add it to
@@ -44,7 +44,7 @@ if [ -n "$build" ]; then
   extra=()
 elif [ "$engine" = libfuzzer ]; then
   missing=()
-  for p in clang libfuzzer-14-dev; do
+  for p in clang libclang-rt-14-dev; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
   if [ ${#missing[@]} -gt 0 ]; then
@@ -54,7 +54,7 @@ elif [ "$engine" = libfuzzer ]; then
   fi
   build=build-fuzz
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
-    -DSIDESTEP_LIBFUZZER=ON -DCMAKE_CXX_FLAGS="$SANITIZE_FLAGS -fsanitize=fuzzer-no-link" \
+    -DSIDESTEP_LIBFUZZER=ON -DCMAKE_CXX_FLAGS="$SANITIZE_FLAGS -O2 -fsanitize=fuzzer-no-link" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" >/dev/null
   extra=(-rss_limit_mb=2048 -print_final_stats=1)
 else
@@ -117,11 +117,19 @@ for t in "${targets[@]}"; do
     seeds="$build/fuzz-seeds/$t"
     rm -rf "$seeds"; mkdir -p "$seeds"
     make_seeds "$t" "$seeds"
+    nseeds=$(ls "$seeds" | wc -l)
     "$bin" -runs="$runs" -seed="$seed" -timeout=1 -artifact_prefix="$artifacts/$t-" "${extra[@]}" "$seeds" \
       >"$artifacts/$t.log" 2>&1 || status=1
+    if [ "$engine" = libfuzzer ] && [ $status -eq 0 ]; then
+      # libFuzzer times inputs in whole seconds; replaying the grown corpus file by file gives ms.
+      find "$seeds" -type f -print0 | xargs -0 "$bin" -timeout=1 "${extra[@]}" >"$artifacts/$t-replay.log" 2>&1 || status=1
+      slowest=$(sed -n 's/^Executed \(.*\) in \([0-9]*\) ms$/\2 \1/p' "$artifacts/$t-replay.log" | sort -n | tail -n 1)
+      echo "corpus of $(ls "$seeds" | wc -l) inputs replayed, slowest ${slowest%% *} ms (${slowest#* })" >>"$artifacts/$t.log"
+    fi
   fi
-  result=$(grep -E '^#DONE|stat::number_of_executed_units|stat::peak_rss_mb|^Done [0-9]+ runs' "$artifacts/$t.log" | tr '\n' ' ' || true)
-  echo "fuzz.sh: $t ($engine, $(ls "${seeds:-tests/fuzz/corpus/$t}" | wc -l) seeds): ${result:-FAILED, see $artifacts/$t.log}"
+  result=$(grep -E '^#DONE|stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb|^Done [0-9]+ runs|^corpus of' \
+    "$artifacts/$t.log" | tr '\n' ' ' || true)
+  echo "fuzz.sh: $t ($engine, ${nseeds:-$(ls tests/fuzz/corpus/"$t" | wc -l)} seeds): ${result:-FAILED, see $artifacts/$t.log}"
   if [ $status -ne 0 ]; then tail -n 30 "$artifacts/$t.log" >&2; break; fi
 done
 exit $status

@@ -36,13 +36,34 @@ int line_of(const YAML::Node& n) {
   return m.is_null() ? 0 : m.line + 1;
 }
 
-/// The file name errors carry, and the error factory.
+/// True when `key` is `prefix` or lies below it ("a.b" in "a.b.0"), component-wise.
+bool key_within(const std::string& key, const std::string& prefix) {
+  return key.starts_with(prefix) && (key.size() == prefix.size() || key[prefix.size()] == '.');
+}
+
+/// The file name errors carry, the --set assignments applied to it, and the error factory.
 struct Source {
   std::string file;
+  std::vector<std::string> overrides;
 
+  /// The assignment a value at `key` came from: the last --set at or above `key`; else, for
+  /// a node with no line (a mapping --set created), the last --set below it. nullptr: the file's.
+  const std::string* override_of(const std::string& key, bool has_line) const {
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+      if (key_within(key, o->substr(0, o->find('=')))) return &*o;
+    if (has_line) return nullptr;
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+      if (key_within(o->substr(0, o->find('=')), key)) return &*o;
+    return nullptr;
+  }
+
+  /// A value --set gave is named by its assignment, not by a line of the file: a value parsed
+  /// on its own has marks of its own text, which would read as the file's line 1.
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message,
                          const std::string& value) const {
     const int line = at.IsDefined() ? line_of(at) : 0;
+    if (const std::string* o = override_of(key, line > 0))
+      throw InputError(describe_input_error(file + ": --set " + shorten_for_message(*o), 0, key, message, value));
     std::string msg = message;
     if (at.IsDefined() && line == 0) msg += " (set on the command line)";
     throw InputError(describe_input_error(file, line, key, msg, value));
@@ -492,7 +513,7 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
                         const std::vector<std::string>& overrides) {
-  const Source src{file.string()};
+  const Source src{file.string(), overrides};
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);

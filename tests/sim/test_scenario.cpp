@@ -116,10 +116,23 @@ TEST_CASE("scenario overrides set known keys and reject unknown paths") {
   CHECK_THAT(e, Catch::Contains("test.yaml"));
   CHECK_THAT(e, Catch::Contains("obstacles.0.sped"));
   CHECK_THAT(e, Catch::Contains("unknown key"));
-  CHECK_THAT(e, Catch::Contains("command line"));
+  CHECK_THAT(e, Catch::Contains("test.yaml: --set obstacles.0.sped=1.2: "));
   CHECK_THAT(error_of(lines, {"obstacles.3.speed=1"}), Catch::Contains("out of range"));
   CHECK_THAT(error_of(lines, {"robot.radius=-2"}), Catch::Contains("value '-2'"));
   CHECK_THAT(error_of(lines, {"no_equals_sign"}), Catch::Contains("key=value"));
+}
+
+TEST_CASE("scenario override errors name the --set, not a line of the file") {
+  auto lines = testing::base_scenario_lines();
+  lines.push_back("obstacles:");
+  lines.push_back("  - {shape: cylinder, path: [[-2, 4], [-2, -4]]}");
+  // The list element was parsed on its own at line 1 of "[-1e39, 0]"; the file's line 1 is "map:".
+  const std::string e = error_of(lines, {"obstacles.0.path.0=[-1e39, 0]"});
+  CHECK_THAT(e, Catch::StartsWith("test.yaml: --set obstacles.0.path.0=[-1e39, 0]: key 'obstacles.0.path.0.0': "));
+  CHECK_THAT(e, !Catch::Contains("test.yaml:1:"));
+  // A bad value of the file keeps its line when an unrelated key is --set (goals is line 9).
+  lines[8] = "  points: [[-5, 0], [50, 0]]";
+  CHECK_THAT(error_of(lines, {"obstacles.0.speed=1.2"}), Catch::StartsWith("test.yaml:9: key 'goals.points.1'"));
 }
 
 TEST_CASE("scenario experiment block is kept verbatim with its line") {
