@@ -36,8 +36,9 @@ inline constexpr int kMaxSpawnAttempts = 100000;
 /// [m/s] highest speed of the robot, a moving obstacle or a person. Ours: 10x a sprinter.
 inline constexpr double kMaxSpeed = 100.0;
 /// [nodes] most YAML nodes in a scenario once aliases are expanded (an alias bomb of 2.5 KB
-/// expands to billions). Ours: 100x the largest scenario in scenarios/.
-inline constexpr std::size_t kMaxYamlNodes = 1000000;
+/// expands to billions). Ours: 3x a scenario at kMaxScenarioVertices (an [x, y] is 3 nodes),
+/// 500x the largest in scenarios/ (about 200); walking 1,000,000 took 1.7 s under ASan.
+inline constexpr std::size_t kMaxYamlNodes = 100000;
 /// [levels] deepest nesting of a YAML or JSON value (scenario files use 5, records 3).
 inline constexpr std::size_t kMaxNestingDepth = 64;
 /// [bytes] largest scenario, meta.json or experiment.json a reader loads whole.
