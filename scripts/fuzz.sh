@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Fuzzes sidestep's parsers (tests/fuzz: scenario, leg_tracker, carmen, record, trials)
 # under ASan, UBSan and -fsanitize=float-cast-overflow.
-#   scripts/fuzz.sh [--engine libfuzzer|builtin] [--runs N] [--seed S] [TARGET...]
-#       a campaign of N executions per target (default 1000000) from seeds made now: the
+#   scripts/fuzz.sh [--engine libfuzzer|builtin] [--runs N] [--max-time S] [--seed S] [TARGET...]
+#       a campaign of N executions per target (default 1000000; --max-time stops a target
+#       after S seconds, whichever comes first) from seeds made now: the
 #       regression corpus, scenarios/*.yaml, and small slices of ../shared (or
 #       $SIDESTEP_SHARED_DIR) and results/.
 #   scripts/fuzz.sh --smoke SECONDS [--engine ...] [TARGET...]
@@ -19,11 +20,12 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitize-env.sh
 
-engine="" runs=1000000 seed=1 smoke="" targets=() build=""
+engine="" runs=1000000 seed=1 smoke="" targets=() build="" max_time=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --engine) engine=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
+    --max-time) max_time=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --smoke) smoke=$2; shift 2 ;;
     --build) build=$2; engine=builtin; shift 2 ;;
@@ -118,7 +120,7 @@ for t in "${targets[@]}"; do
     rm -rf "$seeds"; mkdir -p "$seeds"
     make_seeds "$t" "$seeds"
     nseeds=$(ls "$seeds" | wc -l)
-    "$bin" -runs="$runs" -seed="$seed" -timeout=1 -artifact_prefix="$artifacts/$t-" "${extra[@]}" "$seeds" \
+    "$bin" -runs="$runs" -max_total_time="$max_time" -seed="$seed" -timeout=1 -artifact_prefix="$artifacts/$t-" "${extra[@]}" "$seeds" \
       >"$artifacts/$t.log" 2>&1 || status=1
     if [ "$engine" = libfuzzer ] && [ $status -eq 0 ]; then
       # libFuzzer times inputs in whole seconds; replaying the grown corpus file by file gives ms.
