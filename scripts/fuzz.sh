@@ -8,8 +8,8 @@
 #       $SIDESTEP_SHARED_DIR) and results/.
 #   scripts/fuzz.sh --smoke SECONDS [--engine ...] [TARGET...]
 #       each target for SECONDS on its regression corpus only (what .ci/run runs).
-#   --build DIR: use the builtin-engine targets already built in DIR (e.g. build/, the
-#       Release tree: crashes and hangs only, no sanitizer) instead of building one.
+#   --build DIR: use the targets already built in DIR, as they are, with the engine DIR was
+#       configured for (e.g. build/, the Release tree: builtin, crashes and hangs only).
 # Engines: libfuzzer (clang, coverage-guided; installs Debian 12's clang and libclang-rt-14-dev,
 # which holds libFuzzer and the sanitizer runtimes, if missing) builds into build-fuzz/ at -O2; builtin (tests/fuzz/driver.cpp, seeded mutations, gcc)
 # builds into build-sanitize/, the tree scripts/check-sanitizers.sh uses. Default: libfuzzer
@@ -20,7 +20,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/sanitize-env.sh
 
-engine="" runs=1000000 seed=1 smoke="" targets=() build="" max_time=0
+engine="" runs=1000000 seed=1 smoke="" targets=() build="" max_time=0 prebuilt=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --engine) engine=$2; shift 2 ;;
@@ -28,15 +28,19 @@ while [ $# -gt 0 ]; do
     --max-time) max_time=$2; shift 2 ;;
     --seed) seed=$2; shift 2 ;;
     --smoke) smoke=$2; shift 2 ;;
-    --build) build=$2; engine=builtin; shift 2 ;;
+    --build) build=$2; prebuilt=1; shift 2 ;;
     *) targets+=("$1"); shift ;;
   esac
 done
 [ ${#targets[@]} -gt 0 ] || targets=(scenario leg_tracker carmen record trials)
-if [ -z "$engine" ]; then
+if [ -n "$build" ]; then
+  engine=builtin
+  grep -q '^SIDESTEP_LIBFUZZER:BOOL=ON' "$build/CMakeCache.txt" && engine=libfuzzer
+elif [ -z "$engine" ]; then
   if command -v clang++ >/dev/null; then engine=libfuzzer; else engine=builtin; fi
 fi
 
+libfuzzer_flags=(-rss_limit_mb=2048 -print_final_stats=1)
 launcher=()
 if command -v ccache >/dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache); fi
 fuzz_targets=()
@@ -44,6 +48,7 @@ for t in "${targets[@]}"; do fuzz_targets+=("fuzz_$t"); done
 bash scripts/install-deps.sh
 if [ -n "$build" ]; then
   extra=()
+  [ "$engine" = builtin ] || extra=("${libfuzzer_flags[@]}")
 elif [ "$engine" = libfuzzer ]; then
   missing=()
   for p in clang libclang-rt-14-dev; do
@@ -58,7 +63,7 @@ elif [ "$engine" = libfuzzer ]; then
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_COMPILER=clang++ "${launcher[@]}" \
     -DSIDESTEP_LIBFUZZER=ON -DCMAKE_CXX_FLAGS="$SANITIZE_FLAGS -O2 -fsanitize=fuzzer-no-link" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" >/dev/null
-  extra=(-rss_limit_mb=2048 -print_final_stats=1)
+  extra=("${libfuzzer_flags[@]}")
 else
   build=build-sanitize
   cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Debug "${launcher[@]}" -DSIDESTEP_LIBFUZZER=OFF \
@@ -66,7 +71,7 @@ else
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined,float-cast-overflow" >/dev/null
   extra=()
 fi
-cmake --build "$build" -j2 --target "${fuzz_targets[@]}"
+[ -n "$prebuilt" ] || cmake --build "$build" -j2 --target "${fuzz_targets[@]}"
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
 
