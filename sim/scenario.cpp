@@ -363,6 +363,9 @@ void apply_override(const Source& src, YAML::Node root, const std::string& assig
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  if (parts.size() > kMaxNestingDepth)  // before any mapping is made for it
+    throw InputError(describe_input_error(src.file, 0, key, "--set key nested deeper than the limit of " +
+                                          std::to_string(kMaxNestingDepth) + " levels", assignment));
   YAML::Node cur = root;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& p = parts[i];

@@ -120,6 +120,9 @@ TEST_CASE("scenario overrides set known keys and reject unknown paths") {
   CHECK_THAT(error_of(lines, {"obstacles.3.speed=1"}), Catch::Contains("out of range"));
   CHECK_THAT(error_of(lines, {"robot.radius=-2"}), Catch::Contains("value '-2'"));
   CHECK_THAT(error_of(lines, {"no_equals_sign"}), Catch::Contains("key=value"));
+  std::string deep_key = "a";
+  for (int i = 1; i < 65; ++i) deep_key += ".a";  // 65 components, one past kMaxNestingDepth
+  CHECK_THAT(error_of(lines, {deep_key + "=1"}), Catch::Contains("--set key nested deeper than the limit of 64"));
 }
 
 TEST_CASE("scenario override errors name the --set, not a line of the file") {
