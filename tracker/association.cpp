@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <utility>
 
 namespace sidestep::tracker {
 
@@ -18,61 +19,114 @@ double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::K
   return (syy * ex * ex - 2.0 * sxy * ex * ey + sxx * ey * ey) / det;
 }
 
+namespace {
+
+/// The gated pairs of one old obstacle: new indices ascending, with their distances.
+struct Candidates {
+  std::vector<int> offset;  ///< old i's pairs are [offset[i], offset[i + 1])
+  std::vector<int> new_index;
+  std::vector<double> distance;
+};
+
+/// The distance of the pair (old t, new c) when it passes every gate, else infinity.
+double gated_distance(const Track& t, double motion_gate, const Circle& c, const TrackerParams& params) {
+  const TrackerParams::Association& p = params.association;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  const auto& x = t.kf.x;
+  // The gates in order of cost; a pair fails the same gates as in any order. hypot(a, b)
+  // >= |a| (faithful rounding), so an axis offset at the threshold fails the position gate.
+  const double d_r = std::abs(c.true_radius - x(4));
+  if (!(d_r < p.radius_threshold)) return inf;
+  const double ex = c.center.x() - x(0), ey = c.center.y() - x(2);
+  if (!(std::abs(ex) < p.position_threshold) || !(std::abs(ey) < p.position_threshold)) return inf;
+  if (p.gate == GateVariant::mahalanobis && !(squared_mahalanobis(t, c.center, params.kalman) <= p.innovation_gate))
+    return inf;
+  const double d_pos = std::hypot(ex, ey);
+  if (!(d_pos < p.position_threshold)) return inf;
+  if (p.gate == GateVariant::motion_gate && d_pos > motion_gate) return inf;
+  return std::hypot(d_pos, d_r);
+}
+
+/// Every pair that passes the gates. Only news whose x lies within a slightly widened
+/// position_threshold of the old one's are tested (news sorted by x); the gates themselves
+/// decide, so the result is that of testing every pair.
+Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>& news, double stamp,
+                       const TrackerParams& params) {
+  const TrackerParams::Association& p = params.association;
+  std::vector<int> by_x(news.size());
+  std::iota(by_x.begin(), by_x.end(), 0);
+  const bool finite = std::all_of(news.begin(), news.end(), [](const Circle& c) { return std::isfinite(c.center.x()); });
+  const auto x_of = [&](int j) { return news[static_cast<std::size_t>(j)].center.x(); };
+  if (finite) std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return x_of(a) < x_of(b); });
+  const double reach = p.position_threshold * (1.0 + 1e-9) + 1e-9;  // covers the rounding of c.x - x
+  Candidates out;
+  out.offset.reserve(olds.size() + 1);
+  out.offset.push_back(0);
+  std::vector<std::pair<int, double>> found;
+  for (const Track& t : olds) {
+    auto first = by_x.begin(), last = by_x.end();
+    const double x = t.kf.x(0);
+    if (finite && std::isfinite(x)) {
+      first = std::lower_bound(by_x.begin(), by_x.end(), x - reach, [&](int j, double v) { return x_of(j) < v; });
+      last = std::upper_bound(first, by_x.end(), x + reach, [&](double v, int j) { return v < x_of(j); });
+    }
+    const double since_hit = std::max(0.0, stamp - t.last_hit_stamp);
+    const double motion_gate = p.max_speed * since_hit + p.gate_slack;
+    found.clear();
+    for (auto it = first; it != last; ++it) {
+      const double d = gated_distance(t, motion_gate, news[static_cast<std::size_t>(*it)], params);
+      if (d < std::numeric_limits<double>::infinity()) found.emplace_back(*it, d);
+    }
+    std::sort(found.begin(), found.end());  // indices are distinct: by index
+    for (const auto& [j, d] : found) {
+      out.new_index.push_back(j);
+      out.distance.push_back(d);
+    }
+    out.offset.push_back(static_cast<int>(out.new_index.size()));
+  }
+  return out;
+}
+
+}  // namespace
+
 CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles,
                                      double stamp, const TrackerParams& params) {
-  const TrackerParams::Association& p = params.association;
+  const double t_max = params.association.t_max;
   const int n_old = static_cast<int>(old_obstacles.size());
   const int n_new = static_cast<int>(new_obstacles.size());
   constexpr double inf = std::numeric_limits<double>::infinity();
-  std::vector<double> cost(static_cast<std::size_t>(n_old) * static_cast<std::size_t>(n_new), inf);
-  for (int i = 0; i < n_old; ++i) {
-    const auto& x = old_obstacles[static_cast<std::size_t>(i)].kf.x;
-    const double since_hit = std::max(0.0, stamp - old_obstacles[static_cast<std::size_t>(i)].last_hit_stamp);
-    const double motion_gate = p.max_speed * since_hit + p.gate_slack;
-    for (int j = 0; j < n_new; ++j) {
-      const Circle& c = new_obstacles[static_cast<std::size_t>(j)];
-      // The gates in order of cost; a pair fails the same gates as in any order. hypot(a, b)
-      // >= |a| (faithful rounding), so an axis offset at the threshold fails the position gate.
-      const double d_r = std::abs(c.true_radius - x(4));
-      if (!(d_r < p.radius_threshold)) continue;
-      const double ex = c.center.x() - x(0), ey = c.center.y() - x(2);
-      if (!(std::abs(ex) < p.position_threshold) || !(std::abs(ey) < p.position_threshold)) continue;
-      if (p.gate == GateVariant::mahalanobis &&
-          !(squared_mahalanobis(old_obstacles[static_cast<std::size_t>(i)], c.center, params.kalman) <= p.innovation_gate))
-        continue;
-      const double d_pos = std::hypot(ex, ey);
-      if (!(d_pos < p.position_threshold)) continue;
-      if (p.gate == GateVariant::motion_gate && d_pos > motion_gate) continue;
-      cost[static_cast<std::size_t>(i) * n_new + j] = std::hypot(d_pos, d_r);
-    }
-  }
+  const Candidates pairs = gated_pairs(old_obstacles, new_obstacles, stamp, params);
+  const auto pairs_of = [&](int i) {
+    return std::pair<int, int>(pairs.offset[static_cast<std::size_t>(i)], pairs.offset[static_cast<std::size_t>(i) + 1]);
+  };
+  // Nearest both ways, scanning in ascending index so ties go to the lower one.
   CoarseAssociation out;
   out.new_to_old.assign(static_cast<std::size_t>(n_new), -1);
   out.old_to_new.assign(static_cast<std::size_t>(n_old), -1);
+  std::vector<double> best_of_new(static_cast<std::size_t>(n_new), inf);
   for (int i = 0; i < n_old; ++i) {
     double best = inf;
-    for (int j = 0; j < n_new; ++j) {
-      const double c = cost[static_cast<std::size_t>(i) * n_new + j];
-      if (c < best && c <= p.t_max) {
+    const auto [begin, end] = pairs_of(i);
+    for (int k = begin; k < end; ++k) {
+      const int j = pairs.new_index[static_cast<std::size_t>(k)];
+      const double c = pairs.distance[static_cast<std::size_t>(k)];
+      if (c > t_max) continue;
+      if (c < best) {
         best = c;
         out.old_to_new[static_cast<std::size_t>(i)] = j;
       }
-    }
-  }
-  for (int j = 0; j < n_new; ++j) {
-    double best = inf;
-    for (int i = 0; i < n_old; ++i) {
-      const double c = cost[static_cast<std::size_t>(i) * n_new + j];
-      if (c < best && c <= p.t_max) {
-        best = c;
+      if (c < best_of_new[static_cast<std::size_t>(j)]) {
+        best_of_new[static_cast<std::size_t>(j)] = c;
         out.new_to_old[static_cast<std::size_t>(j)] = i;
       }
     }
   }
   for (int i = 0; i < n_old; ++i) {
-    for (int j = 0; j < n_new; ++j) {
+    const auto [begin, end] = pairs_of(i);
+    for (int k = begin; k < end; ++k) {
+      const int j = pairs.new_index[static_cast<std::size_t>(k)];
       if (out.old_to_new[static_cast<std::size_t>(i)] == j || out.new_to_old[static_cast<std::size_t>(j)] == i)
-        out.m_r.push_back(Correspondence{i, j, cost[static_cast<std::size_t>(i) * n_new + j]});
+        out.m_r.push_back(Correspondence{i, j, pairs.distance[static_cast<std::size_t>(k)]});
     }
   }
   return out;
@@ -98,7 +152,8 @@ bool closer(const Correspondence& a, const Correspondence& b) {
 
 FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int n_new) {
   FineAssociation out;
-  // Union-find over olds [0, n_old) and news [n_old, n_old + n_new).
+  // Union-find over olds [0, n_old) and news [n_old, n_old + n_new); a root is its
+  // component's smallest old index.
   std::vector<int> parent(static_cast<std::size_t>(n_old + n_new));
   std::iota(parent.begin(), parent.end(), 0);
   for (const Correspondence& c : coarse.m_r) {
@@ -106,19 +161,33 @@ FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int
     const int b = find_root(parent, n_old + c.new_index);
     if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
   }
-  std::vector<std::vector<Correspondence>> by_root(parent.size());
-  for (const Correspondence& c : coarse.m_r) by_root[static_cast<std::size_t>(find_root(parent, c.old_index))].push_back(c);
+  // The edges of each component in M_r's order, components by ascending root.
+  std::vector<std::pair<int, int>> by_root;  // (root, edge index)
+  by_root.reserve(coarse.m_r.size());
+  for (std::size_t e = 0; e < coarse.m_r.size(); ++e)
+    by_root.emplace_back(find_root(parent, coarse.m_r[e].old_index), static_cast<int>(e));
+  std::sort(by_root.begin(), by_root.end());
 
   std::vector<bool> old_seen(static_cast<std::size_t>(n_old), false), new_seen(static_cast<std::size_t>(n_new), false);
-  for (auto& edges : by_root) {
-    if (edges.empty()) continue;
-    std::vector<int> olds, news;
-    for (const Correspondence& c : edges) {
+  std::vector<Correspondence> edges;
+  std::vector<int> olds, news;
+  std::vector<int> partner_of_new;       // several of both: the old each new is paired with
+  std::vector<Correspondence> taken;     // several of both: the pairs kept, in the order taken
+  std::vector<bool> old_used;
+  for (std::size_t first = 0; first < by_root.size();) {
+    std::size_t last = first;
+    edges.clear();
+    olds.clear();
+    news.clear();
+    for (; last < by_root.size() && by_root[last].first == by_root[first].first; ++last) {
+      const Correspondence& c = coarse.m_r[static_cast<std::size_t>(by_root[last].second)];
+      edges.push_back(c);
       if (!old_seen[static_cast<std::size_t>(c.old_index)]) olds.push_back(c.old_index);
       if (!new_seen[static_cast<std::size_t>(c.new_index)]) news.push_back(c.new_index);
       old_seen[static_cast<std::size_t>(c.old_index)] = true;
       new_seen[static_cast<std::size_t>(c.new_index)] = true;
     }
+    first = last;
     std::sort(olds.begin(), olds.end());
     std::sort(edges.begin(), edges.end(), closer);
     if (olds.size() == 1 && news.size() == 1) {
@@ -131,32 +200,36 @@ FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int
       out.fissions.push_back(std::move(f));
     } else {
       // Several of both: greedy one-to-one, then leftover news join their nearest old.
-      std::vector<int> partner_of_new(static_cast<std::size_t>(n_new), -1);
-      std::vector<std::vector<Correspondence>> taken(static_cast<std::size_t>(n_old));
-      std::vector<bool> old_used(static_cast<std::size_t>(n_old), false);
+      partner_of_new.resize(static_cast<std::size_t>(n_new), -1);
+      old_used.resize(static_cast<std::size_t>(n_old), false);
+      taken.clear();
       for (const Correspondence& c : edges) {
         if (old_used[static_cast<std::size_t>(c.old_index)] || partner_of_new[static_cast<std::size_t>(c.new_index)] >= 0) continue;
         old_used[static_cast<std::size_t>(c.old_index)] = true;
         partner_of_new[static_cast<std::size_t>(c.new_index)] = c.old_index;
-        taken[static_cast<std::size_t>(c.old_index)].push_back(c);
+        taken.push_back(c);
       }
       for (const Correspondence& c : edges) {  // ascending: the first edge of a new is its nearest
         if (partner_of_new[static_cast<std::size_t>(c.new_index)] >= 0) continue;
         partner_of_new[static_cast<std::size_t>(c.new_index)] = c.old_index;
-        taken[static_cast<std::size_t>(c.old_index)].push_back(c);
+        taken.push_back(c);
       }
       for (int o : olds) {
-        const auto& t = taken[static_cast<std::size_t>(o)];
-        if (t.empty()) {
+        const auto of_o = [o](const Correspondence& c) { return c.old_index == o; };
+        const auto n_taken = std::count_if(taken.begin(), taken.end(), of_o);
+        if (n_taken == 0) {
           out.unmatched_old.push_back(o);
-        } else if (t.size() == 1) {
-          out.one_to_one.push_back(t.front());
+        } else if (n_taken == 1) {
+          out.one_to_one.push_back(*std::find_if(taken.begin(), taken.end(), of_o));
         } else {
           Fission f{o, {}};
-          for (const Correspondence& c : t) f.news.push_back(c.new_index);
+          for (const Correspondence& c : taken)
+            if (of_o(c)) f.news.push_back(c.new_index);
           out.fissions.push_back(std::move(f));
         }
       }
+      for (int o : olds) old_used[static_cast<std::size_t>(o)] = false;
+      for (int j : news) partner_of_new[static_cast<std::size_t>(j)] = -1;
     }
   }
   for (int i = 0; i < n_old; ++i)
