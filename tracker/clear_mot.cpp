@@ -51,10 +51,10 @@ void ClearMot::add_frame(const std::vector<MotObject>& gt, const std::vector<Mot
         const double d = dist(free_g[static_cast<std::size_t>(i)], free_h[static_cast<std::size_t>(j)]);
         cost[static_cast<std::size_t>(i) * cols + j] = d <= gate_ ? d : forbidden;
       }
-    const std::vector<int> a = hungarian_assign(cost, rows, cols);
+    const std::vector<int> a = gated_assign(cost, rows, cols, forbidden);  // per gated cluster
     for (int i = 0; i < rows; ++i) {
       const int j = a[static_cast<std::size_t>(i)];
-      if (j < 0 || cost[static_cast<std::size_t>(i) * cols + j] >= forbidden) continue;
+      if (j < 0) continue;
       gt_to_hyp[free_g[static_cast<std::size_t>(i)]] = static_cast<int>(free_h[static_cast<std::size_t>(j)]);
       hyp_used[free_h[static_cast<std::size_t>(j)]] = true;
     }

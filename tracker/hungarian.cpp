@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 
 namespace sidestep::tracker {
 
@@ -71,6 +72,60 @@ std::vector<int> hungarian_assign(const std::vector<double>& cost, int rows, int
   std::vector<int> row_to_col(static_cast<std::size_t>(rows), -1);
   for (int j = 0; j < cols; ++j)
     if (col_to_row[static_cast<std::size_t>(j)] >= 0) row_to_col[static_cast<std::size_t>(col_to_row[static_cast<std::size_t>(j)])] = j;
+  return row_to_col;
+}
+
+namespace {
+
+int find_root(std::vector<int>& parent, int a) {
+  while (parent[static_cast<std::size_t>(a)] != a) {
+    parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
+    a = parent[static_cast<std::size_t>(a)];
+  }
+  return a;
+}
+
+}  // namespace
+
+std::vector<int> gated_assign(const std::vector<double>& cost, int rows, int cols, double forbidden) {
+  std::vector<int> row_to_col(static_cast<std::size_t>(std::max(rows, 0)), -1);
+  if (rows <= 0 || cols <= 0) return row_to_col;
+  const auto at = [&](int i, int j) { return cost[static_cast<std::size_t>(i) * cols + j]; };
+  // Union-find over rows [0, rows) and columns [rows, rows + cols); a root is its component's
+  // smallest node.
+  std::vector<int> parent(static_cast<std::size_t>(rows + cols));
+  std::iota(parent.begin(), parent.end(), 0);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      if (!(at(i, j) < forbidden)) continue;
+      const int a = find_root(parent, i), b = find_root(parent, rows + j);
+      if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
+    }
+  std::vector<int> root_of(parent.size());
+  for (std::size_t k = 0; k < parent.size(); ++k) root_of[k] = find_root(parent, static_cast<int>(k));
+  std::vector<int> sub_rows, sub_cols;
+  std::vector<double> sub;
+  for (int root = 0; root < rows; ++root) {  // every component with an allowed pair has a row
+    if (root_of[static_cast<std::size_t>(root)] != root) continue;
+    sub_rows.clear();
+    sub_cols.clear();
+    for (int i = root; i < rows; ++i)
+      if (root_of[static_cast<std::size_t>(i)] == root) sub_rows.push_back(i);
+    for (int j = 0; j < cols; ++j)
+      if (root_of[static_cast<std::size_t>(rows + j)] == root) sub_cols.push_back(j);
+    if (sub_cols.empty()) continue;  // a row without an allowed pair
+    const int r = static_cast<int>(sub_rows.size()), c = static_cast<int>(sub_cols.size());
+    sub.resize(static_cast<std::size_t>(r) * static_cast<std::size_t>(c));
+    for (int a = 0; a < r; ++a)
+      for (int b = 0; b < c; ++b)
+        sub[static_cast<std::size_t>(a) * c + b] = at(sub_rows[static_cast<std::size_t>(a)], sub_cols[static_cast<std::size_t>(b)]);
+    const std::vector<int> assigned = hungarian_assign(sub, r, c);
+    for (int a = 0; a < r; ++a) {
+      const int b = assigned[static_cast<std::size_t>(a)];
+      if (b >= 0 && sub[static_cast<std::size_t>(a) * c + b] < forbidden)
+        row_to_col[static_cast<std::size_t>(sub_rows[static_cast<std::size_t>(a)])] = sub_cols[static_cast<std::size_t>(b)];
+    }
+  }
   return row_to_col;
 }
 

@@ -3,15 +3,20 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <memory>
 
 namespace sidestep::tracker {
 
 std::vector<double> range_filter(const Scan& scan) {
-  std::vector<double> out;
-  out.reserve(scan.ranges.size());
-  for (const double r : scan.ranges) {
-    // std::isfinite rejects NaN and inf; r > 0 keeps 0 (and negatives) invalid too.
-    out.push_back(std::isfinite(r) && r > 0.0 && r >= scan.range_min && r <= scan.range_max ? r : 0.0);
+  const std::size_t n = scan.ranges.size();
+  std::vector<double> out(n);
+  const double* in = scan.ranges.data();
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    // 0 < r < inf rejects NaN, +-inf, 0 and negatives.
+    const double r = in[i];
+    out[i] = r > 0.0 && r < inf && r >= scan.range_min && r <= scan.range_max ? r : 0.0;
   }
   return out;
 }
@@ -67,30 +72,36 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
   const double* c = row_c->data();
   // Fast path: with every one of the 9 entries valid, sort each beam's column of three
   // and take med3(max of minima, med3 of middles, min of maxima), which is the exact
-  // median of the 9 (the classic 3x3 median decomposition).
-  // A rolling window of three sorted columns (lo, mid, hi); the edge beams and any window
-  // with an invalid entry take the general path.
-  const auto sorted_column = [&](std::size_t j) {
+  // median of the 9 (the classic 3x3 median decomposition). Computed for every beam in
+  // branch-free passes; the edge beams and any window with an invalid entry then take the
+  // general path.
+  const auto columns = std::make_unique_for_overwrite<double[]>(3 * n);  // every entry written below
+  double* __restrict lo = columns.get();
+  double* __restrict mid = lo + n;
+  double* __restrict hi = mid + n;
+  for (std::size_t j = 0; j < n; ++j) {
     double x = a[j], y = b[j], z = c[j];
     sort2(x, y);
     sort2(y, z);
     sort2(x, y);
-    return std::array<double, 3>{x, y, z};
-  };
-  out[0] = median_with_gaps(rows, 0, n);
-  std::array<double, 3> left = sorted_column(0), centre = sorted_column(1);
+    lo[j] = x;
+    mid[j] = y;
+    hi[j] = z;
+  }
+  double* __restrict o = out.data();
   for (std::size_t i = 1; i + 1 < n; ++i) {
-    const std::array<double, 3> right = sorted_column(i + 1);
-    if (left[0] <= 0.0 || centre[0] <= 0.0 || right[0] <= 0.0) {
-      out[i] = median_with_gaps(rows, i, n);
-    } else {
-      const double max_lo = std::max(left[0], std::max(centre[0], right[0]));
-      const double mid = median3(left[1], centre[1], right[1]);
-      const double min_hi = std::min(left[2], std::min(centre[2], right[2]));
-      out[i] = median3(max_lo, mid, min_hi);
-    }
-    left = centre;
-    centre = right;
+    const double max_lo = std::max(lo[i - 1], std::max(lo[i], lo[i + 1]));
+    const double m = median3(mid[i - 1], mid[i], mid[i + 1]);
+    const double min_hi = std::min(hi[i - 1], std::min(hi[i], hi[i + 1]));
+    o[i] = median3(max_lo, m, min_hi);
+  }
+  out[0] = median_with_gaps(rows, 0, n);
+  // A column with an invalid entry (its minimum, 0) sends beams j-1..j+1 to the general path.
+  std::size_t done = 1;  // beams below this are final
+  for (std::size_t j = 0; j < n; ++j) {
+    if (!(lo[j] <= 0.0)) continue;
+    for (std::size_t i = std::max(done, j == 0 ? 0 : j - 1); i <= j + 1 && i + 1 < n; ++i) out[i] = median_with_gaps(rows, i, n);
+    done = std::max(done, j + 2);
   }
   out[n - 1] = median_with_gaps(rows, n - 1, n);
   return out;

@@ -78,12 +78,10 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
     while (end < n && ranges[end] > 0.0 && !splits(ranges[end - 1], ranges[end], cos_da, p)) ++end;
     const std::size_t begin = out.points.size();
     out.runs.push_back(PointRun{begin, begin + (end - i), i, end - 1});
-    out.points.resize(begin + (end - i));  // within the reserved n: no reallocation
-    ScanPoint* q = out.points.data() + begin;
-    for (std::size_t j = i; j < end; ++j, ++q) {
+    for (std::size_t j = i; j < end; ++j) {  // within the reserved n: no reallocation
       const double r = ranges[j];
-      *q = ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
-                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false};
+      out.points.push_back(ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
+                                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false});
     }
     i = end;
   }

@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <random>
+#include <vector>
+
 #include "tracker/clear_mot.hpp"
 #include "tracker/hungarian.hpp"
 
@@ -85,4 +89,52 @@ TEST_CASE("clear_mot: velocity RMSE over matches that ask for it") {
   CHECK(s.velocity_rmse == Approx(0.5));
   CHECK(rms_norm({0.3, 0.0}, {0.4, 0.0}) == Approx(std::sqrt(0.25 / 2)));
   CHECK(rms_norm({}, {}) == 0.0);
+}
+
+TEST_CASE("clear_mot: gated_assign solves each gated cluster, as the global Hungarian does") {
+  constexpr double forbidden = 1e6;
+  // Two clusters: rows {0, 1} x columns {0, 1}, row 2 x column 2; row 3 has no allowed pair.
+  // Cluster 1: (0,0) + (1,1) = 0.5 + 0.5 = 1.0 beats (0,1) + (1,0) = 0.1 + 1.2 = 1.3.
+  const double F = forbidden;
+  const std::vector<double> c{0.5, 0.1, F,    //
+                              1.2, 0.5, F,    //
+                              F,   F,   0.3,  //
+                              F,   F,   F};
+  CHECK(gated_assign(c, 4, 3, forbidden) == std::vector<int>{0, 1, 2, -1});
+  CHECK(gated_assign({}, 0, 0, forbidden).empty());
+  CHECK(gated_assign({F, F}, 1, 2, forbidden) == std::vector<int>{-1});
+
+  // Random gated matrices (objects in a 4 m square, 0.75 m gate: clusters of every size):
+  // the clusters' assignment is the global one with its forbidden pairs dropped.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(0.0, 4.0);
+  std::uniform_int_distribution<int> size(0, 14);
+  int clustered = 0;  // matrices with two or more allowed pairs assigned
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int rows = size(rng), cols = size(rng);
+    std::vector<double> rx(static_cast<std::size_t>(rows)), ry(rx.size()), cx(static_cast<std::size_t>(cols)), cy(cx.size());
+    for (double& v : rx) v = u(rng);
+    for (double& v : ry) v = u(rng);
+    for (double& v : cx) v = u(rng);
+    for (double& v : cy) v = u(rng);
+    std::vector<double> cost(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols));
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) {
+        const double d = std::hypot(rx[static_cast<std::size_t>(i)] - cx[static_cast<std::size_t>(j)],
+                                    ry[static_cast<std::size_t>(i)] - cy[static_cast<std::size_t>(j)]);
+        cost[static_cast<std::size_t>(i) * cols + j] = d <= 0.75 ? d : forbidden;
+      }
+    std::vector<int> global = hungarian_assign(cost, rows, cols);
+    for (int i = 0; i < rows; ++i) {
+      int& j = global[static_cast<std::size_t>(i)];
+      if (j >= 0 && cost[static_cast<std::size_t>(i) * cols + j] >= forbidden) j = -1;
+    }
+    const std::vector<int> per_cluster = gated_assign(cost, rows, cols, forbidden);
+    CAPTURE(trial, rows, cols);
+    REQUIRE(per_cluster == global);
+    int assigned = 0;
+    for (int j : per_cluster) assigned += j >= 0;
+    clustered += assigned >= 2 ? 1 : 0;
+  }
+  CHECK(clustered > 500);  // the comparison covered many multi-pair cases
 }
