@@ -91,15 +91,17 @@ void FreeSpaceHistory::push(FreeSpaceScan scan, double max_age) {
 
 std::vector<const FreeSpaceScan*> FreeSpaceHistory::window(double stamp, const TrackerParams::MotionEvidence& p) const {
   std::vector<const FreeSpaceScan*> in_window;
+  in_window.reserve(scans_.size());
   for (const FreeSpaceScan& s : scans_) {
     const double age = stamp - s.stamp;
     if (age >= p.min_age - 1e-9 && age <= p.max_age + 1e-9) in_window.push_back(&s);
   }
   if (static_cast<int>(in_window.size()) <= p.max_scans) return in_window;
-  std::vector<const FreeSpaceScan*> spread;
+  // Spread in place: sample k reads entry k (n-1)/(m-1) >= k, which is not yet overwritten.
   const std::size_t n = in_window.size(), m = static_cast<std::size_t>(std::max(1, p.max_scans));
-  for (std::size_t k = 0; k < m; ++k) spread.push_back(in_window[m == 1 ? 0 : k * (n - 1) / (m - 1)]);
-  return spread;
+  for (std::size_t k = 0; k < m; ++k) in_window[k] = in_window[m == 1 ? 0 : k * (n - 1) / (m - 1)];
+  in_window.resize(m);
+  return in_window;
 }
 
 const FreeSpaceScan* FreeSpaceHistory::at(double stamp) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "tracker/association.hpp"
 #include "tracker/background.hpp"
@@ -133,17 +134,21 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
     }
   }
   for (int i : fine.unmatched_old) {
-    Track t = tracks[static_cast<std::size_t>(i)];
+    Track& t = tracks[static_cast<std::size_t>(i)];  // each old is used once: updated in place
     record_miss(t);
-    if (!should_delete(t, stamp, p.management)) next.push_back(std::move(t));
+    if (!should_delete(t, stamp, p.management)) next.push_back(t);
   }
   for (int j : fine.unmatched_new) {
     const Circle& c = news[static_cast<std::size_t>(j)];
     next.push_back(start_track(c, next_id++, stamp, p));
     if (free_space != nullptr) remember_surface(next.back(), c, stamp, p.motion_evidence);
   }
-  std::sort(next.begin(), next.end(), [](const Track& a, const Track& b) { return a.id < b.id; });
-  tracks = std::move(next);
+  // By id (unique), sorting indices: a Track is large to swap.
+  std::vector<std::size_t> by_id(next.size());
+  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return next[a].id < next[b].id; });
+  tracks.clear();
+  for (std::size_t k : by_id) tracks.push_back(std::move(next[k]));
 }
 
 Tracker::Tracker(TrackerParams params, std::optional<BackgroundMap> background)
