@@ -143,28 +143,49 @@ Circle circle_least_squares(std::span<const ScanPoint> points, const TrackerPara
 
 std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const TrackerParams::Classification& p) {
   if (!(p.circle_merge_distance > 0.0)) return circles;
-  bool merged_any = true;
-  while (merged_any) {
-    merged_any = false;
-    for (std::size_t i = 0; i < circles.size() && !merged_any; ++i) {
-      for (std::size_t j = i + 1; j < circles.size(); ++j) {
-        Circle& a = circles[i];
-        const Circle& b = circles[j];
-        if (a.background != b.background || (a.center - b.center).norm() >= p.circle_merge_distance) continue;
-        const double wa = std::max(1, a.num_points), wb = std::max(1, b.num_points);
-        const Vec2 c = (wa * a.center + wb * b.center) / (wa + wb);
-        const double r = std::max((a.center - c).norm() + a.true_radius, (b.center - c).norm() + b.true_radius);
-        a.convex = a.num_points >= b.num_points ? a.convex : b.convex;
-        a.center = c;
-        a.true_radius = r;
-        a.radius = r + p.safety_margin;
-        a.num_points += b.num_points;
-        a.surface = combine_surfaces(a.surface, b.surface);
-        circles.erase(circles.begin() + static_cast<std::ptrdiff_t>(j));
-        merged_any = true;
-        break;
+  const auto close = [&](std::size_t i, std::size_t j) {
+    const Circle& a = circles[i];
+    const Circle& b = circles[j];
+    return a.background == b.background && !((a.center - b.center).norm() >= p.circle_merge_distance);
+  };
+  const auto merge = [&](std::size_t i, std::size_t j) {  // i < j: i takes j in, j goes
+    Circle& a = circles[i];
+    const Circle& b = circles[j];
+    const double wa = std::max(1, a.num_points), wb = std::max(1, b.num_points);
+    const Vec2 c = (wa * a.center + wb * b.center) / (wa + wb);
+    const double r = std::max((a.center - c).norm() + a.true_radius, (b.center - c).norm() + b.true_radius);
+    a.convex = a.num_points >= b.num_points ? a.convex : b.convex;
+    a.center = c;
+    a.true_radius = r;
+    a.radius = r + p.safety_margin;
+    a.num_points += b.num_points;
+    a.surface = combine_surfaces(a.surface, b.surface);
+    circles.erase(circles.begin() + static_cast<std::ptrdiff_t>(j));
+  };
+  // Always merges the first close pair in (i, j) order, until none is left. Invariant: no
+  // pair (k, .) with k < i is close, except (k, i) after circle i changed (`changed`).
+  std::size_t i = 0;
+  bool changed = false;
+  while (i < circles.size()) {
+    if (changed) {
+      std::size_t k = 0;
+      while (k < i && !close(k, i)) ++k;
+      changed = false;
+      if (k < i) {
+        merge(k, i);
+        i = k;
+        changed = true;
+        continue;
       }
     }
+    std::size_t j = i + 1;
+    while (j < circles.size() && !close(i, j)) ++j;
+    if (j < circles.size()) {
+      merge(i, j);
+      changed = true;
+      continue;
+    }
+    ++i;
   }
   return circles;
 }

@@ -1,7 +1,11 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
 
 #include "tracker/classify.hpp"
+#include "tracker/motion_evidence.hpp"
 
 using namespace sidestep::tracker;
 
@@ -102,4 +106,61 @@ TEST_CASE("circle_from_block: merge_close_circles joins a person's two leg circl
   CHECK(out[2].background);
   p.circle_merge_distance = 0.0;  // off
   CHECK(merge_close_circles({a, b}, p).size() == 2);
+}
+
+TEST_CASE("circle_from_block: merge_close_circles always merges the first close pair, as a restart from the first circle does") {
+  TrackerParams::Classification p;
+  p.circle_merge_distance = 0.45;
+  // The rule as a restart: find the first close pair (i < j) in (i, j) order, merge j into i,
+  // start again from the first circle; stop when no pair is close.
+  const auto by_restart = [&](std::vector<Circle> cs) {
+    for (bool merged = true; merged;) {
+      merged = false;
+      for (std::size_t i = 0; i < cs.size() && !merged; ++i)
+        for (std::size_t j = i + 1; j < cs.size() && !merged; ++j) {
+          Circle& a = cs[i];
+          const Circle& b = cs[j];
+          if (a.background != b.background || (a.center - b.center).norm() >= p.circle_merge_distance) continue;
+          const double wa = std::max(1, a.num_points), wb = std::max(1, b.num_points);
+          const Vec2 c = (wa * a.center + wb * b.center) / (wa + wb);
+          const double r = std::max((a.center - c).norm() + a.true_radius, (b.center - c).norm() + b.true_radius);
+          a.convex = a.num_points >= b.num_points ? a.convex : b.convex;
+          a.center = c;
+          a.true_radius = r;
+          a.radius = r + p.safety_margin;
+          a.num_points += b.num_points;
+          a.surface = combine_surfaces(a.surface, b.surface);
+          cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+    }
+    return cs;
+  };
+  // Seeded random scenes dense enough for chains of merges (30 circles in 2 m x 2 m).
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(0.0, 2.0), r(0.02, 0.2);
+  std::uniform_int_distribution<int> points(1, 12), count(0, 30);
+  int merges = 0;
+  for (int scene = 0; scene < 300; ++scene) {
+    std::vector<Circle> cs(static_cast<std::size_t>(count(rng)));
+    for (Circle& c : cs) {
+      c.center = Vec2(u(rng), u(rng));
+      c.true_radius = r(rng);
+      c.radius = c.true_radius + p.safety_margin;
+      c.num_points = points(rng);
+      c.background = points(rng) > 10;
+      c.convex = points(rng) > 6;
+    }
+    const std::vector<Circle> want = by_restart(cs), got = merge_close_circles(cs, p);
+    CAPTURE(scene);
+    REQUIRE(got.size() == want.size());
+    merges += static_cast<int>(cs.size() - got.size());
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      CHECK(got[k].center == want[k].center);  // bit for bit
+      CHECK(got[k].true_radius == want[k].true_radius);
+      CHECK(got[k].num_points == want[k].num_points);
+      CHECK(got[k].convex == want[k].convex);
+    }
+  }
+  CHECK(merges > 1000);  // many scenes had chains of merges
 }
