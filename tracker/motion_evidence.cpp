@@ -1,5 +1,7 @@
 #include "tracker/motion_evidence.hpp"
 
+#include "tracker/rounding.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -24,10 +26,10 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double l
   if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
   const double bearing = std::remainder(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min, 2.0 * std::numbers::pi);
   const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
-  const long nearest = std::lround(beam);
+  const long nearest = round_to_long(beam);
   const long n = static_cast<long>(scan.ranges.size());
   // Beams whose rays pass within lateral_clearance of p: at least the nearest one's neighbours.
-  const long beam_window = std::max(1L, std::lround(std::ceil(lateral_clearance / (distance * scan.angle_increment))));
+  const long beam_window = std::max(1L, round_to_long(std::ceil(lateral_clearance / (distance * scan.angle_increment))));
   if (nearest - beam_window < 0 || nearest + beam_window >= n) return false;  // outside the field of view
   for (long i = nearest - beam_window; i <= nearest + beam_window; ++i) {
     const double r = reach(scan, i);
@@ -51,7 +53,7 @@ SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan
   // so both may lie in free space: the sample is the scan's own returns at the block's beams.
   auto measured_range = [&](const ScanPoint& q) {  // 0 when the point is not a measured return
     if (q.compensated) return 0.0;
-    const long beam = std::lround((q.angle - scan.angle_min) / scan.angle_increment);
+    const long beam = round_to_long((q.angle - scan.angle_min) / scan.angle_increment);
     if (beam < 0 || beam >= static_cast<long>(unfiltered_ranges.size())) return 0.0;
     const double r = unfiltered_ranges[static_cast<std::size_t>(beam)];
     return r > 0.0 && std::abs(r - q.range) <= max_median_change ? r : 0.0;  // else the median made it up

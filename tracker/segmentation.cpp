@@ -1,5 +1,7 @@
 #include "tracker/segmentation.hpp"
 
+#include "tracker/rounding.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -140,7 +142,7 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) 
     const double d_aver = count > 0 ? (back_sum + next_sum) / count : 0.0;
     // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
     // near-zero d_aver).
-    int n = d_aver > 0.0 ? static_cast<int>(std::lround(gap / d_aver)) : 1;
+    int n = d_aver > 0.0 ? static_cast<int>(round_to_long(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
     for (int i = 1; i < n; ++i) {
       const double f = static_cast<double>(i) / n;

@@ -1,7 +1,9 @@
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <random>
 
 #include "tracker/preprocess.hpp"
+#include "tracker/rounding.hpp"
 #include "tracker/segmentation.hpp"
 
 using namespace sidestep::tracker;
@@ -54,4 +56,19 @@ TEST_CASE("merge_blocks: a gap of W or more is kept, tiny blocks are dropped") {
   REQUIRE(merged.size() == 2);
   CHECK(merged[0].last_beam == 4);
   CHECK(merged[1].first_beam == 20);
+}
+
+TEST_CASE("merge_blocks: round_to_long (eq. (5)'s N, the beam index) rounds as std::lround") {
+  // Halves go away from zero; 0.49999999999999994 (the double below 0.5) rounds to 0, where
+  // floor(x + 0.5) would give 1; from 2^52 on every double is an integer.
+  for (const double x : {0.0, -0.0, 0.5, -0.5, 1.5, -1.5, 2.5, -2.5, 0.49999999999999994, -0.49999999999999994,
+                         0x1p52 - 0.5, -(0x1p52 - 0.5), 0x1p52, 0x1p53 + 2.0, 1e18, -1e18, 4.5e15 + 0.5})
+    CHECK(round_to_long(x) == std::lround(x));
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-2000.0, 2000.0);
+  for (int k = 0; k < 100000; ++k) {
+    const double x = u(rng), half = std::floor(x) + 0.5;  // random values and exact halves
+    REQUIRE(round_to_long(x) == std::lround(x));
+    REQUIRE(round_to_long(half) == std::lround(half));
+  }
 }
