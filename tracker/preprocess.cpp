@@ -55,6 +55,20 @@ double median_with_gaps(const std::array<const std::vector<double>*, 3>& rows, s
   return valid[static_cast<std::size_t>((n_valid - 1) / 2)];
 }
 
+/// median_with_gaps for an interior beam with all three rows: the 9 entries in any order.
+double median_of_valid(const std::array<double, 9>& entries) {
+  std::array<double, 9> valid{};
+  int n_valid = 0;
+  for (const double r : entries)
+    if (r > 0.0) {  // insertion sort as they come
+      int k = n_valid++;
+      for (; k > 0 && valid[static_cast<std::size_t>(k - 1)] > r; --k) valid[static_cast<std::size_t>(k)] = valid[static_cast<std::size_t>(k - 1)];
+      valid[static_cast<std::size_t>(k)] = r;
+    }
+  if (2 * n_valid <= 9) return 0.0;
+  return valid[static_cast<std::size_t>((n_valid - 1) / 2)];
+}
+
 }  // namespace
 
 std::vector<double> median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b,
@@ -96,11 +110,12 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
     o[i] = median3(max_lo, m, min_hi);
   }
   out[0] = median_with_gaps(rows, 0, n);
-  // A column with an invalid entry (its minimum, 0) sends beams j-1..j+1 to the general path.
+  // A column with an invalid entry (its minimum, 0) sends beams j-1..j+1 to the majority rule.
   std::size_t done = 1;  // beams below this are final
   for (std::size_t j = 0; j < n; ++j) {
     if (!(lo[j] <= 0.0)) continue;
-    for (std::size_t i = std::max(done, j == 0 ? 0 : j - 1); i <= j + 1 && i + 1 < n; ++i) out[i] = median_with_gaps(rows, i, n);
+    for (std::size_t i = std::max(done, j == 0 ? 0 : j - 1); i <= j + 1 && i + 1 < n; ++i)
+      out[i] = median_of_valid({lo[i - 1], mid[i - 1], hi[i - 1], lo[i], mid[i], hi[i], lo[i + 1], mid[i + 1], hi[i + 1]});
     done = std::max(done, j + 2);
   }
   out[n - 1] = median_with_gaps(rows, n - 1, n);
