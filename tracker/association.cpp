@@ -55,9 +55,11 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
   const TrackerParams::Association& p = params.association;
   std::vector<int> by_x(news.size());
   std::iota(by_x.begin(), by_x.end(), 0);
-  const bool finite = std::all_of(news.begin(), news.end(), [](const Circle& c) { return std::isfinite(c.center.x()); });
+  constexpr std::size_t kSortFrom = 16;  // [news] ours: below, testing every pair is cheaper than sorting
+  const bool by_range = news.size() >= kSortFrom &&
+                        std::all_of(news.begin(), news.end(), [](const Circle& c) { return std::isfinite(c.center.x()); });
   const auto x_of = [&](int j) { return news[static_cast<std::size_t>(j)].center.x(); };
-  if (finite) std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return x_of(a) < x_of(b); });
+  if (by_range) std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return x_of(a) < x_of(b); });
   const double reach = p.position_threshold * (1.0 + 1e-9) + 1e-9;  // covers the rounding of c.x - x
   Candidates out;
   out.offset.reserve(olds.size() + 1);
@@ -66,7 +68,7 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
   for (const Track& t : olds) {
     auto first = by_x.begin(), last = by_x.end();
     const double x = t.kf.x(0);
-    if (finite && std::isfinite(x)) {
+    if (by_range && std::isfinite(x)) {
       first = std::lower_bound(by_x.begin(), by_x.end(), x - reach, [&](int j, double v) { return x_of(j) < v; });
       last = std::upper_bound(first, by_x.end(), x + reach, [&](double v, int j) { return v < x_of(j); });
     }

@@ -1,6 +1,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
 
 #include "tracker/association.hpp"
 
@@ -118,4 +121,65 @@ TEST_CASE("coarse_association: the Mahalanobis gate follows the predicted covari
   // A non-positive-definite S never gates in.
   t.kf.P(0, 0) = t.kf.P(2, 2) = -1.0;
   CHECK(std::isinf(squared_mahalanobis(t, Vec2(0, 0), p.kalman)));
+}
+
+TEST_CASE("coarse_association: pairs found by x-sorted news are those of testing every pair") {
+  // The rule of association.hpp written over every pair (paper and motion gates), against
+  // coarse_association, which tests only news within position_threshold in x when there are
+  // 16 or more. Crowds of 16 to 60 in a 30 m x 24 m hall; radii 0.05 .. 3.5 m so the radius
+  // gate and T_max cut too.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> ux(0.0, 30.0), uy(-12.0, 12.0), ur(0.05, 3.5), since(0.0, 2.0);
+  std::uniform_int_distribution<int> count(16, 60);
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  long pairs = 0;
+  for (int scene = 0; scene < 200; ++scene) {
+    TrackerParams params;
+    params.association.gate = scene % 2 == 0 ? GateVariant::paper : GateVariant::motion_gate;
+    const auto& p = params.association;
+    std::vector<Track> olds;
+    std::vector<Circle> news;
+    for (int i = count(rng); i > 0; --i) olds.push_back(track_at(ux(rng), uy(rng), ur(rng), -since(rng)));
+    for (int j = count(rng); j > 0; --j) news.push_back(circle_at(ux(rng), uy(rng), ur(rng)));
+    const int n_old = static_cast<int>(olds.size()), n_new = static_cast<int>(news.size());
+    std::vector<double> cost(static_cast<std::size_t>(n_old * n_new), inf);
+    for (int i = 0; i < n_old; ++i)
+      for (int j = 0; j < n_new; ++j) {
+        const auto& x = olds[static_cast<std::size_t>(i)].kf.x;
+        const Circle& c = news[static_cast<std::size_t>(j)];
+        const double d_r = std::abs(c.true_radius - x(4));
+        const double d_pos = std::hypot(c.center.x() - x(0), c.center.y() - x(2));
+        const double motion = p.max_speed * (0.0 - olds[static_cast<std::size_t>(i)].last_hit_stamp) + p.gate_slack;
+        if (d_r < p.radius_threshold && d_pos < p.position_threshold && (p.gate != GateVariant::motion_gate || d_pos <= motion))
+          cost[static_cast<std::size_t>(i * n_new + j)] = std::hypot(d_pos, d_r);
+      }
+    std::vector<int> old_to_new(static_cast<std::size_t>(n_old), -1), new_to_old(static_cast<std::size_t>(n_new), -1);
+    for (int i = 0; i < n_old; ++i)
+      for (int j = 0, best = -1; j < n_new; ++j) {
+        const double c = cost[static_cast<std::size_t>(i * n_new + j)];
+        if (c <= p.t_max && (best < 0 || c < cost[static_cast<std::size_t>(i * n_new + best)])) old_to_new[static_cast<std::size_t>(i)] = best = j;
+      }
+    for (int j = 0; j < n_new; ++j)
+      for (int i = 0, best = -1; i < n_old; ++i) {
+        const double c = cost[static_cast<std::size_t>(i * n_new + j)];
+        if (c <= p.t_max && (best < 0 || c < cost[static_cast<std::size_t>(best * n_new + j)])) new_to_old[static_cast<std::size_t>(j)] = best = i;
+      }
+    const CoarseAssociation a = coarse_association(olds, news, 0.0, params);
+    CAPTURE(scene);
+    REQUIRE(a.old_to_new == old_to_new);
+    REQUIRE(a.new_to_old == new_to_old);
+    std::size_t k = 0;
+    for (int i = 0; i < n_old; ++i)
+      for (int j = 0; j < n_new; ++j) {
+        if (old_to_new[static_cast<std::size_t>(i)] != j && new_to_old[static_cast<std::size_t>(j)] != i) continue;
+        REQUIRE(k < a.m_r.size());
+        CHECK(a.m_r[k].old_index == i);
+        CHECK(a.m_r[k].new_index == j);
+        CHECK(a.m_r[k].distance == cost[static_cast<std::size_t>(i * n_new + j)]);  // bit for bit
+        ++k;
+      }
+    CHECK(k == a.m_r.size());
+    pairs += static_cast<long>(k);
+  }
+  CHECK(pairs > 2000);  // most scenes had many correspondences
 }
