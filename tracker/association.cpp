@@ -1,5 +1,7 @@
 #include "tracker/association.hpp"
 
+#include "tracker/components.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -136,14 +138,6 @@ CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, co
 
 namespace {
 
-int find_root(std::vector<int>& parent, int a) {
-  while (parent[static_cast<std::size_t>(a)] != a) {
-    parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    a = parent[static_cast<std::size_t>(a)];
-  }
-  return a;
-}
-
 bool closer(const Correspondence& a, const Correspondence& b) {
   if (a.distance != b.distance) return a.distance < b.distance;
   if (a.old_index != b.old_index) return a.old_index < b.old_index;
@@ -156,18 +150,13 @@ FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int
   FineAssociation out;
   // Union-find over olds [0, n_old) and news [n_old, n_old + n_new); a root is its
   // component's smallest old index.
-  std::vector<int> parent(static_cast<std::size_t>(n_old + n_new));
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const Correspondence& c : coarse.m_r) {
-    const int a = find_root(parent, c.old_index);
-    const int b = find_root(parent, n_old + c.new_index);
-    if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-  }
+  Components components(n_old + n_new);
+  for (const Correspondence& c : coarse.m_r) components.join(c.old_index, n_old + c.new_index);
   // The edges of each component in M_r's order, components by ascending root.
   std::vector<std::pair<int, int>> by_root;  // (root, edge index)
   by_root.reserve(coarse.m_r.size());
   for (std::size_t e = 0; e < coarse.m_r.size(); ++e)
-    by_root.emplace_back(find_root(parent, coarse.m_r[e].old_index), static_cast<int>(e));
+    by_root.emplace_back(components.root(coarse.m_r[e].old_index), static_cast<int>(e));
   std::sort(by_root.begin(), by_root.end());
 
   std::vector<bool> old_seen(static_cast<std::size_t>(n_old), false), new_seen(static_cast<std::size_t>(n_new), false);

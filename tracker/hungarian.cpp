@@ -1,8 +1,9 @@
 #include "tracker/hungarian.hpp"
 
+#include "tracker/components.hpp"
+
 #include <algorithm>
 #include <limits>
-#include <numeric>
 
 namespace sidestep::tracker {
 
@@ -75,34 +76,18 @@ std::vector<int> hungarian_assign(const std::vector<double>& cost, int rows, int
   return row_to_col;
 }
 
-namespace {
-
-int find_root(std::vector<int>& parent, int a) {
-  while (parent[static_cast<std::size_t>(a)] != a) {
-    parent[static_cast<std::size_t>(a)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(a)])];
-    a = parent[static_cast<std::size_t>(a)];
-  }
-  return a;
-}
-
-}  // namespace
-
 std::vector<int> gated_assign(const std::vector<double>& cost, int rows, int cols, double forbidden) {
   std::vector<int> row_to_col(static_cast<std::size_t>(std::max(rows, 0)), -1);
   if (rows <= 0 || cols <= 0) return row_to_col;
   const auto at = [&](int i, int j) { return cost[static_cast<std::size_t>(i) * cols + j]; };
   // Union-find over rows [0, rows) and columns [rows, rows + cols); a root is its component's
   // smallest node.
-  std::vector<int> parent(static_cast<std::size_t>(rows + cols));
-  std::iota(parent.begin(), parent.end(), 0);
+  Components components(rows + cols);
   for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) {
-      if (!(at(i, j) < forbidden)) continue;
-      const int a = find_root(parent, i), b = find_root(parent, rows + j);
-      if (a != b) parent[static_cast<std::size_t>(std::max(a, b))] = std::min(a, b);
-    }
-  std::vector<int> root_of(parent.size());
-  for (std::size_t k = 0; k < parent.size(); ++k) root_of[k] = find_root(parent, static_cast<int>(k));
+    for (int j = 0; j < cols; ++j)
+      if (at(i, j) < forbidden) components.join(i, rows + j);
+  std::vector<int> root_of(static_cast<std::size_t>(rows + cols));
+  for (int k = 0; k < rows + cols; ++k) root_of[static_cast<std::size_t>(k)] = components.root(k);
   std::vector<int> sub_rows, sub_cols;
   std::vector<double> sub;
   for (int root = 0; root < rows; ++root) {  // every component with an allowed pair has a row

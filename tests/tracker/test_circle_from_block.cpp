@@ -5,7 +5,6 @@
 #include <vector>
 
 #include "tracker/classify.hpp"
-#include "tracker/motion_evidence.hpp"
 
 using namespace sidestep::tracker;
 
@@ -111,25 +110,17 @@ TEST_CASE("circle_from_block: merge_close_circles joins a person's two leg circl
 TEST_CASE("circle_from_block: merge_close_circles always merges the first close pair, as a restart from the first circle does") {
   TrackerParams::Classification p;
   p.circle_merge_distance = 0.45;
-  // The rule as a restart: find the first close pair (i < j) in (i, j) order, merge j into i,
-  // start again from the first circle; stop when no pair is close.
+  // The rule as a restart: find the first close pair (i < j) in (i, j) order, merge j into i
+  // (merge_close_circles of the pair alone), start again from the first circle; stop when no
+  // pair is close.
   const auto by_restart = [&](std::vector<Circle> cs) {
     for (bool merged = true; merged;) {
       merged = false;
       for (std::size_t i = 0; i < cs.size() && !merged; ++i)
         for (std::size_t j = i + 1; j < cs.size() && !merged; ++j) {
-          Circle& a = cs[i];
-          const Circle& b = cs[j];
-          if (a.background != b.background || (a.center - b.center).norm() >= p.circle_merge_distance) continue;
-          const double wa = std::max(1, a.num_points), wb = std::max(1, b.num_points);
-          const Vec2 c = (wa * a.center + wb * b.center) / (wa + wb);
-          const double r = std::max((a.center - c).norm() + a.true_radius, (b.center - c).norm() + b.true_radius);
-          a.convex = a.num_points >= b.num_points ? a.convex : b.convex;
-          a.center = c;
-          a.true_radius = r;
-          a.radius = r + p.safety_margin;
-          a.num_points += b.num_points;
-          a.surface = combine_surfaces(a.surface, b.surface);
+          const std::vector<Circle> pair = merge_close_circles({cs[i], cs[j]}, p);
+          if (pair.size() != 1) continue;
+          cs[i] = pair.front();
           cs.erase(cs.begin() + static_cast<std::ptrdiff_t>(j));
           merged = true;
         }
