@@ -1,5 +1,7 @@
 #include "tracker/segmentation.hpp"
 
+#include "tracker/rounding.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -78,12 +80,10 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
     while (end < n && ranges[end] > 0.0 && !splits(ranges[end - 1], ranges[end], cos_da, p)) ++end;
     const std::size_t begin = out.points.size();
     out.runs.push_back(PointRun{begin, begin + (end - i), i, end - 1});
-    out.points.resize(begin + (end - i));  // within the reserved n: no reallocation
-    ScanPoint* q = out.points.data() + begin;
-    for (std::size_t j = i; j < end; ++j, ++q) {
+    for (std::size_t j = i; j < end; ++j) {  // within the reserved n: no reallocation
       const double r = ranges[j];
-      *q = ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
-                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false};
+      out.points.push_back(ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
+                                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false});
     }
     i = end;
   }
@@ -142,7 +142,7 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) 
     const double d_aver = count > 0 ? (back_sum + next_sum) / count : 0.0;
     // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
     // near-zero d_aver).
-    int n = d_aver > 0.0 ? static_cast<int>(std::lround(gap / d_aver)) : 1;
+    int n = d_aver > 0.0 ? static_cast<int>(round_to_long(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
     for (int i = 1; i < n; ++i) {
       const double f = static_cast<double>(i) / n;
