@@ -202,6 +202,15 @@ struct TebParams {
                                     ///< velocity smoother does this on the robot); <= 0 disables
   double recovery_omega_fraction = 0.5;  ///< [1] recovery rotates in place at this x max_omega (move_base
                                          ///< rotate recovery); own choice
+  bool mover_evasion = true;  ///< ours (planner/mover_evasion.hpp): while a dynamic circle is coming at the
+                              ///< robot standing in its corridor, a band that stops, backs off or brakes
+                              ///< at more than half acc_v, and a recovery, are replaced by a forward arc out of the corridor (held until the
+                              ///< threat is gone). Head-on, lidar 3 m, 0.8 m/s: the band waited and backed off
+                              ///< at -0.2 m/s until the mover reached it. false = the TEB's command as is
+  double mover_evasion_horizon = 2.5;  ///< [s] ours: movers whose closest approach is later are no threat yet
+                                       ///< (1.5 m/s closing speed x 2.5 s = 3.75 m, beyond a 3 m lidar)
+  double mover_evasion_lookahead = 0.5;  ///< [s] ours: the evasive arc stops when a static obstacle is within
+                                         ///< the footprint this far ahead at the commanded speed
 
   template <class A>
   void serialize(A& a) {
@@ -276,6 +285,11 @@ struct TebParams {
     a.field("xy_goal_tolerance", xy_goal_tolerance, "m", "[0, inf)", "teb, upstream 0.2");
     a.field("recovery_omega_fraction", recovery_omega_fraction, "1", "[0, 1]",
             "ours: recovery rotates at this x max_omega (move_base)");
+    a.field("mover_evasion", mover_evasion, "", "", "ours: step out of an approaching mover's corridor");
+    a.field("mover_evasion_horizon", mover_evasion_horizon, "s", "[0, inf)",
+            "ours: movers reaching the robot later are no threat yet");
+    a.field("mover_evasion_lookahead", mover_evasion_lookahead, "s", "[0, inf)",
+            "ours: the evasive arc stops short of static obstacles");
   }
 };
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "planner/distance.hpp"
+#include "planner/mover_evasion.hpp"
 
 namespace sidestep::planner {
 
@@ -565,7 +566,11 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
     if (c.from_global_path) stats_.single_band_cost = c.cost;
   // 5. Select with hysteresis; check feasibility in that order.
   const int chosen = first_feasible(selection_order(), obstacles);
-  if (chosen < 0) return recover(state, g);
+  if (chosen < 0) {
+    LocalPlan out = recover(state, g);
+    evade_movers(state, obstacles, out);
+    return out;
+  }
 
   // 6. Command from the chosen band.
   selected_ = chosen;
@@ -581,7 +586,33 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
   const std::vector<double> times = band.pose_times();
   for (std::size_t k = 0; k < band.size(); ++k)
     out.trajectory.push_back({band.poses[k].position(), band.poses[k].theta, times[k]});
+  evade_movers(state, obstacles, out);
   return out;
+}
+
+void TebPlanner::evade_movers(const RobotState& state, const ObstacleSet& obstacles, LocalPlan& out) {
+  const TebParams& teb = params_.teb;
+  const std::optional<MoverThreat> threat =
+      teb.mover_evasion && teb.include_dynamic_obstacles ? approaching_mover(state, obstacles, params_.robot, teb)
+                                                         : std::nullopt;
+  // Waiting for the mover in its corridor: a command that stops, backs off, or brakes at more
+  // than half the deceleration limit.
+  const double brake = 0.5 * params_.robot.acc_v * teb.control_period;
+  const bool waits = out.command.v <= 0.0 || out.command.v < state.v - brake;
+  evading_ = threat && (evading_ || out.status == PlanStatus::recovering || waits);
+  if (!evading_) return;
+  const VelocityCommand arc = evasive_command(state, *threat, obstacles, params_.robot, teb);
+  if (arc.v <= 0.0) {  // blocked: keep the plan's turn, but never back off
+    out.command.v = std::max(0.0, out.command.v);
+    return;
+  }
+  out.command = arc;
+  if (teb.control_period > 0.0) {  // the same acceleration saturation as step 6
+    const double dv = params_.robot.acc_v * teb.control_period, dw = params_.robot.acc_omega * teb.control_period;
+    out.command.v = std::max(0.0, std::min(arc.v, state.v + dv));  // never backwards, even while still reversing
+    out.command.omega = std::clamp(arc.omega, state.omega - dw, state.omega + dw);
+  }
+  out.status = PlanStatus::ok;
 }
 
 }  // namespace sidestep::planner

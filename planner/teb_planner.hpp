@@ -18,7 +18,10 @@
 ///     and rotate in place toward the path at recovery_omega_fraction * max_omega (safe
 ///     for a circular footprint), reset all bands, status `recovering`;
 ///  6. command (v, omega) from the first band segment, saturated to the velocity limits and to
-///     acc * control_period around the current (v, omega).
+///     acc * control_period around the current (v, omega);
+///  7. with mover_evasion, while a mover comes at the robot in its corridor, a command that
+///     stops, backs off or brakes hard (and a recovery) becomes planner/mover_evasion.hpp's forward arc out
+///     of the corridor, held until the threat is gone.
 /// Deterministic: fixed iteration counts, no wall clock, no randomness.
 #include <vector>
 
@@ -88,6 +91,9 @@ class TebPlanner {
   VelocityCommand saturated_command(const Band& band, const RobotState& state) const;
   LocalPlan stop_at_goal(const RobotState& state);
   LocalPlan recover(const RobotState& state, const Vec2& goal);
+  /// Step 7: replaces `out`'s command by the evasive arc when a mover threatens and the
+  /// command stops, backs off or brakes hard (or evasion is already under way).
+  void evade_movers(const RobotState& state, const ObstacleSet& obstacles, LocalPlan& out);
   TebProblem problem_for(const std::vector<Vec2>& local, const RobotState& state, const ObstacleSet& obstacles) const;
 
   std::vector<HomotopyPoint> homotopy_points(const std::vector<Vec2>& local_path, const ObstacleSet& obstacles) const;
@@ -109,6 +115,7 @@ class TebPlanner {
   std::vector<Candidate> candidates_;
   int selected_ = -1;  ///< index into candidates_ of last cycle's choice
   Vec2 last_goal_ = Vec2::Zero();
+  bool evading_ = false;  ///< step 7 replaced last cycle's command
   TebPlanStats stats_;
 };
 

@@ -291,6 +291,7 @@ TEST_CASE("teb_planner alternatives pass a head-on obstacle that a single band r
     TebPlanner alt;
     PlannerParams single_p;
     single_p.teb.enable_homotopy_class_planning = false;
+    single_p.teb.mover_evasion = false;  // the band alone (evasion would step it aside: test_mover_evasion)
     TebPlanner single(single_p);
     const LoopResult a = drive(alt, {}, {10.0, 0.0}, obs, 300);
     const LoopResult b = drive(single, {}, {10.0, 0.0}, obs, 300);

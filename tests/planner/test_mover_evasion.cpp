@@ -1,0 +1,119 @@
+// Tests of the evasion from an approaching mover (planner/mover_evasion.hpp, TebPlanner step 7).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "planner/mover_evasion.hpp"
+#include "planner/teb_planner.hpp"
+
+using namespace sidestep::planner;
+
+namespace {
+
+CircleObstacle mover(const Vec2& center, const Vec2& velocity, double radius) {
+  CircleObstacle c;
+  c.center = center;
+  c.velocity = velocity;
+  c.radius = radius;
+  c.true_radius = radius;
+  c.dynamic = true;
+  return c;
+}
+
+struct EvasionRun {
+  double min_v_while_threatened = 1e9;  ///< [m/s] smallest command while approaching_mover() reported a threat
+  double min_gap = 1e9;                 ///< [m] smallest centre distance minus both radii
+  double final_lateral = 0.0;           ///< [m] robot y at the end
+};
+
+/// The robot drives +x at 0.7 m/s toward (10, 0); a 0.3 m mover seen late at `start` comes at it
+/// along -x at `speed`, the planner told `seen_speed`. Closed loop at 10 Hz, unicycle
+/// integrated in 10 sub-steps.
+EvasionRun run_head_on(const PlannerParams& params, const Vec2& start, double speed, double seen_speed, int cycles) {
+  TebPlanner planner(params);
+  RobotState state;
+  state.v = 0.7;
+  const std::vector<Vec2> path{Vec2(0.0, 0.0), Vec2(10.0, 0.0)};
+  const Vec2 velocity(-speed, 0.0);
+  EvasionRun r;
+  for (int k = 0; k < cycles; ++k) {
+    ObstacleSet obstacles;
+    obstacles.circles.push_back(mover(start + velocity * (0.1 * k), Vec2(-seen_speed, 0.0), 0.3));
+    const VelocityCommand c = planner.plan(state, path, obstacles).command;
+    if (approaching_mover(state, obstacles, params.robot, params.teb))
+      r.min_v_while_threatened = std::min(r.min_v_while_threatened, c.v);
+    for (int s = 0; s < 10; ++s) {
+      state.position += Vec2(std::cos(state.theta), std::sin(state.theta)) * (c.v * 0.01);
+      state.theta += c.omega * 0.01;
+    }
+    state.v = c.v;
+    state.omega = c.omega;
+    const Vec2 mover_now = start + velocity * (0.1 * (k + 1));
+    r.min_gap = std::min(r.min_gap, (state.position - mover_now).norm() - 0.3 - params.robot.radius);
+  }
+  r.final_lateral = state.position.y();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("mover_evasion approaching_mover finds a mover whose corridor holds the robot") {
+  const PlannerParams p;  // robot radius 0.177, min_obstacle_dist 0.25, horizon 2.5 s
+  RobotState robot;       // at the origin
+  ObstacleSet o;
+  // (2, 0.2) moving -x at 1 m/s: closest approach after 2 s (<= 2.5), 0.2 m off its line, inside
+  // the corridor's half width 0.3 + 0.177 + 0.25 = 0.727 m. The robot (y = 0) is on the mover's
+  // left (heading -x, left is -y): away = (0, -1).
+  o.circles = {mover(Vec2(2.0, 0.2), Vec2(-1.0, 0.0), 0.3)};
+  const auto threat = approaching_mover(robot, o, p.robot, p.teb);
+  REQUIRE(threat);
+  CHECK(threat->time_to_reach == Approx(2.0));
+  CHECK(threat->away.x() == Approx(0.0).margin(1e-12));
+  CHECK(threat->away.y() == Approx(-1.0));
+  // 3 m away: closest approach after 3 s > 2.5 s: not yet.
+  o.circles = {mover(Vec2(3.0, 0.2), Vec2(-1.0, 0.0), 0.3)};
+  CHECK_FALSE(approaching_mover(robot, o, p.robot, p.teb));
+  // 0.8 m off its line: outside the 0.727 m corridor.
+  o.circles = {mover(Vec2(2.0, 0.8), Vec2(-1.0, 0.0), 0.3)};
+  CHECK_FALSE(approaching_mover(robot, o, p.robot, p.teb));
+  // Moving away (+x): the closest approach is in the past.
+  o.circles = {mover(Vec2(2.0, 0.2), Vec2(1.0, 0.0), 0.3)};
+  CHECK_FALSE(approaching_mover(robot, o, p.robot, p.teb));
+  // A static circle on the line is no mover.
+  o.circles = {mover(Vec2(2.0, 0.0), Vec2(0.0, 0.0), 0.3)};
+  o.circles[0].dynamic = false;
+  CHECK_FALSE(approaching_mover(robot, o, p.robot, p.teb));
+}
+
+TEST_CASE("mover_evasion evasive_command turns away forward and stops short of a wall") {
+  const PlannerParams p;
+  RobotState robot;  // heading +x
+  MoverThreat threat{Vec2(0.0, 1.0), 1.0};  // step out toward +y
+  // Heading error +pi/2: omega = min(2 * pi/2, max_omega = pi) = pi; v = 0.7 cos(pi/4) = 0.495.
+  VelocityCommand c = evasive_command(robot, threat, {}, p.robot, p.teb);
+  CHECK(c.omega == Approx(std::numbers::pi));
+  CHECK(c.v == Approx(0.7 * std::cos(std::numbers::pi / 4.0)));
+  // A wall 0.3 m ahead along the half-turned heading (pi/4): the point 0.5 s x 0.495 m/s = 0.247 m
+  // ahead is 0.3 - 0.247 = 0.05 m from it, inside the 0.177 m footprint: v = 0.
+  ObstacleSet wall;
+  const Vec2 d(std::cos(std::numbers::pi / 4.0), std::sin(std::numbers::pi / 4.0));
+  const Vec2 n(-d.y(), d.x());
+  wall.segments.push_back({0.3 * d - n, 0.3 * d + n});
+  c = evasive_command(robot, threat, wall, p.robot, p.teb);
+  CHECK(c.v == 0.0);
+}
+
+TEST_CASE("mover_evasion a band never commands reverse toward an approaching mover") {
+  // A 1.2 m/s mover first seen 3 m ahead, 0.1 m off the robot's line (a 3 m lidar's late
+  // detection): closing at 1.9 m/s, the robot has about 1.6 s to step 0.727 - 0.1 m aside.
+  PlannerParams p;
+  const EvasionRun with = run_head_on(p, Vec2(3.0, -0.1), 1.2, 1.2, 40);
+  CHECK(with.min_v_while_threatened >= 0.0);
+  CHECK(with.min_gap > 0.0);
+  CHECK(with.final_lateral > 0.0);  // out to the robot's side of the mover's line (y = -0.1): +y
+  // The TEB's own command (what the option changes): it backs off at max_v_backwards and is hit.
+  p.teb.mover_evasion = false;
+  const EvasionRun without = run_head_on(p, Vec2(3.0, -0.1), 1.2, 1.2, 40);
+  CHECK(without.min_v_while_threatened < 0.0);
+  CHECK(without.min_gap < 0.0);
+}
