@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "planner/distance.hpp"
 #include "planner/teb_band.hpp"
@@ -29,13 +30,20 @@ std::optional<MoverThreat> approaching_mover(const RobotState& state, const Obst
 
 VelocityCommand evasive_command(const RobotState& state, const MoverThreat& threat, const ObstacleSet& obstacles,
                                 const RobotLimits& robot, const TebParams& teb) {
-  const double error = wrap_angle(std::atan2(threat.away.y(), threat.away.x()) - state.theta);
+  const double away = std::atan2(threat.away.y(), threat.away.x());
+  // Forward while the heading is within ~100 deg of away (cos > -0.2); backwards once the rear
+  // is within 60 deg of away (cos < -0.5: backing off then leaves the corridor mostly sideways);
+  // in between, turn on the spot toward away.
+  const double c = std::cos(wrap_angle(away - state.theta));
+  const bool backwards = c < -0.5;
+  const double error = wrap_angle(away - state.theta - (backwards ? std::numbers::pi : 0.0));
   VelocityCommand cmd;
   cmd.omega = std::clamp(2.0 * error, -robot.max_omega, robot.max_omega);
-  cmd.v = robot.max_v * std::max(0.0, std::cos(0.5 * error));
+  const double speed = backwards ? -robot.max_v_backwards : (c > -0.2 ? robot.max_v : 0.0);
+  cmd.v = speed * std::cos(0.5 * error);
   const double t = teb.mover_evasion_lookahead;
-  const Vec2 ahead =
-      state.position + t * cmd.v * Vec2(std::cos(state.theta + 0.5 * error), std::sin(state.theta + 0.5 * error));
+  const double mid_heading = state.theta + 0.5 * error;
+  const Vec2 ahead = state.position + t * cmd.v * Vec2(std::cos(mid_heading), std::sin(mid_heading));
   if (min_clearance(ahead, robot.radius, obstacles, t, true) < 0.0) cmd.v = 0.0;
   return cmd;
 }

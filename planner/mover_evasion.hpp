@@ -1,10 +1,10 @@
 #pragma once
 /// Evasion from an approaching mover (ours, issue 12): when a dynamic circle is coming at the
 /// robot and the robot stands in the corridor it sweeps, backing off (slower than any mover:
-/// max_v_backwards) or stopping only shortens the time left to step aside. The TEB's command
-/// is then replaced by a forward arc out of that corridor, toward the side of the mover's line
-/// the robot is already on; where that arc is blocked, the robot stops instead of backing
-/// off. Eigen and value types only.
+/// max_v_backwards) along its line or stopping only shortens the time left to step aside. The
+/// TEB's command is then replaced by an arc out of that corridor, toward the side of the
+/// mover's line the robot is already on; where that arc is blocked, the robot stops and turns.
+/// Eigen and value types only.
 #include <optional>
 
 #include "planner/params.hpp"
@@ -24,10 +24,12 @@ struct MoverThreat {
 std::optional<MoverThreat> approaching_mover(const RobotState& state, const ObstacleSet& obstacles,
                                              const RobotLimits& robot, const TebParams& teb);
 
-/// The forward arc out of the threat's corridor: turn toward threat.away at up to max_omega
-/// (proportional, gain 2 /s), drive at max_v * cos(heading error / 2) (never backwards);
+/// The arc out of the threat's corridor: forward while the heading is within ~100 deg of
+/// threat.away (cos > -0.2), backwards once the rear is within 60 deg of it (cos < -0.5), else
+/// on the spot; the driving direction turns toward away at up to max_omega (proportional, gain
+/// 2 /s), at max_v (max_v_backwards) x cos(its error / 2). Never toward the mover's line.
 /// v = 0 (blocked) when an obstacle, movers predicted, would be within the footprint
-/// teb.mover_evasion_lookahead seconds ahead on half that heading change.
+/// teb.mover_evasion_lookahead seconds ahead.
 VelocityCommand evasive_command(const RobotState& state, const MoverThreat& threat, const ObstacleSet& obstacles,
                                 const RobotLimits& robot, const TebParams& teb);
 

@@ -602,17 +602,18 @@ void TebPlanner::evade_movers(const RobotState& state, const ObstacleSet& obstac
   evading_ = threat && (evading_ || out.status == PlanStatus::recovering || waits);
   if (!evading_) return;
   const VelocityCommand arc = evasive_command(state, *threat, obstacles, params_.robot, teb);
-  if (arc.v <= 0.0) {  // blocked: keep the plan's turn, but never back off
-    out.command.v = std::max(0.0, out.command.v);
-    return;
-  }
   out.command = arc;
   if (teb.control_period > 0.0) {  // the same acceleration saturation as step 6
     const double dv = params_.robot.acc_v * teb.control_period, dw = params_.robot.acc_omega * teb.control_period;
-    out.command.v = std::max(0.0, std::min(arc.v, state.v + dv));  // never backwards, even while still reversing
+    out.command.v = std::clamp(arc.v, state.v - dv, state.v + dv);
     out.command.omega = std::clamp(arc.omega, state.omega - dw, state.omega + dw);
   }
-  out.status = PlanStatus::ok;
+  // Never toward the mover's line: a command (still braking from the other direction) whose
+  // motion has a component toward the corridor's centre line stops instead.
+  const Vec2 heading(std::cos(state.theta), std::sin(state.theta));
+  if ((out.command.v * arc.v < 0.0 || arc.v == 0.0) && out.command.v * heading.dot(threat->away) < 0.0)
+    out.command.v = 0.0;
+  if (arc.v != 0.0) out.status = PlanStatus::ok;
 }
 
 }  // namespace sidestep::planner

@@ -117,3 +117,38 @@ TEST_CASE("mover_evasion a band never commands reverse toward an approaching mov
   CHECK(without.min_v_while_threatened < 0.0);
   CHECK(without.min_gap < 0.0);
 }
+
+TEST_CASE("mover_evasion the robot waits before a doorway with an oncoming walker") {
+  // A wall at x = 5 with a 0.9 m door at |y| < 0.45 (scenarios/doorway.yaml's); the robot from
+  // (2, 0) to (8, 0); a walker (0.3 m, margin included) comes through the door from (7, 0)
+  // along -x at 0.8 m/s, non-reactive. Both cannot be in the door: the robot must give way
+  // (not enter the door, x < 5 - radius, until the walker is through, x < 5 - 0.3), keep clear
+  // of the walker, and then pass the door.
+  PlannerParams p;
+  TebPlanner planner(p);
+  RobotState state;
+  state.position = Vec2(2.0, 0.0);
+  const std::vector<Vec2> path{state.position, Vec2(8.0, 0.0)};
+  const Vec2 walker_start(7.0, 0.0), walker_velocity(-0.8, 0.0);
+  double min_gap = 1e9;
+  bool entered_before_walker_through = false;
+  for (int k = 0; k < 200; ++k) {
+    const Vec2 walker = walker_start + walker_velocity * (0.1 * k);
+    ObstacleSet o;
+    o.segments = {{Vec2(5.0, -4.0), Vec2(5.0, -0.45)}, {Vec2(5.0, 0.45), Vec2(5.0, 4.0)}};
+    o.circles.push_back(mover(walker, walker_velocity, 0.3));
+    const VelocityCommand c = planner.plan(state, path, o).command;
+    for (int s = 0; s < 10; ++s) {
+      state.position += Vec2(std::cos(state.theta), std::sin(state.theta)) * (c.v * 0.01);
+      state.theta += c.omega * 0.01;
+    }
+    state.v = c.v;
+    state.omega = c.omega;
+    const Vec2 walker_next = walker + walker_velocity * 0.1;
+    min_gap = std::min(min_gap, (state.position - walker_next).norm() - 0.3 - p.robot.radius);
+    if (walker_next.x() > 5.0 - 0.3 && state.position.x() > 5.0 - p.robot.radius) entered_before_walker_through = true;
+  }
+  CHECK_FALSE(entered_before_walker_through);
+  CHECK(min_gap > 0.0);
+  CHECK(state.position.x() > 7.5);  // through the door and near the goal after 20 s
+}
