@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "planner/distance.hpp"
-#include "planner/teb_band.hpp"
+#include "core/angle.hpp"
 
 namespace sidestep::planner {
 
