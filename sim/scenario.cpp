@@ -36,13 +36,34 @@ int line_of(const YAML::Node& n) {
   return m.is_null() ? 0 : m.line + 1;
 }
 
-/// The file name errors carry, and the error factory.
+/// True when `key` is `prefix` or lies below it ("a.b" in "a.b.0"), component-wise.
+bool key_within(const std::string& key, const std::string& prefix) {
+  return key.starts_with(prefix) && (key.size() == prefix.size() || key[prefix.size()] == '.');
+}
+
+/// The file name errors carry, the --set assignments applied to it, and the error factory.
 struct Source {
   std::string file;
+  std::vector<std::string> overrides;
 
+  /// The assignment a value at `key` came from: the last --set at or above `key`; else, for
+  /// a node with no line (a mapping --set created), the last --set below it. nullptr: the file's.
+  const std::string* override_of(const std::string& key, bool has_line) const {
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+      if (key_within(key, o->substr(0, o->find('=')))) return &*o;
+    if (has_line) return nullptr;
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+      if (key_within(o->substr(0, o->find('=')), key)) return &*o;
+    return nullptr;
+  }
+
+  /// A value --set gave is named by its assignment, not by a line of the file: a value parsed
+  /// on its own has marks of its own text, which would read as the file's line 1.
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key, const std::string& message,
                          const std::string& value) const {
     const int line = at.IsDefined() ? line_of(at) : 0;
+    if (const std::string* o = override_of(key, line > 0))
+      throw InputError(describe_input_error(file + ": --set " + shorten_for_message(*o), 0, key, message, value));
     std::string msg = message;
     if (at.IsDefined() && line == 0) msg += " (set on the command line)";
     throw InputError(describe_input_error(file, line, key, msg, value));
@@ -279,23 +300,14 @@ void read_robot(MapReader r, RobotSpec& robot) {
 }
 
 void read_lidar(MapReader l, LidarSpec& lidar) {
-  lidar.fov_deg = l.positive("fov_deg", lidar.fov_deg);
-  if (lidar.fov_deg > 360.0) l.source().fail(l.node("fov_deg"), l.key_path("fov_deg"), "must be at most 360");
-  lidar.increment_deg = l.positive("increment_deg", lidar.increment_deg);
+  read_visited(l, lidar);
   const double beams = lidar.fov_deg / lidar.increment_deg + 1.0;
   if (!(beams <= kMaxBeams))
     l.source().fail(l.node("increment_deg"), l.key_path("increment_deg"),
                     "lidar.fov_deg / increment_deg + 1 is " + shown_number(beams) + " beams, more than the limit of " +
                         shown_number(kMaxBeams),
                     shown_number(lidar.increment_deg));
-  lidar.range_min = l.non_negative("range_min", lidar.range_min);
-  lidar.range_max = l.positive("range_max", lidar.range_max);
   if (!(lidar.range_max > lidar.range_min)) l.source().fail(l.node("range_max"), l.key_path("range_max"), "must exceed range_min");
-  lidar.rate_hz = l.within("rate_hz", lidar.rate_hz, 1e-3, kMaxPhysicsRateHz);
-  lidar.noise_sigma = l.non_negative("noise_sigma", lidar.noise_sigma);
-  lidar.dropout_prob = l.non_negative("dropout_prob", lidar.dropout_prob);
-  if (lidar.dropout_prob >= 1.0) l.source().fail(l.node("dropout_prob"), l.key_path("dropout_prob"), "must be below 1");
-  l.finish();
 }
 
 void read_randomization(MapReader r, RandomizationSpec& rnd) {
@@ -342,6 +354,9 @@ void apply_override(const Source& src, YAML::Node root, const std::string& assig
   std::vector<std::string> parts;
   std::stringstream ss(key);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
+  if (parts.size() > kMaxNestingDepth)  // before any mapping is made for it
+    throw InputError(describe_input_error(src.file, 0, key, "--set key nested deeper than the limit of " +
+                                          std::to_string(kMaxNestingDepth) + " levels", assignment));
   YAML::Node cur = root;
   for (std::size_t i = 0; i < parts.size(); ++i) {
     const std::string& p = parts[i];
@@ -438,13 +453,10 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
   if (top.has("lidar")) read_lidar(top.child("lidar"), s.lidar);
   if (top.has("physics")) {
     MapReader p = top.child("physics");
-    s.physics.rate_hz = p.within("rate_hz", s.physics.rate_hz, 1e-3, kMaxPhysicsRateHz);
-    s.physics.velocity_iterations = p.integer_within("velocity_iterations", s.physics.velocity_iterations, 1, kMaxSolverIterations);
-    s.physics.position_iterations = p.integer_within("position_iterations", s.physics.position_iterations, 1, kMaxSolverIterations);
+    read_visited(p, s.physics);
     const double ratio = s.physics.rate_hz / s.lidar.rate_hz;
     if (std::abs(ratio - std::round(ratio)) > 1e-9 || ratio < 1.0)
       src.fail(p.node("rate_hz"), "physics.rate_hz", "must be a whole multiple of lidar.rate_hz");
-    p.finish();
   }
   top.each("obstacles", [&](MapReader& o) {
     MovingObstacleSpec ob;
@@ -492,7 +504,7 @@ Scenario read_scenario(const Source& src, const YAML::Node& root) {
 
 Scenario parse_scenario(const std::string& yaml_text, const std::filesystem::path& file,
                         const std::vector<std::string>& overrides) {
-  const Source src{file.string()};
+  const Source src{file.string(), overrides};
   YAML::Node root;
   try {
     root = YAML::Load(yaml_text);
