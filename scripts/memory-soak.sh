@@ -2,16 +2,18 @@
 # Memory soak (issue 14): 10,000 trials of one experiment in one process, sharding off; samples
 # the process's resident memory (VmRSS) against the trials written so far and writes
 # results/memory_soak.txt. Usage: scripts/memory-soak.sh [TRIALS] [SCENARIO] [METHOD] [JOBS]
-# (one condition: the scenario's sweep pinned to --speeds 0.8)
+# (one condition: the scenario's sweep pinned to --speeds 0.8). SIDESTEP_BIN overrides the binary
+# (a copy, so a rebuild during the soak does not replace it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 trials=${1:-10000}
 scenario=${2:-headon}
 method=${3:-proposed}
 jobs=${4:-1}
+bin=${SIDESTEP_BIN:-build/sidestep}
 out=$(mktemp -d)
 samples=$out/samples.txt
-build/sidestep experiment "$scenario" --methods "$method" --speeds 0.8 --trials "$trials" --jobs "$jobs" --out "$out/run" \
+"$bin" experiment "$scenario" --methods "$method" --speeds 0.8 --trials "$trials" --jobs "$jobs" --out "$out/run" \
   > "$out/log.txt" 2>&1 &
 pid=$!
 while kill -0 "$pid" 2> /dev/null; do
