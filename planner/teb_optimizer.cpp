@@ -186,7 +186,7 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
 namespace {
 
 /// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below. W > 0: the
-/// width known at compile time (the interior rows); the same operations in the same order.
+/// width known at compile time; the same operations in the same order.
 template <int W>
 inline void eliminate_row(double* a, int i, int w_runtime) {
   const int w = W > 0 ? W : w_runtime;
@@ -203,15 +203,23 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
 }  // namespace
 
 bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
-  // Right-looking so every inner loop runs over contiguous memory.
+  // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
+  // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
+  // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
   double* a = H.data();
   for (int i = 0; i < n; ++i) {
     double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     if (!(row[0] > 0.0)) return false;
     row[0] = std::sqrt(row[0]);
-    const int w = std::min(kBandwidth, n - 1 - i);
-    if (w == kBandwidth) eliminate_row<kBandwidth>(a, i, w);
-    else eliminate_row<0>(a, i, w);
+    int e = std::min(kBandwidth, n - 1 - i);
+    while (e > 0 && row[e] == 0.0) --e;
+    switch (e) {
+      case kBandwidth: eliminate_row<kBandwidth>(a, i, e); break;
+      case kBandwidth - 1: eliminate_row<kBandwidth - 1>(a, i, e); break;
+      case kBandwidth - 2: eliminate_row<kBandwidth - 2>(a, i, e); break;
+      case kBandwidth - 3: eliminate_row<kBandwidth - 3>(a, i, e); break;
+      default: eliminate_row<0>(a, i, e);
+    }
   }
   double* y = x.data();
   for (int i = 0; i < n; ++i) {  // R^T y = rhs
