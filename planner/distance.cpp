@@ -70,6 +70,11 @@ std::vector<float> capped_distance_field(const OccupancyGrid& map, double cap) {
   const double res = map.resolution;
   std::vector<float> dist(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), static_cast<float>(cap));
   const int rc = static_cast<int>(std::ceil(cap / res));
+  const int side = 2 * rc + 1;
+  std::vector<float> disc(static_cast<std::size_t>(side) * static_cast<std::size_t>(side));  // the stamp, once
+  for (int dy = -rc; dy <= rc; ++dy)
+    for (int dx = -rc; dx <= rc; ++dx)
+      disc[static_cast<std::size_t>(dy + rc) * side + (dx + rc)] = static_cast<float>(std::sqrt(double(dx * dx + dy * dy)) * res);
   for (int iy = 0; iy < h; ++iy) {
     for (int ix = 0; ix < w; ++ix) {
       if (!map.is_occupied(ix, iy)) continue;
@@ -77,14 +82,12 @@ std::vector<float> capped_distance_field(const OccupancyGrid& map, double cap) {
       const bool boundary = !map.is_occupied(ix + 1, iy) || !map.is_occupied(ix - 1, iy) ||
                             !map.is_occupied(ix, iy + 1) || !map.is_occupied(ix, iy - 1);
       if (!boundary) continue;
-      for (int dy = -rc; dy <= rc; ++dy) {
-        for (int dx = -rc; dx <= rc; ++dx) {
-          const int jx = ix + dx, jy = iy + dy;
-          if (!map.in_bounds(jx, jy)) continue;
-          const float d = static_cast<float>(std::sqrt(double(dx * dx + dy * dy)) * res);
-          float& cell = dist[static_cast<std::size_t>(jy) * w + jx];
-          if (d < cell) cell = d;
-        }
+      // A minimum over stamps: the order of cells and stamps does not change the field.
+      const int x0 = std::max(0, ix - rc), x1 = std::min(w - 1, ix + rc);
+      for (int jy = std::max(0, iy - rc); jy <= std::min(h - 1, iy + rc); ++jy) {
+        const float* stamp = disc.data() + static_cast<std::size_t>(jy - iy + rc) * side + (x0 - ix + rc);
+        float* cell = dist.data() + static_cast<std::size_t>(jy) * w + x0;
+        for (int k = 0; k <= x1 - x0; ++k) cell[k] = std::min(cell[k], stamp[k]);
       }
     }
   }
