@@ -253,12 +253,15 @@ GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Ve
       done[static_cast<std::size_t>(j)] = 1;
       ++field_expanded_;
       const int jx = j % w, jy = j / w;
+      const double step_into_j[2] = {step_cost(j, 0), step_cost(j, 4)};  // straight, diagonal
       for (int k = 0; k < 8; ++k) {
         // predecessor i = j - d_k moves into j with direction k
         const int ix = jx - kDx[k], iy = jy - kDy[k];
-        if (!map_.in_bounds(ix, iy) || map_.is_occupied(ix, iy) || !edge_allowed(ix, iy, k)) continue;
+        if (!map_.in_bounds(ix, iy)) continue;
         const int i = iy * w + ix;
-        const double ci = c + step_cost(j, k);
+        // A settled predecessor has cost <= c < c + step: it would not improve, skip its tests.
+        if (done[static_cast<std::size_t>(i)] || map_.is_occupied(ix, iy) || !edge_allowed(ix, iy, k)) continue;
+        const double ci = c + step_into_j[k >= 4 ? 1 : 0];
         if (ci < field_cost_[static_cast<std::size_t>(i)]) {
           field_cost_[static_cast<std::size_t>(i)] = ci;
           field_next_[static_cast<std::size_t>(i)] = j;
