@@ -46,8 +46,8 @@ Vec2 RollingCostmap::cell_center(int ix, int iy) const {
 std::vector<Vec2> RollingCostmap::lethal_cell_centers() const {
   std::vector<Vec2> out;
   for (int ix = 0; ix < nx_; ++ix)
-    for (int iy = 0; iy < ny_; ++iy)
-      if (lethal(ix, iy)) out.push_back(cell_center(ix, iy));
+    for (std::size_t i = static_cast<std::size_t>(ix); i < obstacle_.size(); i += static_cast<std::size_t>(nx_))
+      if (obstacle_[i] != 0 || static_[i] != 0) out.push_back(cell_center(ix, static_cast<int>(i / nx_)));
   return out;
 }
 
@@ -68,15 +68,14 @@ void RollingCostmap::recenter(const Vec2& center) {
     std::vector<std::uint8_t>& moved = scratch_;
     moved.assign(obstacle_.size(), 0);
     if (initialised_) {
+      // Window cell ix of the new origin is cell ix + sx of the old: one run per row.
       const long sx = cx - origin_cx_, sy = cy - origin_cy_;
-      for (int iy = 0; iy < ny_; ++iy) {
+      const long x0 = std::max(0L, -sx), x1 = std::min(static_cast<long>(nx_), nx_ - sx);
+      for (int iy = 0; iy < ny_ && x0 < x1; ++iy) {
         const long oy = iy + sy;
         if (oy < 0 || oy >= ny_) continue;
-        for (int ix = 0; ix < nx_; ++ix) {
-          const long ox = ix + sx;
-          if (ox < 0 || ox >= nx_) continue;
-          moved[static_cast<std::size_t>(iy) * nx_ + ix] = obstacle_[static_cast<std::size_t>(oy) * nx_ + ox];
-        }
+        const auto from = obstacle_.begin() + (oy * nx_ + x0 + sx);
+        std::copy(from, from + (x1 - x0), moved.begin() + (static_cast<long>(iy) * nx_ + x0));
       }
     }
     obstacle_.swap(moved);
@@ -96,13 +95,16 @@ void RollingCostmap::recenter(const Vec2& center) {
       for (int iy = 0; iy < ny_; ++iy)
         map_row_[static_cast<std::size_t>(iy)] =
             static_cast<int>(std::floor((cell_center(0, iy).y() - m.origin.y()) / m.resolution));
+      // Outside the known map counts as unknown (not lethal), as in a static layer.
+      for (int& mx : map_column_) if (mx < 0 || mx >= m.width) mx = -1;
       for (int iy = 0; iy < ny_; ++iy) {
         const int my = map_row_[static_cast<std::size_t>(iy)];
         if (my < 0 || my >= m.height) continue;
+        const std::uint8_t* map_row = m.occupied.data() + static_cast<std::size_t>(my) * m.width;
+        std::uint8_t* window_row = static_.data() + static_cast<std::size_t>(iy) * nx_;
         for (int ix = 0; ix < nx_; ++ix) {
           const int mx = map_column_[static_cast<std::size_t>(ix)];
-          // Outside the known map counts as unknown (not lethal), as in a static layer.
-          if (m.in_bounds(mx, my) && m.is_occupied(mx, my)) static_[static_cast<std::size_t>(iy) * nx_ + ix] = 1;
+          if (mx >= 0 && map_row[mx] != 0) window_row[ix] = 1;
         }
       }
     }
