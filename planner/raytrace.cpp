@@ -1,5 +1,6 @@
 #include "planner/raytrace.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -22,21 +23,19 @@ void clear_ray(std::vector<std::uint8_t>& cells, int width, int height, const Ve
                       y1 < height;
   if (inside) {
     // Every cell of the line lies in the box of its end cells: the same walk without the
-    // per-cell bounds test.
+    // per-cell bounds test. The walk steps along the major axis every time, so it reaches
+    // the end cell after exactly max(|x1 - x0|, |y1 - y0|) steps (no end test needed).
     std::uint8_t* cell = cells.data() + static_cast<std::ptrdiff_t>(y0) * width + x0;
     const std::ptrdiff_t row_step = static_cast<std::ptrdiff_t>(step_y) * width;
-    for (int steps = dx - dy; steps > 0; --steps) {  // |x1 - x0| + |y1 - y0| bounds the walk
-      if (x0 == x1 && y0 == y1) break;
+    for (int steps = std::max(dx, -dy); steps > 0; --steps) {
       *cell = 0;
       const int e2 = 2 * err;
       if (e2 >= dy) {
         err += dy;
-        x0 += step_x;
         cell += step_x;
       }
       if (e2 <= dx) {
         err += dx;
-        y0 += step_y;
         cell += row_step;
       }
     }
