@@ -1,5 +1,6 @@
 #include "planner/teb_edges.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace sidestep::planner {
@@ -47,12 +48,16 @@ TebSegmentVelocity segment_velocity(const BandPose& a, const BandPose& b, double
 
 }  // namespace
 
-void TebRows::row(TebTermCategory category, double r, const int* idx, const double* J, int n) {
+void TebRows::add_cost(TebTermCategory category, double r) {
   cost += r * r;
   if (split)
     (category == TebTermCategory::time ? split->time
                                        : category == TebTermCategory::obstacle ? split->obstacle : split->other) +=
         r * r;
+}
+
+void TebRows::row(TebTermCategory category, double r, const int* idx, const double* J, int n) {
+  add_cost(category, r);
   if (r_out) {
     r_out->push_back(r);
     std::vector<double> dense(static_cast<std::size_t>(n_vars), 0.0);
@@ -120,14 +125,16 @@ void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_v * slope;
-    const double J[7] = {k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
-    rows.row(TebTermCategory::other, sw_v * val, idx, J, 7);
+    rows.row(TebTermCategory::other, sw_v * val, idx, [&] {
+      return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
+    });
   }
   penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_w * slope;
-    const double J[7] = {0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
-    rows.row(TebTermCategory::other, sw_w * val, idx, J, 7);
+    rows.row(TebTermCategory::other, sw_w * val, idx, [&] {
+      return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
+    });
   }
 }
 
@@ -142,13 +149,16 @@ void add_kinematics_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const int idx[6] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),
                       c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
   const double e = cs * dy - ss * dx;  // upstream |e|; same squared cost
-  const double J[6] = {sw_nh * ss, -sw_nh * cs, sw_nh * (-s1 * dy - c1 * dx),
-                       -sw_nh * ss, sw_nh * cs, sw_nh * (-s2 * dy - c2 * dx)};
-  rows.row(TebTermCategory::other, sw_nh * e, idx, J, 6);
+  rows.row(TebTermCategory::other, sw_nh * e, idx, [&] {
+    return std::array<double, 6>{sw_nh * ss,  -sw_nh * cs, sw_nh * (-s1 * dy - c1 * dx),
+                                 -sw_nh * ss, sw_nh * cs,  sw_nh * (-s2 * dy - c2 * dx)};
+  });
   const double proj = c1 * dx + s1 * dy;
   if (proj < 0.0) {  // penaltyBoundFromBelow(proj, 0, 0) = -proj
-    const double Jf[6] = {sw_fd * c1, sw_fd * s1, -sw_fd * (-s1 * dx + c1 * dy), -sw_fd * c1, -sw_fd * s1, 0.0};
-    rows.row(TebTermCategory::other, -sw_fd * proj, idx, Jf, 6);
+    rows.row(TebTermCategory::other, -sw_fd * proj, idx, [&] {
+      return std::array<double, 6>{sw_fd * c1,  sw_fd * s1,  -sw_fd * (-s1 * dx + c1 * dy),
+                                   -sw_fd * c1, -sw_fd * s1, 0.0};
+    });
   }
 }
 
@@ -168,19 +178,21 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_a * slope, q = 2.0 / T;
-    const double J[11] = {k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
-                          k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
-                          k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
-    rows.row(TebTermCategory::other, sw_a * val, idx, J, 11);
+    rows.row(TebTermCategory::other, sw_a * val, idx, [&] {
+      return std::array<double, 11>{k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
+                                    k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
+                                    k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
+    });
   }
   const double al = 2.0 * (s2.omega - s1.omega) / T;
   penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_al * slope, q = 2.0 / T;
-    const double J[11] = {0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
-                          0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
-                          0.0, 0.0, k * q * s2.dw_dth2};
-    rows.row(TebTermCategory::other, sw_al * val, idx, J, 11);
+    rows.row(TebTermCategory::other, sw_al * val, idx, [&] {
+      return std::array<double, 11>{0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
+                                    0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
+                                    0.0, 0.0, k * q * s2.dw_dth2};
+    });
   }
 }
 
@@ -198,16 +210,19 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_a * slope * sign / dt;
-    const double J[7] = {k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
-                         k * s.dv_dx2, k * s.dv_dy2, 0.0};
-    rows.row(TebTermCategory::other, sw_a * val, idx, J, 7);
+    rows.row(TebTermCategory::other, sw_a * val, idx, [&] {
+      return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
+                                   k * s.dv_dx2, k * s.dv_dy2, 0.0};
+    });
   }
   const double al = sign * (s.omega - w_from) / dt;
   penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_al * slope * sign / dt;
-    const double J[7] = {0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt, 0.0, 0.0, k * s.dw_dth2};
-    rows.row(TebTermCategory::other, sw_al * val, idx, J, 7);
+    rows.row(TebTermCategory::other, sw_al * val, idx, [&] {
+      return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt,
+                                   0.0, 0.0, k * s.dw_dth2};
+    });
   }
 }
 
@@ -246,13 +261,15 @@ void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, co
   const double eps = teb.penalty_epsilon;
   if (d < l.min_dist + eps) {
     const double sw = std::sqrt(w_min);
-    const double J[2] = {-sw * pd.gradient.x(), -sw * pd.gradient.y()};
-    rows.row(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, J, 2);
+    rows.row(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, [&] {
+      return std::array<double, 2>{-sw * pd.gradient.x(), -sw * pd.gradient.y()};
+    });
   }
   if (d < infl) {
     const double sw = std::sqrt(w_infl);
-    const double J[2] = {-sw * pd.gradient.x(), -sw * pd.gradient.y()};
-    rows.row(TebTermCategory::obstacle, sw * (infl - d), idx, J, 2);
+    rows.row(TebTermCategory::obstacle, sw * (infl - d), idx, [&] {
+      return std::array<double, 2>{-sw * pd.gradient.x(), -sw * pd.gradient.y()};
+    });
   }
 }
 

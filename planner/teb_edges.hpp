@@ -4,6 +4,8 @@
 /// order (the order fixes the floating-point sums, so it is part of the contract).
 /// Variables: dT_j at 4 j, pose i (1..n-2) x, y, theta at 4 i - 3 .. 4 i - 1; the fixed
 /// first and last poses have index -1.
+#include <array>
+#include <cstddef>
 #include <vector>
 
 #include "planner/distance.hpp"
@@ -43,6 +45,19 @@ struct TebRows {
 
   /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed).
   void row(TebTermCategory category, double r, const int* idx, const double* J, int n);
+  /// The same with J = make_jacobian() (a std::array of N entries), called only when the
+  /// normal equations or the dense rows are wanted: a cost-only pass skips the derivatives.
+  template <std::size_t N, class MakeJacobian>
+  void row(TebTermCategory category, double r, const int (&idx)[N], MakeJacobian make_jacobian) {
+    if (hessian == nullptr && r_out == nullptr) {
+      add_cost(category, r);
+      return;
+    }
+    const std::array<double, N> J = make_jacobian();
+    row(category, r, idx, J.data(), static_cast<int>(N));
+  }
+  /// r^2 into the cost and its category of the split.
+  void add_cost(TebTermCategory category, double r);
 };
 
 /// Half-bandwidth of J^T J: acceleration terms span pose j .. pose j+2.
