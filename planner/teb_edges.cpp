@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 namespace sidestep::planner {
 
@@ -91,8 +92,18 @@ void TebEdgeContext::set_params(const TebParams& t, const RobotLimits& r) {
   sw_via = std::sqrt(t.weight_viapoint);
 }
 
+namespace {
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+}  // namespace
+
 void TebEdgeContext::prepare(const Band& b) {
   band = &b;
+  if (same_bits(b.poses, prepared_poses_) && same_bits(b.dts, prepared_dts_)) return;
+  prepared_poses_ = b.poses;
+  prepared_dts_ = b.dts;
   const int count = n();
   cosines.resize(static_cast<std::size_t>(count));
   sines.resize(static_cast<std::size_t>(count));

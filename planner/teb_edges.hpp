@@ -78,8 +78,13 @@ struct TebEdgeContext {
   static int dt_var(int j) { return 4 * j; }
   /// Sets the parameters and the square roots of their weights.
   void set_params(const TebParams& t, const RobotLimits& r);
-  /// Recomputes cosines, sines and segments for `b` (reuses their storage).
+  /// Recomputes cosines, sines and segments for `b` (reuses their storage); nothing to do
+  /// when b holds the same bits as the band prepared last (the LM's accepted trial step).
   void prepare(const Band& b);
+
+ private:
+  std::vector<BandPose> prepared_poses_;  ///< copy of the band the cached values belong to
+  std::vector<double> prepared_dts_;
 };
 
 /// EdgeTimeOptimal of segment j: r = sqrt(w) dT_j.
