@@ -5,6 +5,8 @@
 #                                                     generalization suite)
 #   results/variants/zshape3/                         proposed vs proposed-paper on zshape3
 #   results/baseline/<study>/                         the baseline on the four Z-map studies
+#   results/ablations/<field>.md                      scripts/ablations.sh: each experiments-preset
+#                                                     field against its default (10 trials)
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
 #                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
@@ -28,6 +30,7 @@ for study in zshape3 zshape6 forest person; do
   $B experiment "$study" --methods baseline --out "results/baseline/$study" > /dev/null
 done
 
+bash scripts/ablations.sh build 10
 
 shared=../shared/data/real/leg-tracker/general_tracking_moving_1
 if [ -d "$shared" ]; then

@@ -24,6 +24,7 @@ std::vector<std::string> reproduce_studies() { return {"zshape3", "zshape6", "fo
 std::vector<ExtendedStudy> extended_studies() {
   return {
       {"headon_stress", "issue 11: head-on speed x actuation delay x lidar range, both stacks"},
+      {"headon_stress_predict", "issue 12: the stress grid's delayed cells with latency compensation (predict), both stacks"},
       {"headon_compute", "issue 11: head-on speed x compute time as latency (delays.compute_scale), both stacks"},
       {"crossing", "issue 12: a walker crossing at 90 degrees, 0.4-1.4 m/s"},
       {"overtaking", "issue 12: overtaking a slower walker in a 2.5 m corridor"},

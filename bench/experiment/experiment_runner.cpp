@@ -132,6 +132,11 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   for (const TrialRecord& r : report.records) successes += r.result.outcome == Outcome::success ? 1 : 0;
   if (options.progress)
     options.progress->start(spec.name, report.planned, report.resumed, successes);
+  // While trials run, records live on disk only, so memory stays flat over any batch size;
+  // they are read back once at the end.
+  report.records.clear();
+  report.records.shrink_to_fit();
+  long finished = report.resumed;
 
   std::mutex mutex;  // guards out, successes and report
   auto run_one = [&](const TrialJob& job) {
@@ -151,9 +156,9 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
     out << record_line(record);  // each finished trial is on disk before the next is counted
     out.flush();
     if (record.result.outcome == Outcome::success) ++successes;
-    report.records.push_back(std::move(record));
+    ++finished;
     ++report.ran;
-    if (options.progress) options.progress->update(static_cast<long>(report.records.size()), successes);
+    if (options.progress) options.progress->update(finished, successes);
   };
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
@@ -174,6 +179,8 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   if (options.progress) options.progress->finish();
   if (error) std::rethrow_exception(error);
   if (!out) throw_output_error(file, "--out", "write failed");
+  out.close();
+  report.records = planned_records_in_file(read_trials_file(file).records, by_key, file);
   std::sort(report.records.begin(), report.records.end(), record_order);
   return report;
 }

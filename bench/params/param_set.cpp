@@ -12,51 +12,27 @@ std::vector<Preset> presets() {
       {"experiments",
        "the tracker variants the experiments run (docs/variants.md); planner defaults",
        {
-           // (Moved verbatim from bench/trial/stack_proposed.cpp experiment_tracker_params().)
-           // Eq. (4) as printed shrinks the split threshold beyond T_d although III-A-2 says it grows
-           // with range; `growing` does what the text says (docs/variants.md).
+           // Each entry's reason in a line; its measured effect: results/ablations/KEY.md
+           // (scripts/ablations.sh, both values on the same seeds).
+           // Eq. (4) as printed shrinks the split threshold with range; III-A-2 says it grows.
            {"tracker.segmentation.variant", "growing"},
-           // At 0.36 deg a person closer than ~5 m gives >= T_N = 10 points, so Algorithm 1 makes it
-           // a line and it is never tracked; a block with a chord under 0.7 m is person-sized: a circle.
+           // At 0.36 deg a near person gives >= T_N points and would become a line, never tracked.
            {"tracker.classification.circle_rule", "point_count_or_chord"},
-           // A person whose legs are more than W apart gives two blocks; one obstacle, not two tracks.
+           // Two leg blocks closer than this are one person, not two tracks.
            {"tracker.classification.circle_merge_distance", "0.45"},
-           // With the paper's 5 m gates every new person near an old track is a fission of it. The
-           // Mahalanobis gate follows the Kalman prediction; the motion gate (max_speed x time since
-           // the last hit) let a track coasting behind one person grab the next person's leg, then
-           // fuse with that person's track (tests/bench/test_tracker_accuracy.cpp, 3 crossing people:
-           // velocity RMSE 0.26 -> 0.10 m/s with accel_std 0.5, MOTA 0.93 -> 0.96). accel_std 0.5
-           // m/s^2: walking people keep their velocity over a scan; 1.0 let the leg swing into the
-           // velocity. On the studies the pair is neutral (proposed, 100 person trials: 56 % ->
-           // 57 %; 30 trials each: zshape3 28 -> 26, zshape6 22 -> 22, forest 0 -> 0, headon 90/90).
+           // The paper's 5 m gates make every new person near an old track a fission of it.
            {"tracker.association.gate", "mahalanobis"},
-           {"tracker.kalman.accel_std", "0.5"},  // see above; library default (ours) stays 1.0
-           // Algorithm 1's printed test (a line when D_max < 0.2 |S|) keeps L-shaped wall corners
-           // as one line cutting through free space; in the Z map those phantom walls pin the robot
-           // against real ones (zshape3, 20 trials: 26 % success with 17 wall collisions printed,
-           // 55 % with none using obstacle_detector's absolute test). Those numbers predate the TEB's
-           // rejection of bands that cross segments (planner reject_obstacle_crossing_bands); with it
-           // the printed test is no worse: results/variants/zshape3 (50 trials) gives proposed 96 %
-           // against proposed-paper 98 %, within the Wilson intervals. See docs/variants.md.
+           // Walking people keep their velocity over a scan; 1.0 lets the leg swing in.
+           {"tracker.kalman.accel_std", "0.5"},
+           // Algorithm 1's printed relative test keeps L-shaped corners as one line through free space.
            {"tracker.classification.split_criterion", "absolute"},
-           // No person walks in zshape3, yet its 20 trials logged 69..1635 dynamic-track scans each
-           // (MOT false positives); the 9 timeouts all had >= 634, the fast successes ~70. A chord
-           // midpoint slides along a static post as the viewpoint moves, the KF reads that as motion
-           // past the 0.3 m/s gate, and TEB steers round phantom movers. The least-squares centre of
-           // a round post does not move with the viewpoint. The margin: TEB already keeps
-           // min_obstacle_dist 0.25 m, so 0.25 m more on every circle closed 2.5 m legs to a
-           // 0.3 m post; 0.1 m keeps the lidar's noise and the robot still passes.
-           // 20 trials each, split absolute only -> + least_squares + safety_margin 0.1:
-           // zshape3 55 % -> 90 %, zshape6 35 % -> 65 %, person 60 % -> 65 %, forest 0 % -> 0 %,
-           // headon (10 x 9 speeds) 100 % -> 100 %. Margin 0.1 alone: zshape3 85 %; lsq alone 65 %.
+           // A chord midpoint slides along a post as the viewpoint moves: phantom motion.
            {"tracker.classification.circle_variant", "least_squares"},
-           {"tracker.classification.safety_margin", "0.1"},  // see above; library default stays 0.25
-           // Motion from evidence (issue 12): dynamic only where free space was violated (DATMO),
-           // so posts, boxes and walls whose fitted centres slide with the viewpoint stay static:
-           // median phantom movers per scan 0.26 / 0.97 / 2.9 / 0.84 (zshape3 / zshape6 / forest /
-           // person) -> 0 (docs/robustness.md, results/summary.md).
+           // The TEB already keeps min_obstacle_dist; 0.25 m more closes gaps a robot fits through.
+           {"tracker.classification.safety_margin", "0.1"},
+           // Dynamic only where free space was violated (DATMO), not from a sliding fitted centre.
            {"tracker.motion_evidence.variant", "free_space"},
-           // A walker hidden for 1 s behind another keeps its track and id (test_motion_evidence.cpp).
+           // A walker hidden for 1 s behind another keeps its track and id.
            {"tracker.management.deletion_time", "1.5"},
        }},
   };
