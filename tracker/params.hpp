@@ -194,6 +194,12 @@ struct TrackerParams {
     double gate_slack = 0.3;  ///< [m] ours (motion_gate): detection noise + leg swing allowance
     /// [-] ours (mahalanobis): chi-square quantile for 2 degrees of freedom at 99 %
     double innovation_gate = 9.21;
+    /// ours: after the gates, a confirmed track left unmatched takes the nearest detection left
+    /// unmatched within the motion gate (max_speed x time since its last hit + gate_slack, around
+    /// where it stood at that hit), and
+    /// its velocity variance restarts at initial_speed_std^2: a walker that turns, stops or
+    /// starts leaves a constant-velocity prediction's covariance but not the reach of a person
+    bool maneuver_recovery = false;
     template <class A>
     void serialize(A& a) {
       a.field("position_threshold", position_threshold, "m", "(0, inf)", "III-B-1a position gate (5)");
@@ -204,6 +210,8 @@ struct TrackerParams {
       a.field("gate_slack", gate_slack, "m", "[0, inf)", "ours (motion_gate): detection noise + leg swing");
       a.field("innovation_gate", innovation_gate, "-", "(0, inf)",
               "ours (mahalanobis): chi-square 2 dof, 99 %");
+      a.field("maneuver_recovery", maneuver_recovery, "", "",
+              "ours: a lost confirmed track takes a leftover detection in the motion gate, velocity variance reset");
     }
   } association;
 
@@ -254,6 +262,10 @@ struct TrackerParams {
     int min_free_points = 2;       ///< [points] of a surface sample seen free to count as violation
     double surface_interval = 0.25;  ///< [s] a track keeps one earlier surface about this often
     double hold_time = 0.5;  ///< [s] a dynamic track turns static when its last violation is older
+    /// ours: an unmatched track whose predicted disc this scan sees free (the beams at and beside
+    /// its centre reach past it by its radius + margin) is not there and ends; a track behind an occluder is not seen
+    /// free and keeps coasting. false: coasting tracks end by deletion_time only
+    bool end_coasting_seen_free = false;
     template <class A>
     void serialize(A& a) {
       a.field("variant", variant, "", "", "ours: speed_gate (Kalman speed only) or free_space (DATMO evidence too)");
@@ -265,6 +277,8 @@ struct TrackerParams {
       a.field("min_free_points", min_free_points, "points", "[1, inf)", "ours: seen-free points for a violation");
       a.field("surface_interval", surface_interval, "s", "(0, inf)", "ours: a track keeps a surface this often");
       a.field("hold_time", hold_time, "s", "[0, inf)", "ours: dynamic without new violation this long, then static");
+      a.field("end_coasting_seen_free", end_coasting_seen_free, "", "",
+              "ours: a coasting track whose predicted disc is seen free ends");
     }
   } motion_evidence;
 

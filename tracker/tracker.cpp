@@ -48,6 +48,63 @@ void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSp
   remember_surface(t, c, stamp, p.motion_evidence);
 }
 
+/// With end_coasting_seen_free, true when the scan at `stamp` saw unmatched track t's predicted
+/// disc free (beams reach past its centre by its radius plus the margin): whatever t followed
+/// is not where t predicts it (it turned, stopped or left).
+bool coasting_seen_free(const Track& t, double stamp, const FreeSpaceHistory* history, const TrackerParams& p) {
+  if (!p.motion_evidence.end_coasting_seen_free || history == nullptr) return false;
+  const FreeSpaceScan* now = history->at(stamp);
+  return now != nullptr &&
+         seen_free(Vec2(t.kf.x(0), t.kf.x(2)), *now, std::max(0.0, t.kf.x(4)) + p.motion_evidence.margin,
+                   p.motion_evidence.lateral_clearance);
+}
+
+/// Association::maneuver_recovery: pairs confirmed tracks in fine.unmatched_old with detections
+/// in fine.unmatched_new inside the motion gate around the track's position at its last hit, nearest first, and moves the pairs to
+/// one_to_one; each paired track's velocity variance restarts (its maneuver broke the model).
+void recover_maneuvers(std::vector<Track>& tracks, const std::vector<Circle>& news, double stamp,
+                       const TrackerParams& p, FineAssociation& fine) {
+  if (!p.association.maneuver_recovery) return;
+  std::vector<Correspondence> candidates;
+  for (int i : fine.unmatched_old) {
+    const Track& t = tracks[static_cast<std::size_t>(i)];
+    if (!t.confirmed) continue;
+    const double since_hit = std::max(0.0, stamp - t.last_hit_stamp);
+    const double gate = p.association.max_speed * since_hit + p.association.gate_slack;
+    // Where the track stood at its last hit (the prediction undone): a person's reach starts there.
+    const Vec2 at_hit(t.kf.x(0) - since_hit * t.kf.x(1), t.kf.x(2) - since_hit * t.kf.x(3));
+    for (int j : fine.unmatched_new) {
+      const double d = (news[static_cast<std::size_t>(j)].center - at_hit).norm();
+      if (d <= gate) candidates.push_back(Correspondence{i, j, d});
+    }
+  }
+  if (candidates.empty()) return;
+  std::sort(candidates.begin(), candidates.end(), [](const Correspondence& a, const Correspondence& b) {
+    return a.distance != b.distance ? a.distance < b.distance
+                                    : (a.old_index != b.old_index ? a.old_index < b.old_index : a.new_index < b.new_index);
+  });
+  auto take = [](std::vector<int>& v, int x) {  // removes x from v; false when it was not there
+    const auto it = std::find(v.begin(), v.end(), x);
+    if (it == v.end()) return false;
+    v.erase(it);
+    return true;
+  };
+  for (const Correspondence& c : candidates) {
+    if (std::find(fine.unmatched_new.begin(), fine.unmatched_new.end(), c.new_index) == fine.unmatched_new.end() ||
+        !take(fine.unmatched_old, c.old_index))
+      continue;
+    take(fine.unmatched_new, c.new_index);
+    KalmanState& kf = tracks[static_cast<std::size_t>(c.old_index)].kf;
+    const double v2 = p.kalman.initial_speed_std * p.kalman.initial_speed_std;
+    for (int k : {1, 3}) {
+      kf.P.row(k).setZero();
+      kf.P.col(k).setZero();
+      kf.P(k, k) = v2;
+    }
+    fine.one_to_one.push_back(c);
+  }
+}
+
 /// record_hit, then the motion evidence.
 void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const FreeSpaceHistory* history) {
   record_hit(t, c, stamp, p);
@@ -99,7 +156,9 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
     if (!c.background) news.push_back(c);
 
   const CoarseAssociation coarse = coarse_association(tracks, news, stamp, p);
-  const FineAssociation fine = fine_association(coarse, static_cast<int>(tracks.size()), static_cast<int>(news.size()));
+  FineAssociation fine = fine_association(coarse, static_cast<int>(tracks.size()), static_cast<int>(news.size()));
+
+  recover_maneuvers(tracks, news, stamp, p, fine);
 
   std::vector<Track> next;
   next.reserve(tracks.size() + news.size());
@@ -135,7 +194,8 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
   for (int i : fine.unmatched_old) {
     Track t = tracks[static_cast<std::size_t>(i)];
     record_miss(t);
-    if (!should_delete(t, stamp, p.management)) next.push_back(std::move(t));
+    if (!should_delete(t, stamp, p.management) && !coasting_seen_free(t, stamp, free_space, p))
+      next.push_back(std::move(t));
   }
   for (int j : fine.unmatched_new) {
     const Circle& c = news[static_cast<std::size_t>(j)];

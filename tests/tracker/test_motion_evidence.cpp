@@ -120,8 +120,10 @@ TEST_CASE("motion_evidence a walker keeps its track id through a 1 s occlusion")
   // a wall from (2, -0.1) to (2, 0.7) (a line: its chord is over 0.7 m) shadows y in
   // [-0.12, 0.84] at x = 2.4, so the disc is wholly hidden while its centre is in
   // [0.03, 0.69]: 0.66 m / 0.6 m/s = 1.1 s without a return.
+  // The shadowed track is not seen free, so ending coasting tracks seen free keeps it too.
   tracker::TrackerParams p = evidence_params(tracker::MotionEvidenceVariant::free_space);
   p.management.deletion_time = 1.5;  // [s] longer than the occlusion
+  p.motion_evidence.end_coasting_seen_free = GENERATE(false, true);
   tracker::Tracker trk(p);
   auto walker_y = [](double t) { return -1.8 + 0.6 * t; };
   auto scan_at = [&](int k) {
@@ -137,4 +139,31 @@ TEST_CASE("motion_evidence a walker keeps its track id through a 1 s occlusion")
   }
   REQUIRE(id_before >= 0);
   CHECK(id_after == id_before);
+}
+
+TEST_CASE("motion_evidence end_coasting_seen_free: a track coasting into space seen free ends, one behind an occluder keeps coasting") {
+  // Sensor still at the origin; a 0.15 m disc walks +y at 0.6 m/s along x = 3 from y = -1.5
+  // and vanishes at t = 2 s (y = -0.3). The track coasts on at 0.6 m/s through space the
+  // lidar sees free (nothing else is in range): with the option it ends on its first coasting
+  // scan; without it lives deletion_time = 1.5 s. (The occlusion test above runs with it too.)
+  auto run = [](bool end_seen_free) {
+    tracker::TrackerParams p = evidence_params(tracker::MotionEvidenceVariant::free_space);
+    p.management.deletion_time = 1.5;
+    p.motion_evidence.end_coasting_seen_free = end_seen_free;
+    tracker::Tracker trk(p);
+    double last_coasting_stamp = -1.0;
+    for (int k = 0; k <= 40; ++k) {
+      const double t = 0.1 * k;
+      std::vector<sidestep::testing::Disc> discs;
+      if (t < 2.0 - 1e-9) discs.push_back(Disc{3.0, -1.5 + 0.6 * t, 0.15});
+      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, discs, {}, t));
+      for (const auto& c : out.tracks)
+        if (c.confirmed && c.coasting) last_coasting_stamp = out.stamp;
+    }
+    return last_coasting_stamp;
+  };
+  // The centred median needs the disc in two of three scans, so the last hit is the scan at
+  // 1.8 s; without the option the track coasts while stamp - 1.8 <= 1.5 s, to 3.3 s.
+  CHECK(run(true) < 0.0);     // never reported coasting: ended on the first unmatched scan
+  CHECK(run(false) == Approx(3.3));
 }

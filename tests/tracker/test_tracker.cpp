@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "tests/tracker/synthetic_scan.hpp"
 #include "tracker/tracker.hpp"
@@ -193,4 +194,40 @@ TEST_CASE("Tracker: causal and off median modes report without latency") {
     CHECK(first.latency_s == 0.0);
     CHECK(first.circles.size() == 1);
   }
+}
+
+TEST_CASE("Tracker: maneuver_recovery keeps a walker's id when it turns back") {
+  // Sensor still at the origin; a 0.15 m disc walks +y at 1.2 m/s along x = 3 from y = -1.5
+  // and at t = 2 s (y = 0.9) turns back at the same speed. The constant-velocity prediction
+  // runs on at +1.2 m/s while the disc goes -y; the track follows it for three scans, then
+  // (stamp 2.4 s) the prediction (y 0.98) and the disc (0.42) fail the Mahalanobis gate and
+  // without recovery the disc gets a new id. The track stood at y 0.90 at its last hit, within
+  // the motion gate (2.5 m/s x 0.1 s + 0.3 m = 0.55 m) of the disc: it takes the disc back, and
+  // its velocity (variance reset) turns to -y within a second.
+  auto run = [](bool recovery) {
+    tracker::TrackerParams p = short_chord_circles();
+    p.association.gate = tracker::GateVariant::mahalanobis;
+    p.kalman.accel_std = 0.5;
+    p.association.maneuver_recovery = recovery;
+    tracker::Tracker trk(p);
+    auto walker_y = [](double t) { return t < 2.0 ? -1.5 + 1.2 * t : 0.9 - 1.2 * (t - 2.0); };
+    std::int64_t id_before = -1, id_after = -1;
+    double vy_after = 0.0;
+    for (int k = 0; k <= 35; ++k) {
+      const double t = 0.1 * k;
+      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, {Disc{3.0, walker_y(t), 0.15}}, {}, t));
+      for (const auto& c : out.tracks) {
+        if (!c.confirmed || std::hypot(c.center.x() - 3.0, c.center.y() - walker_y(out.stamp)) > 0.5) continue;
+        if (out.stamp < 1.95) id_before = c.id;
+        if (out.stamp > 3.35) id_after = c.id, vy_after = c.velocity.y();
+      }
+    }
+    return std::tuple(id_before, id_after, vy_after);
+  };
+  const auto [before_on, after_on, vy_on] = run(true);
+  const auto [before_off, after_off, vy_off] = run(false);
+  REQUIRE(before_on >= 0);
+  CHECK(after_on == before_on);
+  CHECK(vy_on < -0.8);
+  CHECK(after_off != before_off);  // the case recovery is for
 }
