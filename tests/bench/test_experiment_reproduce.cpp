@@ -35,11 +35,13 @@ TEST_CASE("experiment_reproduce: the studies add up to the paper's 3,800 trials,
 
 TEST_CASE("experiment_reproduce: --extended adds the stress grids and the generalization suite at 50 trials per cell") {
   // headon_stress: 3 speeds x 4 actuation delays x 3 lidar ranges = 36 cells x 2 methods x 50 = 3,600;
+  // headon_stress_predict: its delayed cells, 3 speeds x 3 delays x 3 ranges = 27 x 2 x 50 = 2,700;
   // headon_compute: 3 speeds x 3 compute scales = 9 cells x 2 methods x 50 = 900;
   // the suite: crossing 6 speeds (0.4:1.4:0.2) x 2 x 50 = 600; five one-cell scenes x 2 x 50 = 100
   // each; headon_range3 3 speeds x 2 x 50 = 300; headon_delay 3 speeds x 2 compensations x 2 x 50 = 600.
   const std::vector<std::pair<std::string, std::size_t>> expected{
-      {"headon_stress", 3600}, {"headon_compute", 900}, {"crossing", 600},      {"overtaking", 100},
+      {"headon_stress", 3600}, {"headon_stress_predict", 2700}, {"headon_compute", 900}, {"crossing", 600},
+      {"overtaking", 100},
       {"doorway", 100},        {"crowd", 100},          {"crowd_social", 100},  {"stopgo", 100},
       {"headon_range3", 300},  {"headon_delay", 600}};
   const std::vector<ExtendedStudy> studies = extended_studies();

@@ -129,12 +129,16 @@ TEST_CASE("input_limits: beams per scan past the limit exit 2, also when fov / i
 
 TEST_CASE("input_limits: physics rate, robot speed, vertices and solver iterations are bounded") {
   const auto dir = scratch_dir("limits-scale");
+  // 100,000 [x, y] points are 300,000 YAML nodes: the node bound stops them before they are
+  // read; 20,000 (60,000 nodes) pass it and meet the vertex bound.
   write(dir / "walls.yaml", zigzag_scenario(100000));
+  write(dir / "walls20k.yaml", zigzag_scenario(20000));
   check_cases(dir, {
       {"run scenarios/headon.yaml --set physics.rate_hz=1e11", "physics.rate_hz"},
       {"run scenarios/headon.yaml --set robot.max_v=1e-4", "robot.max_v"},
       {"run scenarios/headon.yaml --set physics.velocity_iterations=2000000000", "physics.velocity_iterations"},
-      {"run '" + (dir / "walls.yaml").string() + "'", "limit of 10000"},
+      {"run '" + (dir / "walls.yaml").string() + "'", "more than 100000 nodes"},
+      {"run '" + (dir / "walls20k.yaml").string() + "'", "more than the scenario limit of 10000"},
   });
 }
 
