@@ -7,6 +7,7 @@
 
 #include "planner/distance.hpp"
 #include "planner/mover_evasion.hpp"
+#include "core/geometry.hpp"
 
 namespace sidestep::planner {
 
@@ -51,8 +52,7 @@ void project(const std::vector<Vec2>& path, const std::vector<double>& s, const 
   lateral = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], ab = path[i] - path[i - 1];
-    const double len2 = ab.squaredNorm();
-    const double u = len2 > 1e-18 ? std::clamp((q - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double u = segment_fraction(q, a, path[i]);
     const Vec2 c = a + u * ab;
     const double d = (q - c).norm();
     if (d < dist) {
@@ -127,8 +127,7 @@ std::vector<Vec2> lookahead_path(const std::vector<Vec2>& path, const Vec2& posi
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 1; i < path.size(); ++i) {
     const Vec2 a = path[i - 1], ab = path[i] - path[i - 1];
-    const double len2 = ab.squaredNorm();
-    const double u = len2 > 1e-18 ? std::clamp((position - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    const double u = segment_fraction(position, a, path[i]);
     const Vec2 c = a + u * ab;
     const double d = (c - position).squaredNorm();
     if (d < best) { best = d; closest = c; seg = i; }

@@ -28,7 +28,7 @@ benchmarks=(
 )
 
 # The generalization suite (issue 12), in the order of reproduce --extended.
-suite_studies=(crossing overtaking doorway crowd crowd_social stopgo headon_range3 headon_delay)
+suite_studies=(crossing overtaking doorway crowd crowd_social stopgo headon_range3 headon_delay headon_stress_predict)
 
 # csv_rows FILE: the CSV's records with fields joined by tabs (quoted fields may hold commas).
 csv_rows() {
