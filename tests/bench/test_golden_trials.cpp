@@ -3,10 +3,12 @@
 // metrics. The expected hashes in tests/bench/golden_trials.txt were made before the
 // architecture, realism and scale refactors; any change to a trial's bits fails here.
 // Regenerate (only for an intended behaviour change, said in the commit):
-//   build/tests/test_bench "[.write-golden]"
+//   SIDESTEP_WRITE_GOLDEN=1 build/tests/test_bench "[.write-golden]"
+// (the variable too, so a name pattern such as "*golden*" cannot rewrite the file by accident)
 #include <catch2/catch.hpp>
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -122,6 +124,10 @@ void check_study(const std::string& study) {
 
 // Hidden ([.]): CTest never runs it; it rewrites the golden file when named explicitly.
 TEST_CASE("golden trial hashes rewrite", "[.write-golden]") {
+  if (std::getenv("SIDESTEP_WRITE_GOLDEN") == nullptr) {
+    WARN("not rewritten: set SIDESTEP_WRITE_GOLDEN=1 to rewrite " << kGoldenFile);
+    return;
+  }
   write_golden_file();
   WARN("golden hashes rewritten: " << kGoldenFile);
 }
