@@ -1,7 +1,6 @@
 #include "bench/experiment/experiment_runner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <exception>
 #include <fstream>

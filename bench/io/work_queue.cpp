@@ -29,7 +29,8 @@ void WorkQueue::submit(std::function<void()> job) {
 
 void WorkQueue::wait() {
   std::unique_lock<std::mutex> lock(mutex_);
-  changed_.wait(lock, [this] { return (queue_.empty() && running_ == 0) || (error_ && running_ == 0); });
+  // A failure clears the queue, so this also ends the wait after an error.
+  changed_.wait(lock, [this] { return queue_.empty() && running_ == 0; });
   if (error_) std::rethrow_exception(error_);
 }
 

@@ -20,6 +20,7 @@
 #include "bench/experiment/seed.hpp"
 #include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
+#include "tests/skip.hpp"
 
 using namespace sidestep;
 
@@ -124,10 +125,8 @@ void check_study(const std::string& study) {
 
 // Hidden ([.]): CTest never runs it; it rewrites the golden file when named explicitly.
 TEST_CASE("golden trial hashes rewrite", "[.write-golden]") {
-  if (std::getenv("SIDESTEP_WRITE_GOLDEN") == nullptr) {
-    WARN("not rewritten: set SIDESTEP_WRITE_GOLDEN=1 to rewrite " << kGoldenFile);
-    return;
-  }
+  if (std::getenv("SIDESTEP_WRITE_GOLDEN") == nullptr)
+    SIDESTEP_SKIP("golden hashes not rewritten: set SIDESTEP_WRITE_GOLDEN=1 to rewrite " << kGoldenFile);
   write_golden_file();
   WARN("golden hashes rewritten: " << kGoldenFile);
 }
