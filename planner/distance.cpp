@@ -10,11 +10,8 @@ namespace sidestep::planner {
 
 namespace {
 PointDistance from_offset(const Vec2& offset, double shift) {
-  PointDistance out;
-  const double n = offset.norm();
-  out.distance = n - shift;
-  if (n > 1e-12) out.gradient = offset / n;
-  return out;
+  const OffsetDistance o = offset_distance(offset, shift);
+  return {o.distance(), o.gradient()};
 }
 }  // namespace
 
@@ -31,7 +28,8 @@ PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
   if (n == 0) return {std::numeric_limits<double>::infinity(), Vec2::Zero()};
   if (n == 1) return from_offset(p - v[0], 0.0);
   if (n == 2) return distance_to_segment(p, v[0], v[1]);
-  PointDistance best{std::numeric_limits<double>::infinity(), Vec2::Zero()};
+  // The nearest edge's offset; its gradient is built once, for the winner.
+  OffsetDistance nearest{Vec2::Zero(), std::numeric_limits<double>::infinity(), 0.0};
   bool inside = true;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2& a = v[i];
@@ -39,9 +37,10 @@ PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
     const Vec2 ab = b - a;
     const Vec2 ap = p - a;
     if (ab.x() * ap.y() - ab.y() * ap.x() < 0.0) inside = false;  // right of a CCW edge
-    const PointDistance d = distance_to_segment(p, a, b);
-    if (d.distance < best.distance) best = d;
+    const OffsetDistance d = offset_distance(p - closest_point_on_segment(p, a, b), 0.0);
+    if (d.distance() < nearest.distance()) nearest = d;
   }
+  PointDistance best{nearest.distance(), nearest.gradient()};
   if (inside) {
     best.distance = -best.distance;
     best.gradient = -best.gradient;  // points outward from the nearest edge

@@ -11,6 +11,17 @@ struct PointDistance {
   Vec2 gradient = Vec2::Zero();  ///< unit vector (zero when undefined)
 };
 
+/// A point's offset from an obstacle's nearest point, as PointDistance {norm - shift,
+/// offset / norm} with the gradient built only on demand (shift: a circle's radius).
+struct OffsetDistance {
+  Vec2 offset = Vec2::Zero();
+  double norm = 0.0;
+  double shift = 0.0;
+  double distance() const { return norm - shift; }
+  Vec2 gradient() const { return norm > 1e-12 ? Vec2(offset / norm) : Vec2(Vec2::Zero()); }
+};
+inline OffsetDistance offset_distance(const Vec2& offset, double shift) { return {offset, offset.norm(), shift}; }
+
 /// Distance from p to the segment [a, b].
 PointDistance distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 /// Distance from p to a circle's rim (negative inside).

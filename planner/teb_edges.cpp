@@ -1,5 +1,6 @@
 #include "planner/teb_edges.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -67,15 +68,22 @@ void TebRows::row(TebTermCategory category, double r, const int* idx, const doub
     j_out->push_back(std::move(dense));
   }
   if (!hessian) return;
+  // Only free variables with a nonzero derivative take part: gathered once, so the pair loop
+  // runs over them alone (each entry still gets the one product it got before).
+  int vars[kMaxRowEntries];
+  double d[kMaxRowEntries];
+  int m = 0;
   for (int a = 0; a < n; ++a) {
-    const int ia = idx[a];
-    if (ia < 0 || J[a] == 0.0) continue;
-    gradient[ia] += J[a] * r;
-    for (int b = 0; b < n; ++b) {
-      const int ib = idx[b];
-      if (ib < ia || J[b] == 0.0) continue;
-      hessian[ia * kStride + (ib - ia)] += J[a] * J[b];
-    }
+    if (idx[a] < 0 || J[a] == 0.0) continue;
+    vars[m] = idx[a];
+    d[m++] = J[a];
+  }
+  for (int a = 0; a < m; ++a) {
+    const int ia = vars[a];
+    gradient[ia] += d[a] * r;
+    double* h = hessian + ia * kStride - ia;  // h[ib] = H(ia, ib)
+    for (int b = 0; b < m; ++b)
+      if (vars[b] >= ia) h[vars[b]] += d[a] * d[b];
   }
 }
 
@@ -241,14 +249,19 @@ int flat_obstacle_count(const ObstacleSet& o) {
   return static_cast<int>(o.circles.size() + o.segments.size() + o.polygons.size());
 }
 
+PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth, double max_growth) {
+  if (!dynamic) return {c.center, c.radius};
+  return {c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth)};
+}
+
 PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
                                      double growth, double max_growth) {
   const int nc = static_cast<int>(o.circles.size());
   const int ns = static_cast<int>(o.segments.size());
   if (idx < nc) {
-    const CircleObstacle& c = o.circles[static_cast<std::size_t>(idx)];
-    if (!dynamic) return distance_to_circle(p, c.center, c.radius);
-    return distance_to_circle(p, c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth));
+    const PredictedCircle c =
+        predicted_circle(o.circles[static_cast<std::size_t>(idx)], t, dynamic, growth, max_growth);
+    return distance_to_circle(p, c.center, c.radius);
   }
   if (idx < nc + ns) {
     const SegmentObstacle& s = o.segments[static_cast<std::size_t>(idx - nc)];
@@ -257,14 +270,14 @@ PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& 
   return distance_to_polygon(p, o.polygons[static_cast<std::size_t>(idx - nc - ns)].vertices);
 }
 
-void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& l,
-                       double multiplier, TebRows& rows) {
+namespace {
+/// The rows of one link whose obstacle lies `distance` from the pose; gradient() gives
+/// d(distance)/d(pose), asked for only when a row's Jacobian is wanted.
+template <class Gradient>
+void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double distance, Gradient gradient,
+                   double multiplier, TebRows& rows) {
   const TebParams& teb = *c.teb;
-  const BandPose& pose = c.band->poses[static_cast<std::size_t>(l.pose)];
-  const PointDistance pd = flat_obstacle_distance(obstacles, l.obstacle, pose.position(), l.t, l.dynamic,
-                                                  teb.dynamic_obstacle_uncertainty_growth,
-                                                  teb.dynamic_obstacle_uncertainty_max);
-  const double d = pd.distance - c.robot->radius;
+  const double d = distance - c.robot->radius;
   const double w_min = (l.dynamic ? teb.weight_dynamic_obstacle : teb.weight_obstacle) * multiplier;
   const double w_infl = l.dynamic ? teb.weight_dynamic_obstacle_inflation : teb.weight_inflation;
   const double infl = l.dynamic ? teb.dynamic_obstacle_inflation_dist : teb.inflation_dist;
@@ -273,15 +286,43 @@ void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, co
   if (d < l.min_dist + eps) {
     const double sw = std::sqrt(w_min);
     rows.row(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, [&] {
-      return std::array<double, 2>{-sw * pd.gradient.x(), -sw * pd.gradient.y()};
+      const Vec2 g = gradient();
+      return std::array<double, 2>{-sw * g.x(), -sw * g.y()};
     });
   }
   if (d < infl) {
     const double sw = std::sqrt(w_infl);
     rows.row(TebTermCategory::obstacle, sw * (infl - d), idx, [&] {
-      return std::array<double, 2>{-sw * pd.gradient.x(), -sw * pd.gradient.y()};
+      const Vec2 g = gradient();
+      return std::array<double, 2>{-sw * g.x(), -sw * g.y()};
     });
   }
+}
+}  // namespace
+
+void add_circle_obstacle_edge(const TebEdgeContext& c, const PredictedCircle& circle, const TebObstacleLink& l,
+                              double multiplier, TebRows& rows) {
+  // distance_to_circle, with the gradient built only when a row needs it.
+  const OffsetDistance o =
+      offset_distance(c.band->poses[static_cast<std::size_t>(l.pose)].position() - circle.center, circle.radius);
+  obstacle_rows(c, l, o.distance(), [&] { return o.gradient(); }, multiplier, rows);
+}
+
+void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& l,
+                       double multiplier, TebRows& rows) {
+  const TebParams& teb = *c.teb;
+  if (l.obstacle < static_cast<int>(obstacles.circles.size())) {
+    add_circle_obstacle_edge(c,
+                             predicted_circle(obstacles.circles[static_cast<std::size_t>(l.obstacle)], l.t, l.dynamic,
+                                              teb.dynamic_obstacle_uncertainty_growth,
+                                              teb.dynamic_obstacle_uncertainty_max),
+                             l, multiplier, rows);
+    return;
+  }
+  const PointDistance pd = flat_obstacle_distance(obstacles, l.obstacle,
+                                                  c.band->poses[static_cast<std::size_t>(l.pose)].position(), l.t,
+                                                  l.dynamic);
+  obstacle_rows(c, l, pd.distance, [&] { return pd.gradient; }, multiplier, rows);
 }
 
 void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows) {

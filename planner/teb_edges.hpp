@@ -43,7 +43,9 @@ struct TebRows {
   std::vector<double>* r_out = nullptr;
   std::vector<std::vector<double>>* j_out = nullptr;
 
-  /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed).
+  /// Most Jacobian entries of one row (EdgeAcceleration: three poses and two dT).
+  static constexpr int kMaxRowEntries = 11;
+  /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed), n <= kMaxRowEntries.
   void row(TebTermCategory category, double r, const int* idx, const double* J, int n);
   /// The same with J = make_jacobian() (a std::array of N entries), called only when the
   /// normal equations or the dense rows are wanted: a cost-only pass skips the derivatives.
@@ -53,6 +55,7 @@ struct TebRows {
       add_cost(category, r);
       return;
     }
+    static_assert(N <= kMaxRowEntries);
     const std::array<double, N> J = make_jacobian();
     row(category, r, idx, J.data(), static_cast<int>(N));
   }
@@ -109,10 +112,21 @@ struct TebObstacleLink {
   double min_dist;  ///< [m] clearance asked for (min_obstacle_dist or the passage's)
 };
 
+/// A circle obstacle at a link's time: centre and radius (dynamic ones moved and grown).
+struct PredictedCircle {
+  Vec2 center;
+  double radius;
+};
+/// Dynamic: centre + velocity t, radius + min(growth t, max_growth); static: as it is.
+PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth, double max_growth);
+
 /// EdgeInflatedObstacle / EdgeDynamicObstacle: min distance (+eps) with the weight times
 /// `multiplier`, inflation with the base weight.
 void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& link,
                        double multiplier, TebRows& rows);
+/// add_obstacle_edge for a circle link whose circle is already predicted to the link's time.
+void add_circle_obstacle_edge(const TebEdgeContext& c, const PredictedCircle& circle, const TebObstacleLink& link,
+                              double multiplier, TebRows& rows);
 /// EdgeViaPoint: r = sqrt(w) (p_pose - point), two rows.
 void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows);
 

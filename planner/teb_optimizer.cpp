@@ -150,6 +150,17 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
       }
     }
   }
+  // The circles of the links at their times, once per association (add_terms reuses them).
+  link_circles_.clear();
+  if (problem.obstacles) {
+    const std::vector<CircleObstacle>& circles = problem.obstacles->circles;
+    for (const TebObstacleLink& l : links_)
+      link_circles_.push_back(l.obstacle < static_cast<int>(circles.size())
+                                  ? predicted_circle(circles[static_cast<std::size_t>(l.obstacle)], l.t, l.dynamic,
+                                                     teb_.dynamic_obstacle_uncertainty_growth,
+                                                     teb_.dynamic_obstacle_uncertainty_max)
+                                  : PredictedCircle{});
+  }
   // Via-points: each to the closest pose at or after the previous one's (teb AddEdgesViaPoints).
   int from = 1;
   for (const Vec2& via : problem.via_points) {
@@ -178,8 +189,16 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
   for (int j = 0; j + 2 < n; ++j) add_acceleration_edge(c, j, rows);
   add_acceleration_end_edge(c, 0, problem.start_v, problem.start_omega, 1.0, rows);
   add_acceleration_end_edge(c, n - 2, 0.0, 0.0, -1.0, rows);
-  if (problem.obstacles)
-    for (const TebObstacleLink& l : links_) add_obstacle_edge(c, *problem.obstacles, l, multiplier, rows);
+  if (problem.obstacles) {
+    const int circles = static_cast<int>(problem.obstacles->circles.size());
+    for (std::size_t k = 0; k < links_.size(); ++k) {
+      const TebObstacleLink& l = links_[k];
+      if (l.obstacle < circles)
+        add_circle_obstacle_edge(c, link_circles_[k], l, multiplier, rows);
+      else
+        add_obstacle_edge(c, *problem.obstacles, l, multiplier, rows);
+    }
+  }
   for (const ViaLink& v : vias_) add_via_point_edge(c, v.pose, v.point, rows);
 }
 

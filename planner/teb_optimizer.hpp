@@ -59,6 +59,7 @@ class TebOptimizer {
   TebParams teb_;
   RobotLimits robot_;
   std::vector<TebObstacleLink> links_;
+  std::vector<PredictedCircle> link_circles_;  ///< per link: its circle at the link's time (circle links only)
   std::vector<ViaLink> vias_;
   std::vector<int> near_;        ///< scratch of build_links: flat obstacle indices, ascending
   std::vector<double> times_;    ///< scratch of build_links: pose times
