@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cassert>
 #include <cmath>
 #include <cstring>
 
@@ -75,15 +76,15 @@ void TebRows::row(TebTermCategory category, double r, const int* idx, const doub
   int m = 0;
   for (int a = 0; a < n; ++a) {
     if (idx[a] < 0 || J[a] == 0.0) continue;
+    assert(m == 0 || idx[a] > vars[m - 1]);
     vars[m] = idx[a];
     d[m++] = J[a];
   }
-  for (int a = 0; a < m; ++a) {
+  for (int a = 0; a < m; ++a) {  // idx ascending: the upper triangle is b >= a
     const int ia = vars[a];
     gradient[ia] += d[a] * r;
     double* h = hessian + ia * kStride - ia;  // h[ib] = H(ia, ib)
-    for (int b = 0; b < m; ++b)
-      if (vars[b] >= ia) h[vars[b]] += d[a] * d[b];
+    for (int b = a; b < m; ++b) h[vars[b]] += d[a] * d[b];
   }
 }
 

@@ -45,7 +45,8 @@ struct TebRows {
 
   /// Most Jacobian entries of one row (EdgeAcceleration: three poses and two dT).
   static constexpr int kMaxRowEntries = 11;
-  /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed), n <= kMaxRowEntries.
+  /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed; the free
+  /// ones ascending, as every edge lists them), n <= kMaxRowEntries.
   void row(TebTermCategory category, double r, const int* idx, const double* J, int n);
   /// The same with J = make_jacobian() (a std::array of N entries), called only when the
   /// normal equations or the dense rows are wanted: a cost-only pass skips the derivatives.

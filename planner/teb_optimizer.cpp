@@ -211,10 +211,13 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   const int w = W > 0 ? W : w_runtime;
   double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
   const double d = row[0];
+#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) row[k] /= d;
+#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
     double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
     const double rk = row[k];
+#pragma GCC unroll 10
     for (int l = k; l <= w; ++l) target[l] -= rk * row[l];
   }
 }
