@@ -113,9 +113,10 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
           // EdgeDynamicObstacle: every pose against every dynamic obstacle at t_i
           // (skipped only when far beyond any penalty's reach).
           const double t = times[static_cast<std::size_t>(i)];
-          const double d = flat_obstacle_distance(o, k, p, t, true, teb_.dynamic_obstacle_uncertainty_growth,
-                                                      teb_.dynamic_obstacle_uncertainty_max).distance -
-                           robot_.radius;
+          const PredictedCircle c = predicted_circle(o.circles[static_cast<std::size_t>(k)], t, true,
+                                                     teb_.dynamic_obstacle_uncertainty_growth,
+                                                     teb_.dynamic_obstacle_uncertainty_max);
+          const double d = offset_distance(p - c.center, c.radius).distance() - robot_.radius;
           if (d < std::max(cutoff_d, teb_.dynamic_obstacle_inflation_dist) + 1.0)
             links_.push_back({i, k, t, true, min_d});
           continue;

@@ -211,15 +211,21 @@ std::vector<TebPlanner::HomotopyPoint> TebPlanner::homotopy_points(const std::ve
     ranked.push_back({sp, {point, radius}});
   };
   const double total = s.empty() ? 0.0 : s.back();
+  // The robot driving the path at max_v, sampled every 0.1 s (the same for every mover).
+  struct Sample { double t; Vec2 robot; };
+  std::vector<Sample> drive;
   for (const CircleObstacle& c : obstacles.circles) {
     Vec2 at = c.center;
     if (c.dynamic && teb.include_dynamic_obstacles && c.velocity.squaredNorm() > 0.0) {
-      // Where the robot, driving the path at max_v, comes closest to the moving obstacle.
+      if (drive.empty()) {
+        const double horizon = total / params_.robot.max_v + 1.0;
+        for (double t = 0.0; t <= horizon; t += 0.1) drive.push_back({t, point_at(path, s, params_.robot.max_v * t)});
+      }
+      // Where the robot comes closest to the moving obstacle.
       double best = std::numeric_limits<double>::infinity();
-      const double horizon = total / params_.robot.max_v + 1.0;
-      for (double t = 0.0; t <= horizon; t += 0.1) {
-        const Vec2 o = c.center + c.velocity * t;
-        const double d = (point_at(path, s, params_.robot.max_v * t) - o).norm();
+      for (const Sample& sample : drive) {
+        const Vec2 o = c.center + c.velocity * sample.t;
+        const double d = (sample.robot - o).norm();
         if (d < best) { best = d; at = o; }
       }
     }
