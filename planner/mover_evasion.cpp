@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "planner/distance.hpp"
-#include "core/angle.hpp"
 
 namespace sidestep::planner {
 
@@ -28,24 +26,82 @@ std::optional<MoverThreat> approaching_mover(const RobotState& state, const Obst
   return best;
 }
 
-VelocityCommand evasive_command(const RobotState& state, const MoverThreat& threat, const ObstacleSet& obstacles,
-                                const RobotLimits& robot, const TebParams& teb) {
-  const double away = std::atan2(threat.away.y(), threat.away.x());
-  // Forward while the heading is within ~100 deg of away (cos > -0.2); backwards once the rear
-  // is within 60 deg of away (cos < -0.5: backing off then leaves the corridor mostly sideways);
-  // in between, turn on the spot toward away.
-  const double c = std::cos(wrap_angle(away - state.theta));
-  const bool backwards = c < -0.5;
-  const double error = wrap_angle(away - state.theta - (backwards ? std::numbers::pi : 0.0));
-  VelocityCommand cmd;
-  cmd.omega = std::clamp(2.0 * error, -robot.max_omega, robot.max_omega);
-  const double speed = backwards ? -robot.max_v_backwards : (c > -0.2 ? robot.max_v : 0.0);
-  cmd.v = speed * std::cos(0.5 * error);
-  const double t = teb.mover_evasion_lookahead;
-  const double mid_heading = state.theta + 0.5 * error;
-  const Vec2 ahead = state.position + t * cmd.v * Vec2(std::cos(mid_heading), std::sin(mid_heading));
-  if (min_clearance(ahead, robot.radius, obstacles, t, true) < 0.0) cmd.v = 0.0;
-  return cmd;
+namespace {
+
+/// Footprint clearance of `p` to the dynamic circles only, predicted to time t. [m]
+double mover_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obstacles, double t) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const CircleObstacle& c : obstacles.circles)
+    if (c.dynamic) best = std::min(best, (p - (c.center + c.velocity * t)).norm() - c.radius - robot_radius);
+  return best;
+}
+
+double rollout_step(const TebParams& teb) { return std::max(teb.control_period, 0.1); }
+
+/// a better than b: later contact (by more than half a step), then more capped clearance.
+bool better(const RolloutScore& a, const RolloutScore& b, double step) {
+  if (std::abs(a.first_contact_s - b.first_contact_s) > 0.5 * step) return a.first_contact_s > b.first_contact_s;
+  return a.capped_clearance > b.capped_clearance + 1e-9;
+}
+
+bool same(const RolloutScore& a, const RolloutScore& b, double step) { return !better(a, b, step) && !better(b, a, step); }
+
+}  // namespace
+
+bool trajectory_meets_mover(const std::vector<TimedPose>& trajectory, const ObstacleSet& obstacles,
+                            const RobotLimits& robot, const TebParams& teb) {
+  for (const TimedPose& pose : trajectory) {
+    if (pose.t > teb.mover_evasion_horizon) break;
+    if (mover_clearance(pose.position, robot.radius, obstacles, pose.t) < 0.0) return true;
+  }
+  return false;
+}
+
+RolloutScore score_rollout(const RobotState& state, const VelocityCommand& target, const ObstacleSet& obstacles,
+                           const RobotLimits& robot, const TebParams& teb) {
+  const double step = rollout_step(teb);
+  const double dv = robot.acc_v * step, dw = robot.acc_omega * step;
+  const int steps = std::max(1, static_cast<int>(std::ceil(teb.mover_evasion_horizon / step - 1e-9)));
+  Vec2 p = state.position;
+  double theta = state.theta, v = state.v, omega = state.omega;
+  RolloutScore score{steps * step, 0.0};
+  for (int k = 1; k <= steps; ++k) {
+    v = std::clamp(target.v, v - dv, v + dv);
+    omega = std::clamp(target.omega, omega - dw, omega + dw);
+    const double mid = theta + 0.5 * omega * step;  // midpoint heading of the arc
+    p += v * step * Vec2(std::cos(mid), std::sin(mid));
+    theta += omega * step;
+    const double clearance = min_clearance(p, robot.radius, obstacles, k * step, true);
+    if (clearance < 0.0 && score.first_contact_s == steps * step) score.first_contact_s = (k - 1) * step;
+    score.capped_clearance += std::min(clearance, teb.min_obstacle_dist) * step;
+  }
+  return score;
+}
+
+VelocityCommand escape_command(const RobotState& state, const std::optional<MoverThreat>& threat,
+                               const VelocityCommand& preferred, const ObstacleSet& obstacles,
+                               const RobotLimits& robot, const TebParams& teb) {
+  std::vector<VelocityCommand> fan{preferred};
+  for (int i = 0; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) fan.push_back({0.25 * i * robot.max_v, 0.25 * j * robot.max_omega});
+  const bool rear_away =
+      threat && Vec2(std::cos(state.theta), std::sin(state.theta)).dot(threat->away) < -0.5;
+  if (rear_away)
+    for (int j = -4; j <= 4; ++j) fan.push_back({-robot.max_v_backwards, 0.25 * j * robot.max_omega});
+  const double step = rollout_step(teb);
+  const auto distance = [&](const VelocityCommand& c) {
+    return std::abs(c.v - preferred.v) / robot.max_v + std::abs(c.omega - preferred.omega) / robot.max_omega;
+  };
+  VelocityCommand best = fan.front();
+  RolloutScore best_score = score_rollout(state, best, obstacles, robot, teb);
+  for (std::size_t i = 1; i < fan.size(); ++i) {
+    const RolloutScore s = score_rollout(state, fan[i], obstacles, robot, teb);
+    if (better(s, best_score, step) || (same(s, best_score, step) && distance(fan[i]) < distance(best))) {
+      best = fan[i];
+      best_score = s;
+    }
+  }
+  return best;
 }
 
 }  // namespace sidestep::planner

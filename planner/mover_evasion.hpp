@@ -1,11 +1,11 @@
 #pragma once
-/// Evasion from an approaching mover (ours, issue 12): when a dynamic circle is coming at the
-/// robot and the robot stands in the corridor it sweeps, backing off (slower than any mover:
-/// max_v_backwards) along its line or stopping only shortens the time left to step aside. The
-/// TEB's command is then replaced by an arc out of that corridor, toward the side of the
-/// mover's line the robot is already on; where that arc is blocked, the robot stops and turns.
-/// Eigen and value types only.
+/// Evasion from an approaching mover (ours, issue 12): a safety filter on the TEB's command.
+/// When a dynamic circle is coming at the robot, or the TEB's own trajectory runs into a
+/// mover's constant-velocity prediction, the command is replaced by the best of a fan of
+/// acceleration-limited (v, omega) rollouts: the one that collides latest, then keeps the most
+/// clearance, then is closest to the TEB's command. Eigen and value types only.
 #include <optional>
+#include <vector>
 
 #include "planner/params.hpp"
 #include "planner/types.hpp"
@@ -24,13 +24,29 @@ struct MoverThreat {
 std::optional<MoverThreat> approaching_mover(const RobotState& state, const ObstacleSet& obstacles,
                                              const RobotLimits& robot, const TebParams& teb);
 
-/// The arc out of the threat's corridor: forward while the heading is within ~100 deg of
-/// threat.away (cos > -0.2), backwards once the rear is within 60 deg of it (cos < -0.5), else
-/// on the spot; the driving direction turns toward away at up to max_omega (proportional, gain
-/// 2 /s), at max_v (max_v_backwards) x cos(its error / 2). Never toward the mover's line.
-/// v = 0 (blocked) when an obstacle, movers predicted, would be within the footprint
-/// teb.mover_evasion_lookahead seconds ahead.
-VelocityCommand evasive_command(const RobotState& state, const MoverThreat& threat, const ObstacleSet& obstacles,
-                                const RobotLimits& robot, const TebParams& teb);
+/// True when a pose of `trajectory` up to teb.mover_evasion_horizon overlaps a dynamic
+/// circle predicted to that pose's time (footprint clearance < 0).
+bool trajectory_meets_mover(const std::vector<TimedPose>& trajectory, const ObstacleSet& obstacles,
+                            const RobotLimits& robot, const TebParams& teb);
+
+/// How one held command fares over the horizon.
+struct RolloutScore {
+  double first_contact_s = 0.0;  ///< [s] first step whose footprint clearance is < 0; the horizon if none
+  double capped_clearance = 0.0;  ///< [m s] sum over steps of min(clearance, min_obstacle_dist) x step
+};
+
+/// Rolls out `target` from `state` for teb.mover_evasion_horizon in control_period steps (at
+/// least 0.1 s): each step moves (v, omega) toward target by at most acc x step, then
+/// integrates the unicycle; clearance to every obstacle, dynamic circles predicted.
+RolloutScore score_rollout(const RobotState& state, const VelocityCommand& target, const ObstacleSet& obstacles,
+                           const RobotLimits& robot, const TebParams& teb);
+
+/// The best held command of a fan: v in {0, 1/4, ..., 1} x max_v (and -max_v_backwards when
+/// the rear faces threat.away within 60 deg), omega in 9 steps over [-max_omega, max_omega],
+/// plus `preferred`. Best: the latest first contact, then the larger capped clearance, then the
+/// nearest to `preferred` (|dv| / max_v + |domega| / max_omega).
+VelocityCommand escape_command(const RobotState& state, const std::optional<MoverThreat>& threat,
+                               const VelocityCommand& preferred, const ObstacleSet& obstacles,
+                               const RobotLimits& robot, const TebParams& teb);
 
 }  // namespace sidestep::planner

@@ -179,6 +179,8 @@ struct TebParams {
   int homotopy_max_obstacles = 3;    ///< [1] nearest such obstacles considered for new classes
   // --- feasibility and goal ---
   int feasibility_check_no_poses = 5;  ///< [1] upstream 5
+  int control_look_ahead_poses = 1;    ///< [1] upstream 1: the command is the band's motion from pose 0 to this
+                                       ///< pose (cut where the summed time reaches dt_ref x it)
   bool reject_obstacle_crossing_bands = true;  ///< a candidate whose pose-to-pose edges cross a segment
                                                ///< obstacle (tracker wall line) is dropped, and such a crossing
                                                ///< in the first feasibility_check_no_poses edges is infeasible;
@@ -187,6 +189,11 @@ struct TebParams {
                                                ///< polygons too it regressed the baseline (headon 41 -> 35 of 90,
                                                ///< zshape3 20 -> 17 of 20: hulls of people and of boxes on the
                                                ///< global path block every band). false = upstream
+  bool costmap_feasibility_check = false;  ///< teb_local_planner_ros isTrajectoryFeasible: the plan's poses
+                                           ///< 1..feasibility_check_no_poses against the rolling local costmap
+                                           ///< (planner.costmap) for every stack; infeasible = stop and reset
+                                           ///< the band. Upstream always on; false = sidestep's TEB as before
+                                           ///< (results/ablations/planner.teb.costmap_feasibility_check.md)
   bool reject_static_map_crossing_bands = true;  ///< ours: with a static map given (TebPlanner::set_static_map,
                                                 ///< the known map; in ROS the local costmap's static layer, which
                                                 ///< upstream TEB always sees), candidates whose edges come within
@@ -202,15 +209,13 @@ struct TebParams {
                                     ///< velocity smoother does this on the robot); <= 0 disables
   double recovery_omega_fraction = 0.5;  ///< [1] recovery rotates in place at this x max_omega (move_base
                                          ///< rotate recovery); own choice
-  bool mover_evasion = true;  ///< ours (planner/mover_evasion.hpp): while a dynamic circle is coming at the
-                              ///< robot standing in its corridor, a band that stops, backs off or brakes
-                              ///< at more than half acc_v, and a recovery, are replaced by a forward arc out of the corridor (held until the
-                              ///< threat is gone). Head-on, lidar 3 m, 0.8 m/s: the band waited and backed off
-                              ///< at -0.2 m/s until the mover reached it. false = the TEB's command as is
-  double mover_evasion_horizon = 2.5;  ///< [s] ours: movers whose closest approach is later are no threat yet
-                                       ///< (1.5 m/s closing speed x 2.5 s = 3.75 m, beyond a 3 m lidar)
-  double mover_evasion_lookahead = 0.5;  ///< [s] ours: the evasive arc stops when a static obstacle is within
-                                         ///< the footprint this far ahead at the commanded speed
+  bool mover_evasion = true;  ///< ours (planner/mover_evasion.hpp): a safety filter on the TEB's command; while
+                              ///< a dynamic circle comes at the robot (and the command waits or brakes), or the
+                              ///< plan runs into a mover's prediction, the command becomes the best of a fan of
+                              ///< held (v, omega) rollouts (latest contact, most clearance, nearest the TEB's).
+                              ///< false = the TEB's command as is (docs/robustness.md, "Mover evasion")
+  double mover_evasion_horizon = 2.5;  ///< [s] ours: movers whose closest approach is later are no threat yet,
+                                       ///< and the rollouts' length (1.5 m/s closing x 2.5 s = 3.75 m > a 3 m lidar)
 
   template <class A>
   void serialize(A& a) {
@@ -278,18 +283,19 @@ struct TebParams {
     a.field("homotopy_max_obstacles", homotopy_max_obstacles, "1", "[0, inf)",
             "ours: nearest such obstacles considered");
     a.field("feasibility_check_no_poses", feasibility_check_no_poses, "1", "[0, inf)", "teb, upstream 5");
+    a.field("control_look_ahead_poses", control_look_ahead_poses, "1", "[1, 1000]", "teb, upstream 1");
     a.field("reject_obstacle_crossing_bands", reject_obstacle_crossing_bands, "", "",
             "ours: drop bands whose edges cross a tracker segment");
+    a.field("costmap_feasibility_check", costmap_feasibility_check, "", "",
+            "teb_local_planner_ros isTrajectoryFeasible vs the local costmap; upstream always on");
     a.field("reject_static_map_crossing_bands", reject_static_map_crossing_bands, "", "",
             "ours: drop bands whose edges enter the known map");
     a.field("xy_goal_tolerance", xy_goal_tolerance, "m", "[0, inf)", "teb, upstream 0.2");
     a.field("recovery_omega_fraction", recovery_omega_fraction, "1", "[0, 1]",
             "ours: recovery rotates at this x max_omega (move_base)");
-    a.field("mover_evasion", mover_evasion, "", "", "ours: step out of an approaching mover's corridor");
+    a.field("mover_evasion", mover_evasion, "", "", "ours: a safety filter of held-command rollouts while a mover threatens");
     a.field("mover_evasion_horizon", mover_evasion_horizon, "s", "[0, inf)",
-            "ours: movers reaching the robot later are no threat yet");
-    a.field("mover_evasion_lookahead", mover_evasion_lookahead, "s", "[0, inf)",
-            "ours: the evasive arc stops short of static obstacles");
+            "ours: movers reaching the robot later are no threat yet; rollout length");
   }
 };
 

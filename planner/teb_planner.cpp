@@ -298,9 +298,21 @@ bool TebPlanner::feasible(const Band& band, const ObstacleSet& obstacles) const 
 }
 
 VelocityCommand TebPlanner::command_from(const Band& band) const {
+  // Upstream getVelocityCommand: pose 0 to pose k, k = control_look_ahead_poses, cut where the
+  // summed time reaches dt_ref x k.
+  const TebParams& teb = params_.teb;
+  std::size_t k = static_cast<std::size_t>(std::clamp<long>(teb.control_look_ahead_poses, 1, static_cast<long>(band.size()) - 1));
+  double sum = 0.0;
+  for (std::size_t i = 0; i < k; ++i) {
+    sum += band.dts[i];
+    if (sum >= teb.dt_ref * static_cast<double>(k)) {
+      k = i + 1;
+      break;
+    }
+  }
   const BandPose& a = band.poses[0];
-  const BandPose& b = band.poses[1];
-  const double dt = std::max(band.dts[0], 1e-3);
+  const BandPose& b = band.poses[k];
+  const double dt = std::max(sum, 1e-3);
   const double dx = b.x - a.x, dy = b.y - a.y;
   const double sign = (dx * std::cos(a.theta) + dy * std::sin(a.theta)) >= 0.0 ? 1.0 : -1.0;
   VelocityCommand cmd;
@@ -591,28 +603,23 @@ LocalPlan TebPlanner::plan(const RobotState& state, const std::vector<Vec2>& glo
 
 void TebPlanner::evade_movers(const RobotState& state, const ObstacleSet& obstacles, LocalPlan& out) {
   const TebParams& teb = params_.teb;
-  const std::optional<MoverThreat> threat =
-      teb.mover_evasion && teb.include_dynamic_obstacles ? approaching_mover(state, obstacles, params_.robot, teb)
-                                                         : std::nullopt;
+  if (!teb.mover_evasion || !teb.include_dynamic_obstacles) return;
+  const std::optional<MoverThreat> threat = approaching_mover(state, obstacles, params_.robot, teb);
   // Waiting for the mover in its corridor: a command that stops, backs off, or brakes at more
-  // than half the deceleration limit.
+  // than half the deceleration limit; or a plan that runs into a mover's prediction.
   const double brake = 0.5 * params_.robot.acc_v * teb.control_period;
   const bool waits = out.command.v <= 0.0 || out.command.v < state.v - brake;
-  evading_ = threat && (evading_ || out.status == PlanStatus::recovering || waits);
+  const bool plan_meets_mover = trajectory_meets_mover(out.trajectory, obstacles, params_.robot, teb);
+  evading_ = plan_meets_mover || (threat && (evading_ || out.status == PlanStatus::recovering || waits));
   if (!evading_) return;
-  const VelocityCommand arc = evasive_command(state, *threat, obstacles, params_.robot, teb);
-  out.command = arc;
+  const VelocityCommand escape = escape_command(state, threat, out.command, obstacles, params_.robot, teb);
+  out.command = escape;
   if (teb.control_period > 0.0) {  // the same acceleration saturation as step 6
     const double dv = params_.robot.acc_v * teb.control_period, dw = params_.robot.acc_omega * teb.control_period;
-    out.command.v = std::clamp(arc.v, state.v - dv, state.v + dv);
-    out.command.omega = std::clamp(arc.omega, state.omega - dw, state.omega + dw);
+    out.command.v = std::clamp(escape.v, state.v - dv, state.v + dv);
+    out.command.omega = std::clamp(escape.omega, state.omega - dw, state.omega + dw);
   }
-  // Never toward the mover's line: a command (still braking from the other direction) whose
-  // motion has a component toward the corridor's centre line stops instead.
-  const Vec2 heading(std::cos(state.theta), std::sin(state.theta));
-  if ((out.command.v * arc.v < 0.0 || arc.v == 0.0) && out.command.v * heading.dot(threat->away) < 0.0)
-    out.command.v = 0.0;
-  if (arc.v != 0.0) out.status = PlanStatus::ok;
+  if (escape.v != 0.0) out.status = PlanStatus::ok;
 }
 
 }  // namespace sidestep::planner

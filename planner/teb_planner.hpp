@@ -91,8 +91,9 @@ class TebPlanner {
   VelocityCommand saturated_command(const Band& band, const RobotState& state) const;
   LocalPlan stop_at_goal(const RobotState& state);
   LocalPlan recover(const RobotState& state, const Vec2& goal);
-  /// Step 7: replaces `out`'s command by the evasive arc when a mover threatens and the
-  /// command stops, backs off or brakes hard (or evasion is already under way).
+  /// Step 7: replaces `out`'s command by the best escape rollout when the plan runs into a
+  /// mover's prediction, or a mover threatens and the command stops, backs off or brakes hard
+  /// (or evasion is already under way).
   void evade_movers(const RobotState& state, const ObstacleSet& obstacles, LocalPlan& out);
   TebProblem problem_for(const std::vector<Vec2>& local, const RobotState& state, const ObstacleSet& obstacles) const;
 

@@ -29,6 +29,7 @@ class LatencyCompensatedPlanner : public LocalPlanner {
   LatencyCompensatedPlanner(std::unique_ptr<LocalPlanner> inner, KnownDelays delays, const StackContext& ctx);
   planner::LocalPlan plan(const planner::RobotState& state, const std::vector<planner::Vec2>& global_path,
                           const planner::ObstacleSet& obstacles) override;
+  void clear() override { inner_->clear(); }
 
  private:
   std::unique_ptr<LocalPlanner> inner_;

@@ -42,6 +42,8 @@ class LocalPlanner {
   virtual planner::LocalPlan plan(const planner::RobotState& state,
                                   const std::vector<planner::Vec2>& global_path,
                                   const planner::ObstacleSet& obstacles) = 0;
+  /// Forgets any plan kept between cycles (upstream TEB's clearPlanner after an infeasible plan).
+  virtual void clear() {}
 };
 
 struct Stack {

@@ -34,6 +34,7 @@ class TebLocalPlanner final : public LocalPlanner {
   TebLocalPlanner(const planner::PlannerParams& params, const StackContext& ctx);
   planner::LocalPlan plan(const planner::RobotState& state, const std::vector<planner::Vec2>& global_path,
                           const planner::ObstacleSet& obstacles) override;
+  void clear() override { teb_.reset(); }
 
  private:
   planner::TebPlanner teb_;

@@ -12,6 +12,7 @@
 #include <optional>
 #include <random>
 
+#include "bench/trial/costmap_guard.hpp"
 #include "bench/trial/global_path.hpp"
 #include "bench/trial/latency_compensation.hpp"
 #include "bench/trial/stack_baseline.hpp"
@@ -136,6 +137,7 @@ class TrialLoop {
         score_tracks_(stack_.perception && stack_.perception->tracks_obstacles()),
         observing_(static_cast<bool>(request.observer)) {
     if (observing_) map_view_ = make_map_view(world_);
+    if (ctx_.planner.teb.costmap_feasibility_check) feasibility_guard_.emplace(ctx_);
   }
 
   TrialResult run() {
@@ -235,7 +237,8 @@ class TrialLoop {
     const std::vector<Vec2>& global_path =
         global_planner_.path(c.control_tick, state.position, scenario_.goals.points[goal_index_]);
     const Clock::time_point t0 = Clock::now();
-    const planner::LocalPlan plan = stack_.local_planner->plan(state, global_path, obstacles);
+    planner::LocalPlan plan = stack_.local_planner->plan(state, global_path, obstacles);
+    if (feasibility_guard_ && !feasibility_guard_->check(state, plan)) stack_.local_planner->clear();
     planning_us_.push_back(micros_since(t0));
     act(plan.command);
     motion_.add_command(plan.command);
@@ -248,6 +251,7 @@ class TrialLoop {
       scan_end_points(scan, ctx_.planner.global.raytrace_range, layer_hits_, layer_no_returns_);
       global_planner_.observe(Vec2(scan.sensor_pose.x, scan.sensor_pose.y), layer_hits_);
     }
+    if (feasibility_guard_) feasibility_guard_->observe(scan);
     if (!stack_.perception) return {};
     const Clock::time_point t0 = Clock::now();
     planner::ObstacleSet obstacles = stack_.perception->perceive(scan);
@@ -334,6 +338,7 @@ class TrialLoop {
   TrialMotScorer mot_;
   std::vector<double> perception_us_, planning_us_;
   std::vector<Vec2> layer_hits_, layer_no_returns_;
+  std::optional<CostmapFeasibilityGuard> feasibility_guard_;  ///< planner.teb.costmap_feasibility_check
   std::vector<Vec2> trail_;            // [m] robot positions at each control tick (observing only)
   Scan spare_scan_;                    // a delivered scan's buffer, reused by the next capture
   sim::DelayLine<Capture> scans_;      // to the stack

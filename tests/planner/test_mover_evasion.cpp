@@ -85,22 +85,58 @@ TEST_CASE("mover_evasion approaching_mover finds a mover whose corridor holds th
   CHECK_FALSE(approaching_mover(robot, o, p.robot, p.teb));
 }
 
-TEST_CASE("mover_evasion evasive_command turns away forward and stops short of a wall") {
+TEST_CASE("mover_evasion score_rollout counts the first contact and the capped clearance") {
+  PlannerParams p;  // horizon 2.5 s, steps of 0.1 s (control_period), min_obstacle_dist 0.25
+  RobotState robot;  // at rest at the origin, heading +x
+  // A static post at (1, 0), radius 0.3: driving at 0.7 m/s (reached after 0.7 s at acc 1) the
+  // footprint (0.177) touches the post at x = 1 - 0.3 - 0.177 = 0.523 m: after 0.1 + 0.2 + ... at
+  // steps 1..: x = 0.01, 0.03, 0.06, 0.10, 0.15, 0.21, 0.28, 0.35, 0.42, 0.49, 0.56 -> step 11
+  // (t = 1.1 s) is the first with clearance < 0: first contact 1.0 s (the last clear step).
+  ObstacleSet post;
+  post.circles.push_back(mover(Vec2(1.0, 0.0), Vec2::Zero(), 0.3));
+  post.circles[0].dynamic = false;
+  const RolloutScore drive = score_rollout(robot, {0.7, 0.0}, post, p.robot, p.teb);
+  CHECK(drive.first_contact_s == Approx(1.0));
+  // Standing still: never in contact; clearance 1 - 0.3 - 0.177 = 0.523 > 0.25 at every one of
+  // the 25 steps: capped sum 25 x 0.25 x 0.1 = 0.625.
+  const RolloutScore stand = score_rollout(robot, {0.0, 0.0}, post, p.robot, p.teb);
+  CHECK(stand.first_contact_s == Approx(2.5));
+  CHECK(stand.capped_clearance == Approx(0.625));
+}
+
+TEST_CASE("mover_evasion escape_command steps out of a mover's corridor, away from a wall") {
+  PlannerParams p;
+  RobotState robot;  // heading +x, at rest
+  robot.v = 0.0;
+  // A 0.3 m mover 2 m ahead on the robot's line coming at 1 m/s: standing, it arrives in about
+  // 1.5 s; the best held command turns and drives out of its corridor.
+  ObstacleSet o;
+  o.circles.push_back(mover(Vec2(2.0, 0.0), Vec2(-1.0, 0.0), 0.3));
+  const auto threat = approaching_mover(robot, o, p.robot, p.teb);
+  REQUIRE(threat);
+  const VelocityCommand free = escape_command(robot, threat, {0.0, 0.0}, o, p.robot, p.teb);
+  CHECK(free.v > 0.0);
+  CHECK(free.omega != 0.0);
+  CHECK(score_rollout(robot, free, o, p.robot, p.teb).first_contact_s == Approx(2.5));
+  // A wall along y = 0.5 on the left: the escape turns right (omega < 0).
+  o.segments.push_back({Vec2(-5.0, 0.5), Vec2(5.0, 0.5)});
+  const VelocityCommand walled = escape_command(robot, threat, {0.0, 0.0}, o, p.robot, p.teb);
+  CHECK(walled.omega < 0.0);
+  CHECK(score_rollout(robot, walled, o, p.robot, p.teb).first_contact_s == Approx(2.5));
+}
+
+TEST_CASE("mover_evasion trajectory_meets_mover checks poses against the mover at their time") {
   const PlannerParams p;
-  RobotState robot;  // heading +x
-  MoverThreat threat{Vec2(0.0, 1.0), 1.0};  // step out toward +y
-  // Heading error +pi/2: omega = min(2 * pi/2, max_omega = pi) = pi; v = 0.7 cos(pi/4) = 0.495.
-  VelocityCommand c = evasive_command(robot, threat, {}, p.robot, p.teb);
-  CHECK(c.omega == Approx(std::numbers::pi));
-  CHECK(c.v == Approx(0.7 * std::cos(std::numbers::pi / 4.0)));
-  // A wall 0.3 m ahead along the half-turned heading (pi/4): the point 0.5 s x 0.495 m/s = 0.247 m
-  // ahead is 0.3 - 0.247 = 0.05 m from it, inside the 0.177 m footprint: v = 0.
-  ObstacleSet wall;
-  const Vec2 d(std::cos(std::numbers::pi / 4.0), std::sin(std::numbers::pi / 4.0));
-  const Vec2 n(-d.y(), d.x());
-  wall.segments.push_back({0.3 * d - n, 0.3 * d + n});
-  c = evasive_command(robot, threat, wall, p.robot, p.teb);
-  CHECK(c.v == 0.0);
+  ObstacleSet o;
+  o.circles.push_back(mover(Vec2(3.0, 0.0), Vec2(-1.0, 0.0), 0.3));
+  // Standing at the origin for 2.5 s: at t = 2.5 the mover is at x = 0.5; 0.5 - 0.3 - 0.177 =
+  // 0.023 > 0: clear; at t = 2.6 (x = 0.4, clearance -0.077) but that is past the horizon.
+  std::vector<TimedPose> stand;
+  for (int k = 0; k <= 30; ++k) stand.push_back({Vec2::Zero(), 0.0, 0.1 * k});
+  CHECK_FALSE(trajectory_meets_mover(stand, o, p.robot, p.teb));
+  // Standing at x = 0.2: at t = 2.5 the gap is 0.3 - 0.3 - 0.177 < 0: it meets the mover.
+  for (auto& pose : stand) pose.position = Vec2(0.2, 0.0);
+  CHECK(trajectory_meets_mover(stand, o, p.robot, p.teb));
 }
 
 TEST_CASE("mover_evasion a band never commands reverse toward an approaching mover") {
