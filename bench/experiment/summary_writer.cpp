@@ -1,4 +1,5 @@
 #include "bench/experiment/summary_writer.hpp"
+#include "bench/experiment/method_comparison.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -202,6 +203,7 @@ void write_summary_md(const std::filesystem::path& path, const std::string& titl
   std::ostringstream md;
   md << "# " << title << "\n\n";
   for (const auto& [k, v] : header) md << "- " << k << ": " << v << "\n";
+  write_method_comparison(md, rows, "proposed", "baseline");
   std::vector<std::string> names;
   for (const auto& s : specs) names.push_back(s.name);
   for (const auto& r : rows)
