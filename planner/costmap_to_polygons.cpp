@@ -9,7 +9,9 @@ namespace sidestep::planner {
 
 namespace {
 
-/// Uniform buckets of side eps for neighbour queries (costmap_converter's neighbour grid).
+/// Uniform buckets of side eps for neighbour queries (costmap_converter's neighbour grid),
+/// stored flat: bucket b holds entries start_[b] .. start_[b + 1] - 1, by point index, each
+/// with its point's coordinates beside it (one pass over contiguous memory per bucket).
 class NeighbourGrid {
  public:
   NeighbourGrid(const std::vector<Vec2>& pts, double eps) : pts_(pts), eps_(eps) {
@@ -22,21 +24,34 @@ class NeighbourGrid {
     }
     nx_ = static_cast<int>((max.x() - min_.x()) / eps_) + 1;
     ny_ = static_cast<int>((max.y() - min_.y()) / eps_) + 1;
-    buckets_.resize(static_cast<std::size_t>(nx_) * ny_);
-    for (int i = 0; i < static_cast<int>(pts.size()); ++i) buckets_[bucket(pts[static_cast<std::size_t>(i)])].push_back(i);
+    // Counting sort by bucket: within a bucket the points stay in index order.
+    start_.assign(static_cast<std::size_t>(nx_) * ny_ + 1, 0);
+    std::vector<std::size_t> bucket_of(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) ++start_[(bucket_of[i] = bucket(pts[i])) + 1];
+    for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
+    std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
+    entries_.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) entries_[fill[bucket_of[i]]++] = {pts[i], static_cast<int>(i)};
   }
   void query(int i, std::vector<int>& out) const {
     out.clear();
     const Vec2& p = pts_[static_cast<std::size_t>(i)];
     const int bx = static_cast<int>((p.x() - min_.x()) / eps_), by = static_cast<int>((p.y() - min_.y()) / eps_);
     const double eps2 = eps_ * eps_;
-    for (int y = std::max(0, by - 1); y <= std::min(ny_ - 1, by + 1); ++y)
-      for (int x = std::max(0, bx - 1); x <= std::min(nx_ - 1, bx + 1); ++x)
-        for (int j : buckets_[static_cast<std::size_t>(y) * nx_ + x])
-          if (j != i && (pts_[static_cast<std::size_t>(j)] - p).squaredNorm() <= eps2) out.push_back(j);
+    for (int y = std::max(0, by - 1); y <= std::min(ny_ - 1, by + 1); ++y) {
+      const std::size_t row = static_cast<std::size_t>(y) * nx_;
+      const std::size_t first = start_[row + static_cast<std::size_t>(std::max(0, bx - 1))];
+      const std::size_t last = start_[row + static_cast<std::size_t>(std::min(nx_ - 1, bx + 1)) + 1];
+      for (std::size_t e = first; e < last; ++e)  // the row's three buckets are adjacent
+        if (entries_[e].index != i && (entries_[e].point - p).squaredNorm() <= eps2) out.push_back(entries_[e].index);
+    }
   }
 
  private:
+  struct Entry {
+    Vec2 point;
+    int index;
+  };
   std::size_t bucket(const Vec2& p) const {
     const int bx = static_cast<int>((p.x() - min_.x()) / eps_), by = static_cast<int>((p.y() - min_.y()) / eps_);
     return static_cast<std::size_t>(by) * nx_ + bx;
@@ -45,7 +60,8 @@ class NeighbourGrid {
   double eps_;
   Vec2 min_ = Vec2::Zero();
   int nx_ = 0, ny_ = 0;
-  std::vector<std::vector<int>> buckets_;
+  std::vector<std::size_t> start_;
+  std::vector<Entry> entries_;
 };
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {

@@ -50,13 +50,14 @@ PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
 
 double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obstacles, double t,
                      bool predict_dynamic) {
+  // The distances of distance_to_circle / distance_to_segment, without their gradients.
   double best = std::numeric_limits<double>::infinity();
   for (const CircleObstacle& c : obstacles.circles) {
     const Vec2 center = (predict_dynamic && c.dynamic) ? Vec2(c.center + c.velocity * t) : c.center;
-    best = std::min(best, distance_to_circle(p, center, c.radius).distance);
+    best = std::min(best, offset_distance(p - center, c.radius).distance());
   }
   for (const SegmentObstacle& s : obstacles.segments)
-    best = std::min(best, distance_to_segment(p, s.first_point, s.last_point).distance);
+    best = std::min(best, offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0).distance());
   for (const PolygonObstacle& poly : obstacles.polygons)
     best = std::min(best, distance_to_polygon(p, poly.vertices).distance);
   return best - robot_radius;
