@@ -7,6 +7,8 @@
 #   results/baseline/<study>/                         the baseline on the four Z-map studies
 #   results/ablations/<field>.md                      scripts/ablations.sh: each experiments-preset
 #                                                     field against its default (10 trials)
+#   results/options/<key>.md                          scripts/planner-options.sh: planner options on both
+#                                                     stacks (feasibility check, command look-ahead)
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
 #                                                     (experiments' tracker, both circles; the paper's)
 #   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
@@ -31,6 +33,7 @@ for study in zshape3 zshape6 forest person; do
 done
 
 bash scripts/ablations.sh build 10
+bash scripts/planner-options.sh build 20
 
 shared=../shared/data/real/leg-tracker/general_tracking_moving_1
 if [ -d "$shared" ]; then
