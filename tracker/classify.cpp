@@ -60,11 +60,17 @@ void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::
 
 RunClassification classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p) {
   RunClassification out;
+  classify_runs(blocks, p, out);
+  return out;
+}
+
+void classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p, RunClassification& out) {
+  out.segments.clear();
+  out.circle_runs.clear();
   for (const PointRun& r : blocks.runs) {
     if (r.size() == 0) continue;
     classify_recursive(blocks.points, r.begin, r.end - 1, r, p, out);
   }
-  return out;
 }
 
 Classification split_and_classify(const std::vector<Block>& blocks, const TrackerParams::Classification& p) {
@@ -108,36 +114,38 @@ Circle circle_chord_midpoint(std::span<const ScanPoint> points, const TrackerPar
 }
 
 Circle circle_least_squares(std::span<const ScanPoint> points, const TrackerParams::Classification& p) {
-  const Circle fallback = circle_chord_midpoint(points, p);
   const std::size_t n = points.size();
-  if (n < 3) return fallback;
+  if (n < 3) return circle_chord_midpoint(points, p);
   // Centre the points for conditioning: fit in coordinates relative to their mean.
   Vec2 mean = Vec2::Zero();
   for (const ScanPoint& q : points) mean += q.p;
   mean /= static_cast<double>(n);
   Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
   Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-  double nearest = std::numeric_limits<double>::infinity();
+  double nearest2 = std::numeric_limits<double>::infinity();  // squared: sqrt is monotonic, so sqrt(min) = min(sqrt)
   for (const ScanPoint& q : points) {
     const Vec2 d = q.p - mean;
     const Eigen::Vector3d row(d.x(), d.y(), 1.0);
     const double rhs = -(d.x() * d.x() + d.y() * d.y());
     ata += row * row.transpose();
     atb += row * rhs;
-    nearest = std::min(nearest, q.p.norm());
+    nearest2 = std::min(nearest2, q.p.squaredNorm());
   }
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
-  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || std::abs(ata.determinant()) < 1e-18) return fallback;
+  if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || std::abs(ata.determinant()) < 1e-18)
+    return circle_chord_midpoint(points, p);
   const Eigen::Vector3d def = ldlt.solve(atb);
   const Vec2 center = mean + Vec2(-0.5 * def(0), -0.5 * def(1));
   const double r2 = 0.25 * (def(0) * def(0) + def(1) * def(1)) - def(2);
-  if (!(r2 > 0.0) || !center.allFinite()) return fallback;
+  if (!(r2 > 0.0) || !center.allFinite()) return circle_chord_midpoint(points, p);
   const double r = std::sqrt(r2);
-  if (r > p.max_fit_radius || center.norm() < nearest) return fallback;
-  Circle c = fallback;
+  if (r > p.max_fit_radius || center.norm() < std::sqrt(nearest2)) return circle_chord_midpoint(points, p);
+  Circle c;  // the fallback's convexity and count, the fit's centre and radius
   c.center = center;
   c.true_radius = r;
   c.radius = r + p.safety_margin;
+  c.convex = is_convex(points, Vec2::Zero(), p.t_io);
+  c.num_points = static_cast<int>(n);
   return c;
 }
 

@@ -19,6 +19,17 @@ double reach(const FreeSpaceScan& scan, long i) {
   return r;
 }
 
+/// (cos a, sin a): the beam table's entry when a is a beam's angle (the table's own expression,
+/// hence the same value), else computed.
+Vec2 unit_vector(double a, const BeamTable& beams) {
+  const long beam = round_to_long((a - beams.angle_min) / beams.angle_increment);
+  if (beam >= 0 && beam < static_cast<long>(beams.cos.size())) {
+    const auto i = static_cast<std::size_t>(beam);
+    if (beams.angle_min + static_cast<double>(i) * beams.angle_increment == a) return Vec2(beams.cos[i], beams.sin[i]);
+  }
+  return Vec2(std::cos(a), std::sin(a));
+}
+
 }  // namespace
 
 bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance) {
@@ -48,7 +59,7 @@ bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, c
   return false;
 }
 
-SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan,
+SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan, const BeamTable& beams,
                              const std::vector<double>& unfiltered_ranges, double max_median_change) {
   // eq. (5)'s compensated points are interpolated and the median mixes scans from other poses,
   // so both may lie in free space: the sample is the scan's own returns at the block's beams.
@@ -70,7 +81,8 @@ SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan
     const double r = measured_range(q);
     if (!(r > 0.0)) continue;
     if (index++ != (take == 1 ? 0 : k * (n - 1) / (take - 1))) continue;
-    const Vec2 local(r * std::cos(q.angle), r * std::sin(q.angle));
+    const Vec2 u = unit_vector(q.angle, beams);
+    const Vec2 local(r * u.x(), r * u.y());
     s.p[k++] = Vec2(c * local.x() - sn * local.y() + scan.sensor_pose.x, sn * local.x() + c * local.y() + scan.sensor_pose.y);
   }
   s.n = static_cast<int>(take);
@@ -89,7 +101,10 @@ SurfacePoints combine_surfaces(const SurfacePoints& a, const SurfacePoints& b) {
 void FreeSpaceHistory::push(FreeSpaceScan scan, double max_age) {
   const double stamp = scan.stamp;
   scans_.push_back(std::move(scan));
-  while (!scans_.empty() && stamp - scans_.front().stamp > max_age + 1e-9) scans_.pop_front();
+  while (!scans_.empty() && stamp - scans_.front().stamp > max_age + 1e-9) {
+    spare_ = std::move(scans_.front());
+    scans_.pop_front();
+  }
 }
 
 std::vector<const FreeSpaceScan*> FreeSpaceHistory::window(double stamp, const TrackerParams::MotionEvidence& p) const {

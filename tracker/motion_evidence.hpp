@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "tracker/params.hpp"
+#include "tracker/preprocess.hpp"
 #include "core/scan.hpp"
 #include "tracker/types.hpp"
 
@@ -38,8 +39,9 @@ bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, c
 /// Up to SurfacePoints::kCapacity of a block's measured points, evenly spread with both ends
 /// included, moved to the world frame by scan.sensor_pose. Only points whose range before the
 /// median (`unfiltered_ranges`, range-filtered; 0 = invalid) is within `max_median_change` of
-/// the filtered one count: elsewhere the median mixed scans taken from other poses.
-SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan,
+/// the filtered one count: elsewhere the median mixed scans taken from other poses. `beams`
+/// (the scan's geometry) gives the cos/sin of a point at a beam angle.
+SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan, const BeamTable& beams,
                              const std::vector<double>& unfiltered_ranges, double max_median_change);
 
 /// The surface of two merged detections: their points taken in turn, up to capacity.
@@ -49,6 +51,8 @@ SurfacePoints combine_surfaces(const SurfacePoints& a, const SurfacePoints& b);
 class FreeSpaceHistory {
  public:
   void push(FreeSpaceScan scan, double max_age);
+  /// Storage for the next push: the scan push last dropped (its ranges' capacity reused), or empty.
+  FreeSpaceScan recycled() { return std::move(spare_); }
   /// Scans whose age relative to `stamp` lies in [min_age, max_age], at most `max_scans`,
   /// spread evenly over that window (oldest first).
   std::vector<const FreeSpaceScan*> window(double stamp, const TrackerParams::MotionEvidence& p) const;
@@ -57,6 +61,7 @@ class FreeSpaceHistory {
 
  private:
   std::deque<FreeSpaceScan> scans_;
+  FreeSpaceScan spare_;
 };
 
 /// Whether track `t`, matched to detection `c` at `stamp`, shows free-space violation:

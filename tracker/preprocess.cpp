@@ -4,21 +4,28 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 namespace sidestep::tracker {
 
 std::vector<double> range_filter(const Scan& scan) {
+  std::vector<double> out;
+  range_filter(scan, out);
+  return out;
+}
+
+void range_filter(const Scan& scan, std::vector<double>& out) {
   const std::size_t n = scan.ranges.size();
-  std::vector<double> out(n);
+  out.resize(n);
   const double* in = scan.ranges.data();
+  double* __restrict o = out.data();
+  const double lo = scan.range_min, hi = scan.range_max;
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    // 0 < r < inf rejects NaN, +-inf, 0 and negatives.
+    // 0 < r < inf rejects NaN, +-inf, 0 and negatives. Non-short-circuit & keeps it branch-free.
     const double r = in[i];
-    out[i] = r > 0.0 && r < inf && r >= scan.range_min && r <= scan.range_max ? r : 0.0;
+    const bool valid = (r > 0.0) & (r < inf) & (r >= lo) & (r <= hi);
+    o[i] = valid ? r : 0.0;
   }
-  return out;
 }
 
 namespace {
@@ -73,13 +80,20 @@ double median_of_valid(const std::array<double, 9>& entries) {
 
 std::vector<double> median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b,
                                   const std::vector<double>* row_c) {
+  std::vector<double> out, columns;
+  median_filter(row_a, row_b, row_c, out, columns);
+  return out;
+}
+
+void median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b, const std::vector<double>* row_c,
+                   std::vector<double>& out, std::vector<double>& columns) {
   const std::size_t n = row_b.size();
-  std::vector<double> out(n, 0.0);
+  out.resize(n);  // every entry written below
   const std::array<const std::vector<double>*, 3> rows{row_a, &row_b, row_c};
   const bool full = row_a != nullptr && row_c != nullptr && row_a->size() == n && row_c->size() == n;
   if (!full || n < 3) {
     for (std::size_t i = 0; i < n; ++i) out[i] = median_with_gaps(rows, i, n);
-    return out;
+    return;
   }
   const double* a = row_a->data();
   const double* b = row_b.data();
@@ -89,8 +103,8 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
   // median of the 9 (the classic 3x3 median decomposition). Computed for every beam in
   // branch-free passes; the edge beams and any window with an invalid entry then take the
   // general path.
-  const auto columns = std::make_unique_for_overwrite<double[]>(3 * n);  // every entry written below
-  double* __restrict lo = columns.get();
+  columns.resize(3 * n);  // every entry written below
+  double* __restrict lo = columns.data();
   double* __restrict mid = lo + n;
   double* __restrict hi = mid + n;
   for (std::size_t j = 0; j < n; ++j) {
@@ -119,7 +133,6 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
     done = std::max(done, j + 2);
   }
   out[n - 1] = median_with_gaps(rows, n - 1, n);
-  return out;
 }
 
 BeamTable make_beam_table(double angle_min, double angle_increment, std::size_t n) {

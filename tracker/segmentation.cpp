@@ -65,29 +65,39 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
 PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                               const TrackerParams::Segmentation& p) {
   PointRuns out;
+  find_segmented_runs(ranges, beams, angle_increment, p, out);
+  return out;
+}
+
+void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                         const TrackerParams::Segmentation& p, PointRuns& out) {
   const std::size_t n = std::min(ranges.size(), beams.cos.size());
-  out.points.reserve(n);
-  out.runs.reserve(64);  // a cluttered 751-beam scan has ~90 blocks; grows as needed
+  out.points.resize(n);  // at most one point per beam; cut to the points used at the end
+  out.runs.clear();
   const double cos_da = std::cos(angle_increment);
+  const double* r = ranges.data();
+  ScanPoint* points = out.points.data();
+  std::size_t used = 0;
   std::size_t i = 0;
   while (i < n) {
-    if (ranges[i] <= 0.0) {
+    if (r[i] <= 0.0) {
       ++i;
       continue;
     }
     // [i, end): a run of valid beams cut where eq. (3) exceeds k W, exactly as segment().
     std::size_t end = i + 1;
-    while (end < n && ranges[end] > 0.0 && !splits(ranges[end - 1], ranges[end], cos_da, p)) ++end;
-    const std::size_t begin = out.points.size();
-    out.runs.push_back(PointRun{begin, begin + (end - i), i, end - 1});
-    for (std::size_t j = i; j < end; ++j) {  // within the reserved n: no reallocation
-      const double r = ranges[j];
-      out.points.push_back(ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
-                                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false});
+    while (end < n && r[end] > 0.0 && !splits(r[end - 1], r[end], cos_da, p)) ++end;
+    out.runs.push_back(PointRun{used, used + (end - i), i, end - 1});
+    for (std::size_t j = i; j < end; ++j, ++used) {
+      ScanPoint& q = points[used];
+      q.p = Vec2(r[j] * beams.cos[j], r[j] * beams.sin[j]);
+      q.range = r[j];
+      q.angle = beams.angle_min + static_cast<double>(j) * beams.angle_increment;
+      q.compensated = false;
     }
     i = end;
   }
-  return out;
+  out.points.resize(used);
 }
 
 namespace {
@@ -104,6 +114,13 @@ void add_spacing(const std::vector<ScanPoint>& pts, std::size_t begin, std::size
 
 PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) {
   PointRuns out;
+  merge_runs(in, p, out);
+  return out;
+}
+
+void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, PointRuns& out) {
+  out.points.clear();
+  out.runs.clear();
   out.points.reserve(in.points.size() + 128);
   out.runs.reserve(in.runs.size());
   const auto append = [&](const PointRun& r) {
@@ -158,7 +175,6 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) 
   }
   const auto too_small = [&](const PointRun& r) { return static_cast<int>(r.size()) < p.min_block_points; };
   out.runs.erase(std::remove_if(out.runs.begin(), out.runs.end(), too_small), out.runs.end());
-  return out;
 }
 
 std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p) {

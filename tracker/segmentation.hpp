@@ -31,6 +31,9 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
 /// two stages stay separate functions for their own tests.
 PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                               const TrackerParams::Segmentation& p);
+/// find_segmented_runs into `out` (its storage reused: no allocation once warm).
+void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                         const TrackerParams::Segmentation& p, PointRuns& out);
 
 /// Eq. (5) and Fig. 2(c): merges angularly adjacent blocks whose end-to-start gap L is
 /// below W. N = round(L / d_aver): N - 1 points are compensated between p and q, where d_aver is the mean
@@ -40,5 +43,7 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
 std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p);
 /// merge_blocks in the compact form (the pipeline's path; merge_blocks calls it).
 PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p);
+/// merge_runs into `out` (its storage reused; `out` must not be `in`).
+void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, PointRuns& out);
 
 }  // namespace sidestep::tracker

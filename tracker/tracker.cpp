@@ -117,22 +117,31 @@ void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const 
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
                             const TrackerParams& p, const OccupancyGrid* background,
                             const std::vector<double>* unfiltered_ranges) {
-  const PointRuns segmented = find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation);
-  const PointRuns merged = merge_runs(segmented, p.segmentation);
-  const RunClassification classes = classify_runs(merged, p.classification);
+  DetectionWorkspace ws;
+  return detect_obstacles(filtered_ranges, scan, beams, p, background, unfiltered_ranges, ws);
+}
+
+Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
+                            const TrackerParams& p, const OccupancyGrid* background,
+                            const std::vector<double>* unfiltered_ranges, DetectionWorkspace& ws) {
+  find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation, ws.segmented);
+  merge_runs(ws.segmented, p.segmentation, ws.merged);
+  classify_runs(ws.merged, p.classification, ws.classes);
+  const PointRuns& merged = ws.merged;
+  const RunClassification& classes = ws.classes;
 
   Detections out;
   const Rigid to_world(scan.sensor_pose);
   out.segments.reserve(classes.segments.size());
   for (const Segment& s : classes.segments) out.segments.push_back(Segment{to_world(s.first_point), to_world(s.last_point)});
   out.circles.reserve(classes.circle_runs.size());
-  std::vector<Vec2> world_points;
+  std::vector<Vec2>& world_points = ws.world_points;
   for (const PointRun& r : classes.circle_runs) {
     const std::span<const ScanPoint> points(merged.points.data() + r.begin, r.size());
     Circle c = circle_from_points(points, p.classification);
     c.center = to_world(c.center);
     if (p.motion_evidence.variant == MotionEvidenceVariant::free_space && unfiltered_ranges != nullptr)
-      c.surface = sample_surface(points, scan, *unfiltered_ranges, p.motion_evidence.margin);
+      c.surface = sample_surface(points, scan, beams, *unfiltered_ranges, p.motion_evidence.margin);
     if (background != nullptr) {
       world_points.clear();
       for (const ScanPoint& q : points) world_points.push_back(to_world(q.p));
@@ -234,20 +243,30 @@ TrackerOutput Tracker::process(const Scan& scan) {
   last_stamp_ = scan.stamp;
 
   FilteredRow row;
+  if (history_.size() == 3) {  // the oldest row leaves below: reuse its storage
+    row = std::move(history_.front());
+    history_.pop_front();
+  }
   row.geometry = Scan{scan.stamp, scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max, {},
                       scan.sensor_pose};
-  row.ranges = range_filter(scan);
-  if (params_.motion_evidence.variant == MotionEvidenceVariant::free_space)  // the median's latency on top
-    free_space_.push(FreeSpaceScan{scan.stamp, scan.sensor_pose, scan.angle_min, scan.angle_increment, scan.range_max,
-                                   scan.ranges},
-                     params_.motion_evidence.max_age + kFreeSpaceLatencyAllowance);
+  range_filter(scan, row.ranges);
+  if (params_.motion_evidence.variant == MotionEvidenceVariant::free_space) {  // the median's latency on top
+    FreeSpaceScan f = free_space_.recycled();
+    f.stamp = scan.stamp;
+    f.sensor_pose = scan.sensor_pose;
+    f.angle_min = scan.angle_min;
+    f.angle_increment = scan.angle_increment;
+    f.range_max = scan.range_max;
+    f.ranges.assign(scan.ranges.begin(), scan.ranges.end());
+    free_space_.push(std::move(f), params_.motion_evidence.max_age + kFreeSpaceLatencyAllowance);
+  }
   if (!history_.empty() && history_.back().ranges.size() != row.ranges.size()) history_.clear();
   history_.push_back(std::move(row));
   while (history_.size() > 3) history_.pop_front();
 
   const std::size_t n = history_.size();
   const FilteredRow* target = &history_.back();
-  std::vector<double> filtered;
+  std::vector<double>& filtered = filtered_;
   switch (params_.preprocess.median_mode) {
     case MedianMode::centered:
       if (n < 2) {
@@ -255,14 +274,15 @@ TrackerOutput Tracker::process(const Scan& scan) {
         return out;
       }
       target = &history_[n - 2];
-      filtered = median_filter(n == 3 ? &history_[0].ranges : nullptr, target->ranges, &history_[n - 1].ranges);
+      median_filter(n == 3 ? &history_[0].ranges : nullptr, target->ranges, &history_[n - 1].ranges, filtered,
+                    median_columns_);
       break;
     case MedianMode::causal:
-      filtered = median_filter(n >= 3 ? &history_[n - 3].ranges : nullptr, n >= 2 ? history_[n - 2].ranges : target->ranges,
-                               n >= 2 ? &target->ranges : nullptr);
+      median_filter(n >= 3 ? &history_[n - 3].ranges : nullptr, n >= 2 ? history_[n - 2].ranges : target->ranges,
+                    n >= 2 ? &target->ranges : nullptr, filtered, median_columns_);
       break;
     case MedianMode::spatial:
-      filtered = median_filter(nullptr, target->ranges, nullptr);
+      median_filter(nullptr, target->ranges, nullptr, filtered, median_columns_);
       break;
     case MedianMode::off:
       filtered = target->ranges;
@@ -273,7 +293,7 @@ TrackerOutput Tracker::process(const Scan& scan) {
     beams_ = make_beam_table(geometry.angle_min, geometry.angle_increment, filtered.size());
 
   Detections d = detect_obstacles(filtered, geometry, beams_, params_, background_ ? &*background_ : nullptr,
-                                  &target->ranges);
+                                  &target->ranges, detection_);
   const bool free_space = params_.motion_evidence.variant == MotionEvidenceVariant::free_space;
   update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_, free_space ? &free_space_ : nullptr);
 

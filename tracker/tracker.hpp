@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "tracker/classify.hpp"
 #include "tracker/motion_evidence.hpp"
 #include "tracker/params.hpp"
 #include "tracker/preprocess.hpp"
@@ -30,6 +31,18 @@ struct Detections {
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
                             const TrackerParams& p, const OccupancyGrid* background,
                             const std::vector<double>* unfiltered_ranges = nullptr);
+
+/// detect_obstacles' intermediate results, kept between scans so that their storage is reused.
+struct DetectionWorkspace {
+  PointRuns segmented;
+  PointRuns merged;
+  RunClassification classes;
+  std::vector<Vec2> world_points;
+};
+/// detect_obstacles with its intermediate results in `ws` (the Tracker's path).
+Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
+                            const TrackerParams& p, const OccupancyGrid* background,
+                            const std::vector<double>* unfiltered_ranges, DetectionWorkspace& ws);
 
 /// Tracking (III-B) of one scan's detections at `stamp`: predicts every track, associates,
 /// updates, starts and deletes tracks. Background circles are not associated. `next_id`
@@ -60,6 +73,9 @@ class Tracker {
   TrackerParams params_;
   std::optional<OccupancyGrid> background_;
   std::deque<FilteredRow> history_;  ///< at most 3, oldest first
+  std::vector<double> filtered_;     ///< the median's output (storage reused between scans)
+  std::vector<double> median_columns_;
+  DetectionWorkspace detection_;
   FreeSpaceHistory free_space_;      ///< raw scans for the free-space test (free_space variant only)
   BeamTable beams_;
   std::vector<Track> tracks_;
