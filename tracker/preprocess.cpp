@@ -36,6 +36,21 @@ inline void sort2(double& a, double& b) {
   a = lo;
 }
 
+/// Each beam's column (a[j], b[j], c[j]) sorted into lo[j] <= mid[j] <= hi[j]. Out of line:
+/// inlined into median_filter, GCC 12 does not vectorize it.
+[[gnu::noinline]] void sort_columns(const double* __restrict a, const double* __restrict b, const double* __restrict c, std::size_t n,
+                  double* __restrict lo, double* __restrict mid, double* __restrict hi) {
+  for (std::size_t j = 0; j < n; ++j) {
+    double x = a[j], y = b[j], z = c[j];
+    sort2(x, y);
+    sort2(y, z);
+    sort2(x, y);
+    lo[j] = x;
+    mid[j] = y;
+    hi[j] = z;
+  }
+}
+
 /// Median of three values.
 inline double median3(double a, double b, double c) {
   return std::max(std::min(a, b), std::min(std::max(a, b), c));
@@ -107,15 +122,7 @@ void median_filter(const std::vector<double>* row_a, const std::vector<double>& 
   double* __restrict lo = columns.data();
   double* __restrict mid = lo + n;
   double* __restrict hi = mid + n;
-  for (std::size_t j = 0; j < n; ++j) {
-    double x = a[j], y = b[j], z = c[j];
-    sort2(x, y);
-    sort2(y, z);
-    sort2(x, y);
-    lo[j] = x;
-    mid[j] = y;
-    hi[j] = z;
-  }
+  sort_columns(a, b, c, n, lo, mid, hi);
   double* __restrict o = out.data();
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double max_lo = std::max(lo[i - 1], std::max(lo[i], lo[i + 1]));
