@@ -10,15 +10,31 @@
 
 namespace sidestep::tracker {
 
-double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::Kalman& p) {
-  const auto& x = t.kf.x;
+namespace {
+
+/// S = P_xy + position_std^2 I of one track (squared_mahalanobis), computed once per track.
+struct Innovation {
+  double sxx, syy, sxy, det;
+};
+
+Innovation innovation_covariance(const Track& t, const TrackerParams::Kalman& p) {
   const auto& P = t.kf.P;
   const double r2 = p.position_std * p.position_std;
   const double sxx = P(0, 0) + r2, syy = P(2, 2) + r2, sxy = 0.5 * (P(0, 2) + P(2, 0));
-  const double det = sxx * syy - sxy * sxy;
-  if (!(sxx > 0.0) || !(det > 0.0)) return std::numeric_limits<double>::infinity();
-  const double ex = c.x() - x(0), ey = c.y() - x(2);
-  return (syy * ex * ex - 2.0 * sxy * ex * ey + sxx * ey * ey) / det;
+  return Innovation{sxx, syy, sxy, sxx * syy - sxy * sxy};
+}
+
+/// e^T S^-1 e for e = (ex, ey).
+double squared_mahalanobis(const Innovation& s, double ex, double ey) {
+  if (!(s.sxx > 0.0) || !(s.det > 0.0)) return std::numeric_limits<double>::infinity();
+  return (s.syy * ex * ex - 2.0 * s.sxy * ex * ey + s.sxx * ey * ey) / s.det;
+}
+
+}  // namespace
+
+double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::Kalman& p) {
+  const auto& x = t.kf.x;
+  return squared_mahalanobis(innovation_covariance(t, p), c.x() - x(0), c.y() - x(2));
 }
 
 namespace {
@@ -31,7 +47,8 @@ struct Candidates {
 };
 
 /// The distance of the pair (old t, new c) when it passes every gate, else infinity.
-double gated_distance(const Track& t, double motion_gate, const Circle& c, const TrackerParams& params) {
+double gated_distance(const Track& t, double motion_gate, const Innovation& s, const Circle& c,
+                      const TrackerParams& params) {
   const TrackerParams::Association& p = params.association;
   constexpr double inf = std::numeric_limits<double>::infinity();
   const auto& x = t.kf.x;
@@ -41,7 +58,7 @@ double gated_distance(const Track& t, double motion_gate, const Circle& c, const
   if (!(d_r < p.radius_threshold)) return inf;
   const double ex = c.center.x() - x(0), ey = c.center.y() - x(2);
   if (!(std::abs(ex) < p.position_threshold) || !(std::abs(ey) < p.position_threshold)) return inf;
-  if (p.gate == GateVariant::mahalanobis && !(squared_mahalanobis(t, c.center, params.kalman) <= p.innovation_gate))
+  if (p.gate == GateVariant::mahalanobis && !(squared_mahalanobis(s, ex, ey) <= p.innovation_gate))
     return inf;
   const double d_pos = std::hypot(ex, ey);
   if (!(d_pos < p.position_threshold)) return inf;
@@ -76,9 +93,10 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
     }
     const double since_hit = std::max(0.0, stamp - t.last_hit_stamp);
     const double motion_gate = p.max_speed * since_hit + p.gate_slack;
+    const Innovation s = innovation_covariance(t, params.kalman);
     found.clear();
     for (auto it = first; it != last; ++it) {
-      const double d = gated_distance(t, motion_gate, news[static_cast<std::size_t>(*it)], params);
+      const double d = gated_distance(t, motion_gate, s, news[static_cast<std::size_t>(*it)], params);
       if (d < std::numeric_limits<double>::infinity()) found.emplace_back(*it, d);
     }
     std::sort(found.begin(), found.end());  // indices are distinct: by index

@@ -19,13 +19,12 @@ double reach(const FreeSpaceScan& scan, long i) {
   return r;
 }
 
-/// (cos a, sin a): the beam table's entry when a is a beam's angle (the table's own expression,
-/// hence the same value), else computed.
+/// (cos a, sin a): the beam table's entry when a is a beam's angle, else computed.
 Vec2 unit_vector(double a, const BeamTable& beams) {
   const long beam = round_to_long((a - beams.angle_min) / beams.angle_increment);
   if (beam >= 0 && beam < static_cast<long>(beams.cos.size())) {
     const auto i = static_cast<std::size_t>(beam);
-    if (beams.angle_min + static_cast<double>(i) * beams.angle_increment == a) return Vec2(beams.cos[i], beams.sin[i]);
+    if (beams.angle[i] == a) return Vec2(beams.cos[i], beams.sin[i]);
   }
   return Vec2(std::cos(a), std::sin(a));
 }
@@ -52,10 +51,12 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double l
 
 bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, const TrackerParams::MotionEvidence& p) {
   int count = 0;
-  for (int k = 0; k < surface.n; ++k)
+  for (int k = 0; k < surface.n; ++k) {
+    if (count + (surface.n - k) < p.min_free_points) return false;  // too few left to be enough
     if (seen_free(surface.p[static_cast<std::size_t>(k)], scan, p.margin, p.lateral_clearance) &&
         ++count >= p.min_free_points)
       return true;  // enough: the rest need not be cast
+  }
   return false;
 }
 
@@ -128,11 +129,15 @@ const FreeSpaceScan* FreeSpaceHistory::at(double stamp) const {
   return nullptr;
 }
 
-bool violates_free_space(const Track& t, const Circle& c, double stamp, const FreeSpaceHistory& history,
+FreeSpaceScans scans_at(const FreeSpaceHistory& history, double stamp, const TrackerParams::MotionEvidence& p) {
+  return FreeSpaceScans{history.window(stamp, p), history.at(stamp)};
+}
+
+bool violates_free_space(const Track& t, const Circle& c, double stamp, const FreeSpaceScans& scans,
                          const TrackerParams::MotionEvidence& p) {
-  for (const FreeSpaceScan* earlier : history.window(stamp, p))  // it came: now where it was free
+  for (const FreeSpaceScan* earlier : scans.earlier)  // it came: now where it was free
     if (seen_free_enough(c.surface, *earlier, p)) return true;
-  const FreeSpaceScan* now = history.at(stamp);
+  const FreeSpaceScan* now = scans.now;
   if (now == nullptr) return false;
   for (const Track::StampedSurface& past : t.past_surfaces) {  // it left: was where it is free now
     const double age = stamp - past.stamp;

@@ -64,10 +64,17 @@ class FreeSpaceHistory {
   FreeSpaceScan spare_;
 };
 
+/// The scans the free-space test reads at one stamp, looked up once per scan.
+struct FreeSpaceScans {
+  std::vector<const FreeSpaceScan*> earlier;  ///< FreeSpaceHistory::window(stamp, p)
+  const FreeSpaceScan* now = nullptr;         ///< FreeSpaceHistory::at(stamp)
+};
+FreeSpaceScans scans_at(const FreeSpaceHistory& history, double stamp, const TrackerParams::MotionEvidence& p);
+
 /// Whether track `t`, matched to detection `c` at `stamp`, shows free-space violation:
 /// c's surface seen free by an earlier scan in the window, or one of t's earlier surfaces
-/// seen free by the scan at `stamp`.
-bool violates_free_space(const Track& t, const Circle& c, double stamp, const FreeSpaceHistory& history,
+/// seen free by the scan at `stamp` (`scans` = scans_at(history, stamp, p)).
+bool violates_free_space(const Track& t, const Circle& c, double stamp, const FreeSpaceScans& scans,
                          const TrackerParams::MotionEvidence& p);
 
 /// Keeps one surface of the track about every surface_interval seconds (for the "it left" test).

@@ -146,10 +146,12 @@ BeamTable make_beam_table(double angle_min, double angle_increment, std::size_t 
   BeamTable t;
   t.angle_min = angle_min;
   t.angle_increment = angle_increment;
+  t.angle.resize(n);
   t.cos.resize(n);
   t.sin.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double a = angle_min + static_cast<double>(i) * angle_increment;
+    t.angle[i] = a;
     t.cos[i] = std::cos(a);
     t.sin[i] = std::sin(a);
   }
@@ -172,8 +174,7 @@ std::vector<Block> find_blocks(const std::vector<double>& ranges, const BeamTabl
     b.points.reserve(end - i);
     while (i < n && ranges[i] > 0.0) {
       const double r = ranges[i];
-      b.points.push_back(ScanPoint{Vec2(r * beams.cos[i], r * beams.sin[i]), r,
-                                   beams.angle_min + static_cast<double>(i) * beams.angle_increment, false});
+      b.points.push_back(ScanPoint{Vec2(r * beams.cos[i], r * beams.sin[i]), r, beams.angle[i], false});
       ++i;
     }
     b.last_beam = i - 1;

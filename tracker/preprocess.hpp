@@ -28,10 +28,11 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
 void median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b, const std::vector<double>* row_c,
                    std::vector<double>& out, std::vector<double>& columns);
 
-/// cos/sin of every beam angle, computed once per scan geometry.
+/// Every beam's angle (angle_min + i angle_increment) and its cos/sin, computed once per scan geometry.
 struct BeamTable {
   double angle_min = 0.0;
   double angle_increment = 0.0;
+  std::vector<double> angle;
   std::vector<double> cos;
   std::vector<double> sin;
 

@@ -3,6 +3,7 @@
 #include "tracker/rounding.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sidestep::tracker {
@@ -28,6 +29,26 @@ bool splits(double r_i, double r_next, double cos_da, const TrackerParams::Segme
   const double d2 = r_i * r_i + r_next * r_next - 2.0 * r_i * r_next * cos_da;  // eq. (3), squared
   const double threshold = amplification_factor(r_i, r_next, p) * p.robot_width;
   return d2 > threshold * threshold;
+}
+
+/// ends[k] (k < m) = 1 when a run through beam k stops there: k is the last of the `left` beams
+/// r[0..left), beam k + 1 is not > 0, or splits() between k and k + 1. Computed for every k
+/// whatever r[k] is, as selects of doubles, so that GCC vectorizes the loop.
+void find_run_ends(const double* __restrict r, std::size_t m, std::size_t left, double cos_da,
+                   const TrackerParams::Segmentation& p, double* __restrict ends) {
+  const std::size_t pairs = std::min(m, left - 1);  // k with a beam k + 1
+  const double t_d = p.t_d, k_near = p.k_near, w = p.robot_width;
+  const bool printed = p.variant == SegmentationVariant::printed;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const double r_i = r[k], r_next = r[k + 1];
+    const double d2 = r_i * r_i + r_next * r_next - 2.0 * r_i * r_next * cos_da;  // eq. (3), squared
+    const double mean = 0.5 * (r_i + r_next);  // amplification_factor
+    const double k_far = printed ? w * r_i * r_next / (100.0 * (r_i + r_next)) : k_near * mean / t_d;
+    const double threshold = (mean <= t_d ? k_near : k_far) * w;
+    const double stop = r_next > 0.0 ? 0.0 : 1.0;
+    ends[k] = d2 > threshold * threshold ? 1.0 : stop;
+  }
+  for (std::size_t k = pairs; k < m; ++k) ends[k] = 1.0;  // the last beam
 }
 
 }  // namespace
@@ -78,24 +99,34 @@ void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& bea
   const double* r = ranges.data();
   ScanPoint* points = out.points.data();
   std::size_t used = 0;
-  std::size_t i = 0;
-  while (i < n) {
-    if (r[i] <= 0.0) {
-      ++i;
-      continue;
-    }
-    // [i, end): a run of valid beams cut where eq. (3) exceeds k W, exactly as segment().
-    std::size_t end = i + 1;
-    while (end < n && r[end] > 0.0 && !splits(r[end - 1], r[end], cos_da, p)) ++end;
-    out.runs.push_back(PointRun{used, used + (end - i), i, end - 1});
-    for (std::size_t j = i; j < end; ++j, ++used) {
-      ScanPoint& q = points[used];
-      q.p = Vec2(r[j] * beams.cos[j], r[j] * beams.sin[j]);
-      q.range = r[j];
-      q.angle = beams.angle_min + static_cast<double>(j) * beams.angle_increment;
+  // A run starts at a beam that is not <= 0 and goes on to the next beam while that one is
+  // > 0 and eq. (3) stays within k W, exactly as segment(): the ends are found a chunk of beams
+  // at a time, branch-free.
+  constexpr std::size_t kChunk = 256;
+  std::array<double, kChunk> ends;  // 1.0: a run stops at that beam (find_run_ends writes [0, m))
+  bool in_run = false;              // may go on from the previous chunk
+  std::size_t run_begin = 0, run_first_beam = 0;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t m = std::min(kChunk, n - base);
+    find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = base + k;
+      if (!in_run) {
+        if (r[i] <= 0.0) continue;
+        in_run = true;
+        run_begin = used;
+        run_first_beam = i;
+      }
+      ScanPoint& q = points[used++];
+      q.p = Vec2(r[i] * beams.cos[i], r[i] * beams.sin[i]);
+      q.range = r[i];
+      q.angle = beams.angle[i];
       q.compensated = false;
+      if (ends[k] != 0.0) {
+        out.runs.push_back(PointRun{run_begin, used, run_first_beam, i});
+        in_run = false;
+      }
     }
-    i = end;
   }
   out.points.resize(used);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "tracker/association.hpp"
 #include "tracker/background.hpp"
@@ -39,7 +40,7 @@ struct Rigid {
 
 /// With the free_space variant the speed gate's dynamic flag holds only while the track
 /// violated free space within hold_time; its surface is kept for later tests.
-void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSpaceHistory* history,
+void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSpaceScans* history,
                            const TrackerParams& p) {
   if (p.motion_evidence.variant != MotionEvidenceVariant::free_space || history == nullptr) return;
   if (t.dynamic) {
@@ -52,9 +53,9 @@ void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSp
 /// With end_coasting_seen_free, true when the scan at `stamp` saw unmatched track t's predicted
 /// disc free (beams reach past its centre by its radius plus the margin): whatever t followed
 /// is not where t predicts it (it turned, stopped or left).
-bool coasting_seen_free(const Track& t, double stamp, const FreeSpaceHistory* history, const TrackerParams& p) {
+bool coasting_seen_free(const Track& t, const FreeSpaceScans* history, const TrackerParams& p) {
   if (!p.motion_evidence.end_coasting_seen_free || history == nullptr) return false;
-  const FreeSpaceScan* now = history->at(stamp);
+  const FreeSpaceScan* now = history->now;
   return now != nullptr &&
          seen_free(Vec2(t.kf.x(0), t.kf.x(2)), *now, std::max(0.0, t.kf.x(4)) + p.motion_evidence.margin,
                    p.motion_evidence.lateral_clearance);
@@ -106,8 +107,22 @@ void recover_maneuvers(std::vector<Track>& tracks, const std::vector<Circle>& ne
   }
 }
 
+/// Orders tracks by id (unique), sorting indices: a Track is large to swap. Already ordered
+/// (the common case: old ids first, new ones ascending after them): nothing moves.
+void sort_by_id(std::vector<Track>& tracks) {
+  const auto by_id = [](const Track& a, const Track& b) { return a.id < b.id; };
+  if (std::is_sorted(tracks.begin(), tracks.end(), by_id)) return;
+  std::vector<std::size_t> order(tracks.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return tracks[a].id < tracks[b].id; });
+  std::vector<Track> sorted;
+  sorted.reserve(tracks.size());
+  for (std::size_t k : order) sorted.push_back(std::move(tracks[k]));
+  tracks = std::move(sorted);
+}
+
 /// record_hit, then the motion evidence.
-void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const FreeSpaceHistory* history) {
+void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const FreeSpaceScans* history) {
   record_hit(t, c, stamp, p);
   apply_motion_evidence(t, c, stamp, history, p);
 }
@@ -170,19 +185,22 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
 
   recover_maneuvers(tracks, news, stamp, p, fine);
 
-  std::vector<Track> next;
-  next.reserve(tracks.size() + news.size());
-  for (const Correspondence& c : fine.one_to_one) {
-    Track t = tracks[static_cast<std::size_t>(c.old_index)];
-    hit(t, news[static_cast<std::size_t>(c.new_index)], stamp, p, free_space);
-    next.push_back(std::move(t));
-  }
+  std::optional<FreeSpaceScans> scans;  // the same for every track of this scan
+  if (free_space != nullptr) scans = scans_at(*free_space, stamp, p.motion_evidence);
+  const FreeSpaceScans* history = scans ? &*scans : nullptr;
+  // Tracks matched one to one and coasting ones are updated in place; the rest (fused, split,
+  // started) are built in `added` from the olds as they were, and their olds leave.
+  std::vector<bool> keep(tracks.size(), true);
+  std::vector<Track> added;
+  for (const Correspondence& c : fine.one_to_one)
+    hit(tracks[static_cast<std::size_t>(c.old_index)], news[static_cast<std::size_t>(c.new_index)], stamp, p, history);
   for (const Fusion& f : fine.fusions) {
     std::vector<const Track*> olds;
     for (int i : f.olds) olds.push_back(&tracks[static_cast<std::size_t>(i)]);
     Track t = fuse_tracks(olds);
-    hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p, free_space);
-    next.push_back(std::move(t));
+    hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p, history);
+    added.push_back(std::move(t));
+    for (int i : f.olds) keep[static_cast<std::size_t>(i)] = false;
   }
   for (const Fission& f : fine.fissions) {
     for (std::size_t k = 0; k < f.news.size(); ++k) {
@@ -197,27 +215,30 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
         t.past_surfaces = {};
         t.last_motion_evidence = -std::numeric_limits<double>::infinity();
       }
-      hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p, free_space);
-      next.push_back(std::move(t));
+      hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p, history);
+      added.push_back(std::move(t));
     }
+    keep[static_cast<std::size_t>(f.old_index)] = false;
   }
   for (int i : fine.unmatched_old) {
-    Track& t = tracks[static_cast<std::size_t>(i)];  // each old is used once: updated in place
+    Track& t = tracks[static_cast<std::size_t>(i)];
     record_miss(t);
-    if (!should_delete(t, stamp, p.management) && !coasting_seen_free(t, stamp, free_space, p))
-      next.push_back(std::move(t));
+    if (should_delete(t, stamp, p.management) || coasting_seen_free(t, history, p)) keep[static_cast<std::size_t>(i)] = false;
   }
   for (int j : fine.unmatched_new) {
     const Circle& c = news[static_cast<std::size_t>(j)];
-    next.push_back(start_track(c, next_id++, stamp, p));
-    if (free_space != nullptr) remember_surface(next.back(), c, stamp, p.motion_evidence);
+    added.push_back(start_track(c, next_id++, stamp, p));
+    if (free_space != nullptr) remember_surface(added.back(), c, stamp, p.motion_evidence);
   }
-  // By id (unique), sorting indices: a Track is large to swap.
-  std::vector<std::size_t> by_id(next.size());
-  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
-  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return next[a].id < next[b].id; });
-  tracks.clear();
-  for (std::size_t k : by_id) tracks.push_back(std::move(next[k]));
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < tracks.size(); ++i)
+    if (keep[i]) {
+      if (kept != i) tracks[kept] = std::move(tracks[i]);
+      ++kept;
+    }
+  tracks.erase(tracks.begin() + static_cast<std::ptrdiff_t>(kept), tracks.end());
+  for (Track& t : added) tracks.push_back(std::move(t));
+  sort_by_id(tracks);
 }
 
 Tracker::Tracker(TrackerParams params, std::optional<OccupancyGrid> background)
