@@ -212,7 +212,10 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
         t.hits = 0;
         t.consecutive_hits = 0;
         t.confirmed = false;
-        t.past_surfaces = {};
+        for (Track::StampedSurface& past : t.past_surfaces) {  // none yet (points past n are never read)
+          past.stamp = -std::numeric_limits<double>::infinity();
+          past.surface.n = 0;
+        }
         t.last_motion_evidence = -std::numeric_limits<double>::infinity();
       }
       hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p, history);
