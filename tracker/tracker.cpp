@@ -107,9 +107,18 @@ void recover_maneuvers(std::vector<Track>& tracks, const std::vector<Circle>& ne
   }
 }
 
-/// Orders tracks by id (unique), sorting indices: a Track is large to swap. Already ordered
-/// (the common case: old ids first, new ones ascending after them): nothing moves.
-void sort_by_id(std::vector<Track>& tracks) {
+/// Keeps tracks[i] where keep[i], adds `added` and orders them all by id (unique), sorting
+/// indices (a Track is large to swap); already ordered (the common case: old ids first, new ones
+/// ascending after them), nothing moves.
+void replace_tracks(std::vector<Track>& tracks, const std::vector<bool>& keep, std::vector<Track>& added) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < tracks.size(); ++i)
+    if (keep[i]) {
+      if (kept != i) tracks[kept] = std::move(tracks[i]);
+      ++kept;
+    }
+  tracks.erase(tracks.begin() + static_cast<std::ptrdiff_t>(kept), tracks.end());
+  for (Track& t : added) tracks.push_back(std::move(t));
   const auto by_id = [](const Track& a, const Track& b) { return a.id < b.id; };
   if (std::is_sorted(tracks.begin(), tracks.end(), by_id)) return;
   std::vector<std::size_t> order(tracks.size());
@@ -233,15 +242,7 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
     added.push_back(start_track(c, next_id++, stamp, p));
     if (free_space != nullptr) remember_surface(added.back(), c, stamp, p.motion_evidence);
   }
-  std::size_t kept = 0;
-  for (std::size_t i = 0; i < tracks.size(); ++i)
-    if (keep[i]) {
-      if (kept != i) tracks[kept] = std::move(tracks[i]);
-      ++kept;
-    }
-  tracks.erase(tracks.begin() + static_cast<std::ptrdiff_t>(kept), tracks.end());
-  for (Track& t : added) tracks.push_back(std::move(t));
-  sort_by_id(tracks);
+  replace_tracks(tracks, keep, added);
 }
 
 Tracker::Tracker(TrackerParams params, std::optional<OccupancyGrid> background)
