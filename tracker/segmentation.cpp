@@ -3,6 +3,7 @@
 #include "tracker/rounding.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace sidestep::tracker {
@@ -28,6 +29,26 @@ bool splits(double r_i, double r_next, double cos_da, const TrackerParams::Segme
   const double d2 = r_i * r_i + r_next * r_next - 2.0 * r_i * r_next * cos_da;  // eq. (3), squared
   const double threshold = amplification_factor(r_i, r_next, p) * p.robot_width;
   return d2 > threshold * threshold;
+}
+
+/// ends[k] (k < m) = 1 when a run through beam k stops there: k is the last of the `left` beams
+/// r[0..left), beam k + 1 is not > 0, or splits() between k and k + 1. Computed for every k
+/// whatever r[k] is, as selects of doubles, so that GCC vectorizes the loop.
+void find_run_ends(const double* __restrict r, std::size_t m, std::size_t left, double cos_da,
+                   const TrackerParams::Segmentation& p, double* __restrict ends) {
+  const std::size_t pairs = std::min(m, left - 1);  // k with a beam k + 1
+  const double t_d = p.t_d, k_near = p.k_near, w = p.robot_width;
+  const bool printed = p.variant == SegmentationVariant::printed;
+  for (std::size_t k = 0; k < pairs; ++k) {
+    const double r_i = r[k], r_next = r[k + 1];
+    const double d2 = r_i * r_i + r_next * r_next - 2.0 * r_i * r_next * cos_da;  // eq. (3), squared
+    const double mean = 0.5 * (r_i + r_next);  // amplification_factor
+    const double k_far = printed ? w * r_i * r_next / (100.0 * (r_i + r_next)) : k_near * mean / t_d;
+    const double threshold = (mean <= t_d ? k_near : k_far) * w;
+    const double stop = r_next > 0.0 ? 0.0 : 1.0;
+    ends[k] = d2 > threshold * threshold ? 1.0 : stop;
+  }
+  for (std::size_t k = pairs; k < m; ++k) ends[k] = 1.0;  // the last beam
 }
 
 }  // namespace
@@ -65,29 +86,49 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
 PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                               const TrackerParams::Segmentation& p) {
   PointRuns out;
-  const std::size_t n = std::min(ranges.size(), beams.cos.size());
-  out.points.reserve(n);
-  out.runs.reserve(64);  // a cluttered 751-beam scan has ~90 blocks; grows as needed
-  const double cos_da = std::cos(angle_increment);
-  std::size_t i = 0;
-  while (i < n) {
-    if (ranges[i] <= 0.0) {
-      ++i;
-      continue;
-    }
-    // [i, end): a run of valid beams cut where eq. (3) exceeds k W, exactly as segment().
-    std::size_t end = i + 1;
-    while (end < n && ranges[end] > 0.0 && !splits(ranges[end - 1], ranges[end], cos_da, p)) ++end;
-    const std::size_t begin = out.points.size();
-    out.runs.push_back(PointRun{begin, begin + (end - i), i, end - 1});
-    for (std::size_t j = i; j < end; ++j) {  // within the reserved n: no reallocation
-      const double r = ranges[j];
-      out.points.push_back(ScanPoint{Vec2(r * beams.cos[j], r * beams.sin[j]), r,
-                                     beams.angle_min + static_cast<double>(j) * beams.angle_increment, false});
-    }
-    i = end;
-  }
+  find_segmented_runs(ranges, beams, angle_increment, p, out);
   return out;
+}
+
+void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                         const TrackerParams::Segmentation& p, PointRuns& out) {
+  const std::size_t n = std::min(ranges.size(), beams.cos.size());
+  out.points.resize(n);  // at most one point per beam; cut to the points used at the end
+  out.runs.clear();
+  const double cos_da = std::cos(angle_increment);
+  const double* r = ranges.data();
+  ScanPoint* points = out.points.data();
+  std::size_t used = 0;
+  // A run starts at a beam that is not <= 0 and goes on to the next beam while that one is
+  // > 0 and eq. (3) stays within k W, exactly as segment(): the ends are found a chunk of beams
+  // at a time, branch-free.
+  constexpr std::size_t kChunk = 256;
+  std::array<double, kChunk> ends;  // 1.0: a run stops at that beam (find_run_ends writes [0, m))
+  bool in_run = false;              // may go on from the previous chunk
+  std::size_t run_begin = 0, run_first_beam = 0;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t m = std::min(kChunk, n - base);
+    find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::size_t i = base + k;
+      if (!in_run) {
+        if (r[i] <= 0.0) continue;
+        in_run = true;
+        run_begin = used;
+        run_first_beam = i;
+      }
+      ScanPoint& q = points[used++];
+      q.p = Vec2(r[i] * beams.cos[i], r[i] * beams.sin[i]);
+      q.range = r[i];
+      q.angle = beams.angle[i];
+      q.compensated = false;
+      if (ends[k] != 0.0) {
+        out.runs.push_back(PointRun{run_begin, used, run_first_beam, i});
+        in_run = false;
+      }
+    }
+  }
+  out.points.resize(used);
 }
 
 namespace {
@@ -104,6 +145,13 @@ void add_spacing(const std::vector<ScanPoint>& pts, std::size_t begin, std::size
 
 PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) {
   PointRuns out;
+  merge_runs(in, p, out);
+  return out;
+}
+
+void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, PointRuns& out) {
+  out.points.clear();
+  out.runs.clear();
   out.points.reserve(in.points.size() + 128);
   out.runs.reserve(in.runs.size());
   const auto append = [&](const PointRun& r) {
@@ -158,7 +206,6 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) 
   }
   const auto too_small = [&](const PointRun& r) { return static_cast<int>(r.size()) < p.min_block_points; };
   out.runs.erase(std::remove_if(out.runs.begin(), out.runs.end(), too_small), out.runs.end());
-  return out;
 }
 
 std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p) {
