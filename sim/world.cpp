@@ -20,6 +20,18 @@ const char* to_string(AgentKind k) {
 
 const char* to_string(CollisionKind k) { return k == CollisionKind::passive ? "passive" : "active"; }
 
+}  // namespace sidestep::sim
+
+// Box2D 2.4 times every island of every step for b2World::GetProfile (seven gettimeofday
+// calls per island: a hall of 200 kinematic legs spends half its physics there). Nothing
+// reads the profile, so its timer is defined here as a no-op; the executable's definitions
+// interpose on libbox2d's (its calls go through the PLT). Physics results do not change.
+b2Timer::b2Timer() = default;
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
+namespace sidestep::sim {
+
 /// Records the first fixture the robot touches (Box2D calls it inside Step).
 class World::ContactLog : public b2ContactListener {
  public:
