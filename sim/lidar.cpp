@@ -1,8 +1,22 @@
-// The Hokuyo model: one b2World::RayCast per beam, closest hit, ROS LaserScan conventions.
+// The Hokuyo model: b2World::RayCast's closest hit per beam, ROS LaserScan conventions.
+//
+// Speed with the same bits: b2World::RayCast visits the broadphase leaves along the ray and
+// calls each shape's RayCast with the ray clipped to the closest hit so far (maxFraction).
+// For circles and edges a hit's fraction does not depend on maxFraction, and maxFraction
+// only rejects (circle: a <= maxFraction * rr, edge: t <= maxFraction), so every hit Box2D
+// accepts is also a hit of the unclipped ray. When the unclipped ray's nearest hit is
+// unique and clear of the next one (relative gap > 1e-5, far above float rounding), Box2D
+// accepts it whenever it reaches it (its leaf's fat AABB holds the hit point with 0.1 m to
+// spare) and rejects every later farther one: the result is that fraction, whatever the
+// visiting order. So each beam casts only the circles and edges whose bearing cone holds it
+// and takes the nearest; beams that may hit another kind of shape, or whose two nearest
+// hits are that close, are cast by b2World::RayCast itself.
 #include <cmath>
 #include <algorithm>
 #include <limits>
+#include <numbers>
 
+#include "core/geometry.hpp"
 #include "sim/motion.hpp"
 
 #include "sim/world_internal.hpp"
@@ -43,6 +57,43 @@ bool clip_to_box(const Vec2& p, const Vec2& d, const Vec2& lo, const Vec2& hi, d
     t1 = std::min(t1, b);
   }
   return t0 <= t1;
+}
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kSlack = 1e-3;  ///< [m] and [rad] added to every cone (float positions, rounding)
+
+/// Calls add(lo, hi) with the beam index range(s) of the directions bearing +- half, where
+/// bearing is measured from beam 0 (any angle); one beam of margin on each side.
+template <class Add>
+void cone_beams(double bearing, double half, double increment, int n, Add&& add) {
+  const double b0 = std::remainder(bearing, kTwoPi);  // [-pi, pi]; beams run over [0, 2 pi]
+  for (const double b : {b0, b0 + kTwoPi}) {
+    const int lo = std::max(0, static_cast<int>(std::ceil((b - half) / increment)) - 1);
+    const int hi = std::min(n - 1, static_cast<int>(std::floor((b + half) / increment)) + 1);
+    if (lo <= hi) add(lo, hi);
+  }
+}
+
+/// b2World::RayCast's fraction for a beam from its candidates, when it is sure (see the top
+/// of the file); false: cast it with b2World::RayCast.
+bool nearest_candidate(const World::BeamCandidates& c, int beam, const b2RayCastInput& in, float& fraction) {
+  if (c.box2d[static_cast<std::size_t>(beam)]) return false;
+  float best = -1.0f, second = -1.0f;
+  for (int k = c.offsets[static_cast<std::size_t>(beam)]; k < c.offsets[static_cast<std::size_t>(beam) + 1]; ++k) {
+    const World::BeamCandidates::Shape& s = c.shapes[static_cast<std::size_t>(c.items[static_cast<std::size_t>(k)])];
+    b2RayCastOutput out;
+    if (!s.shape->RayCast(&out, in, *s.transform, s.child)) continue;
+    if (best < 0.0f || out.fraction < best) {
+      second = best;
+      best = out.fraction;
+    } else if (second < 0.0f || out.fraction < second) {
+      second = out.fraction;
+    }
+  }
+  if (second >= 0.0f && !(best > 1e-20f && static_cast<double>(second) > static_cast<double>(best) * (1.0 + 1e-5)))
+    return false;
+  fraction = best;
+  return true;
 }
 
 }  // namespace
@@ -91,7 +142,75 @@ Scan World::scan() {
   return s;
 }
 
-void World::scan_into(Scan& out) {
+void World::scan_into(Scan& out) { fill_scan(out, true); }
+void World::scan_brute_force_into(Scan& out) { fill_scan(out, false); }
+
+void World::collect_beam_candidates() {
+  if (!beams_) beams_ = std::make_unique<BeamCandidates>();
+  BeamCandidates& c = *beams_;
+  const LidarSpec& l = scenario_.lidar;
+  const int n = l.beam_count();
+  const double inc = l.angle_increment();
+  const Vec2 p = from_b2(robot_->GetPosition());
+  const double beam0 = static_cast<double>(robot_->GetAngle()) + l.angle_min();
+  c.shapes.clear();
+  c.cones.clear();
+  auto add_cone = [&](int shape, double bearing, double half) {
+    cone_beams(bearing - beam0, half, inc, n, [&](int lo, int hi) { c.cones.push_back({shape, lo, hi}); });
+  };
+  auto add_disc = [&](int shape, const Vec2& centre, double radius) {  // every beam from inside
+    const Vec2 v = centre - p;
+    const double d = v.norm(), r = radius + kSlack;
+    if (d <= r) c.cones.push_back({shape, 0, n - 1});
+    else add_cone(shape, std::atan2(v.y(), v.x()), std::asin(r / d) + kSlack);
+  };
+  for (const b2Body* b = world_->GetBodyList(); b != nullptr; b = b->GetNext()) {
+    if (b == robot_) continue;
+    const b2Transform& xf = b->GetTransform();
+    for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
+      const b2Shape* shape = f->GetShape();
+      for (int child = 0; child < shape->GetChildCount(); ++child) {
+        const int index = static_cast<int>(c.shapes.size());
+        if (shape->GetType() == b2Shape::e_circle) {
+          const auto* circle = static_cast<const b2CircleShape*>(shape);
+          c.shapes.push_back({shape, &xf, child});
+          add_disc(index, from_b2(b2Mul(xf, circle->m_p)), circle->m_radius);
+        } else if (shape->GetType() == b2Shape::e_edge) {
+          const auto* edge = static_cast<const b2EdgeShape*>(shape);
+          const Vec2 a = from_b2(b2Mul(xf, edge->m_vertex1)) - p, e = from_b2(b2Mul(xf, edge->m_vertex2)) - p;
+          c.shapes.push_back({shape, &xf, child});
+          // The directions to a segment not through the sensor: the arc between its ends.
+          if (distance_to_segment(Vec2::Zero(), a, e) <= kSlack) {
+            c.cones.push_back({index, 0, n - 1});
+          } else {
+            const double a0 = std::atan2(a.y(), a.x());
+            const double sweep = std::remainder(std::atan2(e.y(), e.x()) - a0, kTwoPi);
+            add_cone(index, a0 + 0.5 * sweep, 0.5 * std::abs(sweep) + kSlack);
+          }
+        } else {  // polygons, chains: their box's disc, cast by Box2D
+          b2AABB box;
+          shape->ComputeAABB(&box, xf, child);
+          add_disc(-1, from_b2(box.GetCenter()), static_cast<double>(box.GetExtents().Length()));
+        }
+      }
+    }
+  }
+  c.offsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  c.box2d.assign(static_cast<std::size_t>(n), 0);
+  for (const auto& cone : c.cones)
+    for (int i = cone.lo; i <= cone.hi; ++i) {
+      if (cone.shape < 0) c.box2d[static_cast<std::size_t>(i)] = 1;
+      else ++c.offsets[static_cast<std::size_t>(i)];
+    }
+  for (int i = 1; i < n; ++i) c.offsets[static_cast<std::size_t>(i)] += c.offsets[static_cast<std::size_t>(i) - 1];
+  c.offsets[static_cast<std::size_t>(n)] = n > 0 ? c.offsets[static_cast<std::size_t>(n) - 1] : 0;
+  c.items.resize(static_cast<std::size_t>(c.offsets[static_cast<std::size_t>(n)]));
+  for (const auto& cone : c.cones)  // counts down: offsets[i] ends at beam i's first item
+    if (cone.shape >= 0)
+      for (int i = cone.lo; i <= cone.hi; ++i) c.items[static_cast<std::size_t>(--c.offsets[static_cast<std::size_t>(i)])] = cone.shape;
+}
+
+void World::fill_scan(Scan& out, bool cull) {
   const LidarSpec& l = scenario_.lidar;
   const int n = l.beam_count();
   const RobotTruth truth = robot();
@@ -103,6 +222,7 @@ void World::scan_into(Scan& out) {
   out.sensor_pose = truth.pose;
   out.ranges.resize(static_cast<std::size_t>(n));
   const b2Vec2 origin = robot_->GetPosition();
+  if (cull) collect_beam_candidates();
   ClosestHit hit(robot_);
   constexpr double inf = std::numeric_limits<double>::infinity();
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
@@ -115,9 +235,17 @@ void World::scan_into(Scan& out) {
     double r = inf;
     if (clip_to_box(p, d, reach_min_, reach_max_, t0, t1)) {
       const b2Vec2 end(origin.x + static_cast<float>(t1 * d.x()), origin.y + static_cast<float>(t1 * d.y()));
-      hit.reset();
-      world_->RayCast(&hit, origin, end);
-      if (hit.fraction() >= 0.0f) r = static_cast<double>(hit.fraction()) * t1;
+      b2RayCastInput in;
+      in.p1 = origin;
+      in.p2 = end;
+      in.maxFraction = 1.0f;  // as b2World::RayCast
+      float fraction = -1.0f;
+      if (!cull || !nearest_candidate(*beams_, i, in, fraction)) {
+        hit.reset();
+        world_->RayCast(&hit, origin, end);
+        fraction = hit.fraction();
+      }
+      if (fraction >= 0.0f) r = static_cast<double>(fraction) * t1;
     }
     if (l.dropout_prob > 0.0 && unit_uniform_(rng_) < l.dropout_prob) r = nan;
     if (std::isfinite(r) && l.noise_sigma > 0.0) r += l.noise_sigma * unit_normal_(rng_);

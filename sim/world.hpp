@@ -87,8 +87,12 @@ class World {
   /// fixture but the robot's, closest hit; no return = +inf, below range_min or dropout =
   /// NaN; Gaussian range noise. stamp = sim time, sensor_pose = ground-truth robot pose.
   Scan scan();
-  /// The same into an existing Scan (reuses its buffer).
+  /// The same into an existing Scan (reuses its buffer). Each beam tests only the shapes
+  /// whose bearing cone holds it and takes b2World::RayCast's result (same bits; see lidar.cpp).
   void scan_into(Scan& out);
+  /// The same scan with one b2World::RayCast per beam over the whole broadphase: the
+  /// reference scan_into() must equal bit for bit (tests, benchmarks).
+  void scan_brute_force_into(Scan& out);
 
   RobotTruth robot() const;
   /// What the stack reads as the robot's velocity: ground truth plus Gaussian noise of
@@ -119,8 +123,9 @@ class World {
   /// The moving obstacles' routes after the lateral offset (for drawing / tests).
   const std::vector<RouteSpec>& obstacle_routes() const { return obstacle_routes_; }
 
-  struct Agent;        // internal
-  class ContactLog;    // internal
+  struct Agent;           // internal
+  class ContactLog;       // internal
+  struct BeamCandidates;  // internal (lidar.cpp)
 
  private:
   void build_static();
@@ -131,6 +136,8 @@ class World {
   void prepare_agent_motion(Agent& a);
   void drive_robot();
   void prepare_lidar();
+  void collect_beam_candidates();
+  void fill_scan(Scan& out, bool cull);
 
   const Scenario& scenario_;
   std::mt19937_64& rng_;
@@ -150,6 +157,7 @@ class World {
   std::vector<Vec2> beam_directions_;  // unit vectors of the beams in the sensor frame
   Vec2 reach_min_ = Vec2::Zero();      // box holding every shape that can ever be hit
   Vec2 reach_max_ = Vec2::Zero();
+  std::unique_ptr<BeamCandidates> beams_;  // per-scan shape lists (lidar.cpp)
   Pose2 start_;
   CollisionInfo collision_;
   double dt_ = 0.01;

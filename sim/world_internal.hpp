@@ -36,6 +36,26 @@ struct World::Agent {
   std::optional<SocialState> social;                     ///< social_force people only
 };
 
+/// One scan's culling (sim/lidar.cpp): for each beam, the circle and edge fixture children
+/// whose bearing cone, seen from the sensor, holds the beam; `box2d` marks beams that a shape
+/// of another kind may hit (those beams go through b2World::RayCast).
+struct World::BeamCandidates {
+  struct Shape {
+    const b2Shape* shape;
+    const b2Transform* transform;
+    int child;
+  };
+  struct Cone {
+    int shape;   ///< index into shapes, -1: another kind (box2d)
+    int lo, hi;  ///< beam indices, inclusive
+  };
+  std::vector<Shape> shapes;
+  std::vector<Cone> cones;
+  std::vector<int> offsets;  ///< beam i's candidates: items[offsets[i] .. offsets[i + 1])
+  std::vector<int> items;    ///< indices into shapes
+  std::vector<unsigned char> box2d;
+};
+
 /// An agent's analytic state at time t.
 struct AgentPose {
   Vec2 center = Vec2::Zero();

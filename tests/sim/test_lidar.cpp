@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
 #include <random>
 
@@ -128,4 +129,59 @@ TEST_CASE("lidar sees a moving box obstacle and the robot clearance to it") {
   const auto a = world.agents();
   REQUIRE(a[0].polygon.size() == 4);
   CHECK(a[0].kind == sim::AgentKind::box);
+}
+
+namespace {
+
+/// A 12 m x 10 m room with a wall stub, a known box and disc, a box and a cylinder driving
+/// through, and 40 walkers pacing between seeded points (legs pass close to each other and
+/// to the robot, which turns on the spot so every bearing sweeps past everything).
+sim::Scenario crowded_room(double fov_deg) {
+  auto lines = testing::base_scenario_lines();
+  lines[1] = "  bounds: {min: [-1, -1], max: [13, 11]}";
+  lines[3] = "    - [[0, 0], [12, 0], [12, 10], [0, 10], [0, 0]]\n    - [[6, 2], [6, 4]]";
+  lines[5] = "  start: [3, 5, 0]";
+  lines[8] = "  points: [[10, 5]]";
+  lines.push_back("  fov_deg: " + std::to_string(fov_deg));
+  lines.push_back("obstacles:");
+  lines.push_back("  - {shape: box, size: [0.4, 0.6], path: [[1.0, 1.0], [11.0, 9.0]], speed: 0.7, at_end: loop}");
+  lines.push_back("  - {shape: cylinder, radius: 0.3, path: [[11.0, 1.0], [1.0, 9.0]], speed: 0.6, at_end: loop}");
+  sim::Scenario s = testing::scenario_from(lines);
+  s.map.boxes.push_back({Vec2(9.0, 7.0), Vec2(1.0, 0.5), 0.3});
+  s.map.circles.push_back({Vec2(4.0, 8.0), 0.4});
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> ux(0.5, 11.5), uy(0.5, 9.5), speed(0.3, 1.2);
+  for (int i = 0; i < 40; ++i) {
+    sim::PersonSpec p;
+    p.route.points = {Vec2(ux(rng), uy(rng)), Vec2(ux(rng), uy(rng))};
+    p.route.speed = speed(rng);
+    p.route.at_end = sim::PathEnd::loop;
+    s.people.push_back(p);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("lidar scan with culled shapes equals one b2World::RayCast per beam, bit for bit") {
+  for (const double fov : {270.0, 360.0}) {
+    const sim::Scenario s = crowded_room(fov);
+    std::mt19937_64 rng(1);
+    sim::World world(s, rng);
+    world.set_command(0.0, 1.0);  // turning: beams sweep every bearing
+    Scan fast, reference;
+    long hits = 0;
+    for (int tick = 0; tick < 150; ++tick) {
+      world.scan_into(fast);
+      world.scan_brute_force_into(reference);
+      REQUIRE(fast.ranges.size() == reference.ranges.size());
+      for (std::size_t i = 0; i < fast.ranges.size(); ++i) {
+        INFO("fov " << fov << ", tick " << tick << ", beam " << i);
+        REQUIRE(std::memcmp(&fast.ranges[i], &reference.ranges[i], sizeof(double)) == 0);
+        hits += std::isfinite(fast.ranges[i]) ? 1 : 0;
+      }
+      world.step_control_period();
+    }
+    CHECK(hits > 100000);  // the room's walls bound every beam: nearly all of 150 x 751+ beams return
+  }
 }
