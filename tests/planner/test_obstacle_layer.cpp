@@ -2,9 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
+#include <random>
 
 #include "planner/global_planner.hpp"
 #include "planner/obstacle_layer.hpp"
+#include "planner/raytrace.hpp"
 #include "tests/planner/grid_fixtures.hpp"
 
 using namespace sidestep::planner;
@@ -115,4 +118,42 @@ TEST_CASE("obstacle_layer guided A* over sensed cells matches plain A* with fewe
   const GlobalPlanResult fallback = sensed.plan_guided({2.0, 1.0}, {9.0, 1.0}, std::vector<double>(3, 0.0));
   CHECK(fallback.length == plain.length);
   CHECK(fallback.expanded == plain.expanded);
+}
+
+TEST_CASE("obstacle_layer skips only rays that cannot clear a mark: same cells as tracing every ray") {
+  // Reference: costmap_2d's order with every ray traced (clear_ray), then every hit within
+  // obstacle_range marked. A sensor wanders the 10 m x 6 m map casting 360 rays a scan to
+  // a random scatter of hits: one in ten within obstacle_range (marked), the rest beyond it
+  // (clearing only; some off the map), so most rays pass no mark and are skipped.
+  const OccupancyGrid g = open_map();
+  GlobalPlannerParams p;
+  ObstacleLayer layer(g, p);
+  std::vector<std::uint8_t> reference(g.occupied.size(), 0);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Vec2 sensor(5.0, 3.0);
+  long marked_total = 0;
+  for (int scan = 0; scan < 200; ++scan) {
+    sensor += Vec2(unit(rng) - 0.5, unit(rng) - 0.5) * 0.3;
+    sensor = sensor.cwiseMax(Vec2(0.5, 0.5)).cwiseMin(Vec2(9.5, 5.5));
+    std::vector<Vec2> hits;
+    for (int i = 0; i < 360; ++i) {
+      const double a = 2.0 * std::numbers::pi * i / 360.0;
+      const double r = unit(rng) < 0.1 ? 0.3 + 2.2 * unit(rng) : 2.6 + 3.4 * unit(rng);
+      hits.push_back(sensor + r * Vec2(std::cos(a), std::sin(a)));
+    }
+    layer.update(sensor, hits);
+    for (const Vec2& h : hits) clear_ray(reference, g.width, g.height, g.origin, g.resolution, sensor, h, p.raytrace_range);
+    std::vector<int> expected;
+    for (const Vec2& h : hits) {
+      if ((h - sensor).norm() > p.obstacle_range || h.x() < 0.0 || h.y() < 0.0 || h.x() >= 10.0 || h.y() >= 6.0) continue;
+      reference[static_cast<std::size_t>(cell(g, h.x(), h.y()))] = 1;
+    }
+    for (std::size_t j = 0; j < reference.size(); ++j)
+      if (reference[j]) expected.push_back(static_cast<int>(j));
+    INFO("scan " << scan);
+    REQUIRE(layer.marked_cells() == expected);
+    marked_total += static_cast<long>(expected.size());
+  }
+  CHECK(marked_total > 2000);  // ~36 hits a scan are marked
 }
