@@ -26,7 +26,7 @@ const char* to_string(GlobalPlanStatus s) {
 }
 
 GlobalPlanner::GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams& params)
-    : map_(map), params_(params) {
+    : map_(map), params_(params), field_(std::make_shared<const GoalField>()) {
   const int w = map_.width, h = map_.height;
   const double res = map_.resolution;
   cap_ = params_.inflation_radius + std::max(params_.cost_decay_dist, params_.shortcut_clearance) + res;
@@ -80,7 +80,7 @@ void GlobalPlanner::set_sensed_cells(const std::vector<int>& cells) {
     sensed_.push_back(j);
     stamp_distances(j % map_.width, j / map_.width);
   }
-  field_goal_ = -1;  // the cost-to-go field was computed on the old costs
+  field_ = std::make_shared<const GoalField>();  // the cost-to-go field was computed on the old costs
 }
 
 double GlobalPlanner::obstacle_distance(int ix, int iy) const {
@@ -228,6 +228,55 @@ GlobalPlanResult GlobalPlanner::finish(const std::vector<Vec2>& raw_cells, const
   return out;
 }
 
+std::shared_ptr<const GoalField> GlobalPlanner::dijkstra_from(int g_idx) const {
+  // Dijkstra from the goal over reversed edges: cost(i) = min_k step(i -> j) + cost(j).
+  const int w = map_.width;
+  const std::size_t n = static_cast<std::size_t>(w) * map_.height;
+  auto field = std::make_shared<GoalField>();
+  field->goal = g_idx;
+  field->cost.assign(n, std::numeric_limits<double>::infinity());
+  field->next.assign(n, -1);
+  std::vector<unsigned char> done(n, 0);
+  using Entry = std::pair<double, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  field->cost[static_cast<std::size_t>(g_idx)] = 0.0;
+  open.emplace(0.0, g_idx);
+  while (!open.empty()) {
+    const auto [c, j] = open.top();
+    open.pop();
+    if (done[static_cast<std::size_t>(j)]) continue;
+    done[static_cast<std::size_t>(j)] = 1;
+    ++field->expanded;
+    const int jx = j % w, jy = j / w;
+    const double step_into_j[2] = {step_cost(j, 0), step_cost(j, 4)};  // straight, diagonal
+    for (int k = 0; k < 8; ++k) {
+      // predecessor i = j - d_k moves into j with direction k
+      const int ix = jx - kDx[k], iy = jy - kDy[k];
+      if (!map_.in_bounds(ix, iy)) continue;
+      const int i = iy * w + ix;
+      // A settled predecessor has cost <= c < c + step: it would not improve, skip its tests.
+      if (done[static_cast<std::size_t>(i)] || map_.is_occupied(ix, iy) || !edge_allowed(ix, iy, k)) continue;
+      const double ci = c + step_into_j[k >= 4 ? 1 : 0];
+      if (ci < field->cost[static_cast<std::size_t>(i)]) {
+        field->cost[static_cast<std::size_t>(i)] = ci;
+        field->next[static_cast<std::size_t>(i)] = j;
+        open.emplace(ci, i);
+      }
+    }
+  }
+  return field;
+}
+
+std::shared_ptr<const GoalField> GlobalPlanner::compute_goal_field(const Vec2& goal) const {
+  int gx, gy;
+  if (!cell_of(goal, gx, gy) || inflated(gx, gy)) return nullptr;  // end_cells' goal test
+  return dijkstra_from(gy * map_.width + gx);
+}
+
+void GlobalPlanner::use_goal_field(std::shared_ptr<const GoalField> field) {
+  if (field) field_ = std::move(field);
+}
+
 GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Vec2& goal) {
   GlobalPlanResult out;
   int sx, sy, gx, gy;
@@ -235,50 +284,15 @@ GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Ve
   if (out.status != GlobalPlanStatus::ok) return out;
   const int w = map_.width;
   const int g_idx = gy * w + gx;
-  if (field_goal_ != g_idx) {
-    // Dijkstra from the goal over reversed edges: cost(i) = min_k step(i -> j) + cost(j).
-    const std::size_t n = static_cast<std::size_t>(w) * map_.height;
-    field_cost_.assign(n, std::numeric_limits<double>::infinity());
-    field_next_.assign(n, -1);
-    std::vector<unsigned char> done(n, 0);
-    using Entry = std::pair<double, int>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-    field_cost_[static_cast<std::size_t>(g_idx)] = 0.0;
-    open.emplace(0.0, g_idx);
-    field_expanded_ = 0;
-    while (!open.empty()) {
-      const auto [c, j] = open.top();
-      open.pop();
-      if (done[static_cast<std::size_t>(j)]) continue;
-      done[static_cast<std::size_t>(j)] = 1;
-      ++field_expanded_;
-      const int jx = j % w, jy = j / w;
-      const double step_into_j[2] = {step_cost(j, 0), step_cost(j, 4)};  // straight, diagonal
-      for (int k = 0; k < 8; ++k) {
-        // predecessor i = j - d_k moves into j with direction k
-        const int ix = jx - kDx[k], iy = jy - kDy[k];
-        if (!map_.in_bounds(ix, iy)) continue;
-        const int i = iy * w + ix;
-        // A settled predecessor has cost <= c < c + step: it would not improve, skip its tests.
-        if (done[static_cast<std::size_t>(i)] || map_.is_occupied(ix, iy) || !edge_allowed(ix, iy, k)) continue;
-        const double ci = c + step_into_j[k >= 4 ? 1 : 0];
-        if (ci < field_cost_[static_cast<std::size_t>(i)]) {
-          field_cost_[static_cast<std::size_t>(i)] = ci;
-          field_next_[static_cast<std::size_t>(i)] = j;
-          open.emplace(ci, i);
-        }
-      }
-    }
-    field_goal_ = g_idx;
-  }
+  if (field_->goal != g_idx) field_ = dijkstra_from(g_idx);
   const int s_idx = sy * w + sx;
-  if (!std::isfinite(field_cost_[static_cast<std::size_t>(s_idx)])) {
+  if (!std::isfinite(field_->cost[static_cast<std::size_t>(s_idx)])) {
     out.status = GlobalPlanStatus::no_path;
     return out;
   }
   std::vector<Vec2> raw;
-  for (int idx = s_idx; idx != -1; idx = field_next_[static_cast<std::size_t>(idx)]) raw.push_back(center_of(idx));
-  return finish(raw, start, goal, field_expanded_);
+  for (int idx = s_idx; idx != -1; idx = field_->next[static_cast<std::size_t>(idx)]) raw.push_back(center_of(idx));
+  return finish(raw, start, goal, field_->expanded);
 }
 
 std::vector<Vec2> GlobalPlanner::prune(const std::vector<Vec2>& raw) const {

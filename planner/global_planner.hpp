@@ -3,6 +3,7 @@
 /// radius, with a clearance cost near walls, line-of-sight pruning, resampling and
 /// Laplacian smoothing. Mirrors ROS global_planner (use_dijkstra=false) on a static map.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "planner/params.hpp"
@@ -25,6 +26,14 @@ struct GlobalPlanResult {
   int expanded = 0;        ///< A* nodes expanded
 };
 
+/// A navfn-style cost-to-go field toward one goal cell over a planner's costs.
+struct GoalField {
+  int goal = -1;              ///< goal cell index (iy * width + ix), -1: none
+  std::vector<double> cost;   ///< [m-equivalent] cost to the goal, +inf unreachable
+  std::vector<int> next;      ///< next cell toward the goal
+  int expanded = 0;           ///< Dijkstra nodes expanded
+};
+
 /// Holds the inflated map; plan() may be called at ~1 Hz. Not thread-safe per instance
 /// (scratch buffers are reused between calls).
 class GlobalPlanner {
@@ -43,7 +52,14 @@ class GlobalPlanner {
   /// cached); later calls only walk the field from the start (microseconds).
   GlobalPlanResult plan_with_goal_field(const Vec2& start, const Vec2& goal);
   /// The cached cost-to-go field of the last plan_with_goal_field() goal (empty before).
-  const std::vector<double>& goal_field() const { return field_cost_; }
+  const std::vector<double>& goal_field() const { return field_->cost; }
+  /// The field plan_with_goal_field() computes toward `goal`'s cell on the current costs;
+  /// null when the goal is off the map or blocked. Does not change the planner.
+  std::shared_ptr<const GoalField> compute_goal_field(const Vec2& goal) const;
+  /// Makes plan_with_goal_field() use `field` for its goal cell instead of computing it;
+  /// `field` must come from compute_goal_field() of a planner with the same map, sensed
+  /// cells and parameters (then plans are identical). Null is ignored.
+  void use_goal_field(std::shared_ptr<const GoalField> field);
 
   /// Extra occupied cells on top of the known map (a global costmap's obstacle layer,
   /// planner/obstacle_layer.hpp), replacing the previous set: distances around the old and
@@ -72,6 +88,7 @@ class GlobalPlanner {
   GlobalPlanResult finish(const std::vector<Vec2>& raw_cells, const Vec2& start, const Vec2& goal, int expanded) const;
 
   void stamp_distances(int ix, int iy);
+  std::shared_ptr<const GoalField> dijkstra_from(int goal_cell) const;
 
   OccupancyGrid map_;
   GlobalPlannerParams params_;
@@ -87,10 +104,7 @@ class GlobalPlanner {
   std::vector<unsigned> stamp_;  ///< A* generation per cell, avoids clearing g_ each call
   std::vector<unsigned char> closed_;
   unsigned generation_ = 0;
-  int field_goal_ = -1;                ///< goal cell of the cached cost-to-go field
-  std::vector<double> field_cost_;     ///< [m-equivalent] cost to the goal, +inf unreachable
-  std::vector<int> field_next_;        ///< next cell toward the goal
-  int field_expanded_ = 0;
+  std::shared_ptr<const GoalField> field_;  ///< the cached cost-to-go field, never null
 };
 
 }  // namespace sidestep::planner

@@ -62,6 +62,8 @@ struct GlobalPlannerParams {
                                  ///< are not marked
   double raytrace_range = 3.0;   ///< [m] costmap_2d raytrace_range, upstream 3.0: clearing ray length
 
+  bool operator==(const GlobalPlannerParams&) const = default;
+
   template <class A>
   void serialize(A& a) {
     // inflation_radius is not visited: a trial sets it from robot.radius.

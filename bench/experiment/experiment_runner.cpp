@@ -11,6 +11,7 @@
 #include "bench/experiment/experiment_parameters.hpp"
 #include "bench/experiment/seed.hpp"
 #include "bench/io/work_queue.hpp"
+#include "bench/trial/global_path.hpp"
 #include "core/input_error.hpp"
 #include "core/output_error.hpp"
 
@@ -138,6 +139,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   long finished = report.resumed;
 
   std::mutex mutex;  // guards out, successes and report
+  KnownMapCache known_maps;  // the trials' known-map planners and goal fields (same bits, built once)
   auto run_one = [&](const TrialJob& job) {
     TrialRecord record = job.identity;
     TrialRequest request;
@@ -145,6 +147,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
     request.method = record.key.method;
     request.seed = record.seed;
     request.registry = options.registry;
+    request.known_maps = &known_maps;
     const auto t0 = std::chrono::steady_clock::now();
     record.result = trial(request);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

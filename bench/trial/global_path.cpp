@@ -20,14 +20,48 @@ planner::GlobalPlannerParams inflated_by(planner::GlobalPlannerParams p, double 
   p.inflation_radius = robot_radius;
   return p;
 }
+
+bool same_grid(const planner::OccupancyGrid& a, const planner::OccupancyGrid& b) {
+  return a.origin == b.origin && a.resolution == b.resolution && a.width == b.width && a.height == b.height &&
+         a.occupied == b.occupied;
+}
 }  // namespace
+
+KnownMapCache::Entry& KnownMapCache::entry(const planner::OccupancyGrid& map, const planner::GlobalPlannerParams& params) {
+  for (const auto& e : entries_)
+    if (e->params == params && same_grid(e->map, map)) return *e;
+  auto e = std::make_unique<Entry>();
+  e->map = map;
+  e->params = params;
+  e->planner = std::make_unique<const planner::GlobalPlanner>(map, params);
+  entries_.push_back(std::move(e));
+  return *entries_.back();
+}
+
+const planner::GlobalPlanner& KnownMapCache::planner(const planner::OccupancyGrid& map,
+                                                     const planner::GlobalPlannerParams& params) {
+  std::lock_guard lock(mutex_);
+  return *entry(map, params).planner;
+}
+
+std::shared_ptr<const planner::GoalField> KnownMapCache::goal_field(const planner::OccupancyGrid& map,
+                                                                    const planner::GlobalPlannerParams& params,
+                                                                    const planner::Vec2& goal) {
+  std::lock_guard lock(mutex_);
+  Entry& e = entry(map, params);
+  for (const auto& [g, field] : e.fields)
+    if (g == goal) return field;
+  e.fields.emplace_back(goal, e.planner->compute_goal_field(goal));
+  return e.fields.back().second;
+}
 
 GlobalPathProvider::GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
                                        const GlobalPathParams& params,
-                                       const planner::GlobalPlannerParams& planner_params)
-    : known_(known_map, inflated_by(planner_params, robot_radius)),
-      sensed_(planner_params.plan_with_sensed_obstacles ? known_map : planner::OccupancyGrid{},
-              inflated_by(planner_params, robot_radius)),
+                                       const planner::GlobalPlannerParams& planner_params, KnownMapCache* cache)
+    : planner_params_(inflated_by(planner_params, robot_radius)),
+      cache_(cache),
+      known_(cache ? cache->planner(known_map, planner_params_) : planner::GlobalPlanner(known_map, planner_params_)),
+      sensed_(planner_params.plan_with_sensed_obstacles ? known_ : planner::GlobalPlanner({}, planner_params_)),
       layer_(planner_params.plan_with_sensed_obstacles ? known_map : planner::OccupancyGrid{}, planner_params),
       use_sensed_(planner_params.plan_with_sensed_obstacles),
       params_(params) {}
@@ -41,7 +75,10 @@ const std::vector<planner::Vec2>& GlobalPathProvider::path(std::int64_t control_
   const bool new_goal = goal != goal_;
   const bool due = last_plan_tick_ < 0 || control_tick - last_plan_tick_ >= params_.replan_every_ticks;
   if (!new_goal && !due) return path_;
-  if (new_goal) have_path_ = false;
+  if (new_goal) {
+    have_path_ = false;
+    if (cache_) known_.use_goal_field(cache_->goal_field(known_.map(), planner_params_, goal));
+  }
   goal_ = goal;
   last_plan_tick_ = control_tick;
   planner::GlobalPlanResult r;

@@ -10,6 +10,9 @@
 /// exists through the sensed cells (a person stands in a doorway, the goal is hemmed in),
 /// the known-map path is used instead, as move_base's recovery clears its costmap.
 #include <cstdint>
+#include <memory>
+#include <mutex>
+#include <utility>
 #include <vector>
 
 #include "planner/global_planner.hpp"
@@ -23,12 +26,40 @@ struct GlobalPathParams {
   double path_step = 0.1;       ///< [m] spacing of the straight-line fallback
 };
 
+/// Known-map planners and their goal fields, shared by the trials of one experiment (the
+/// runner owns one and hands it to each trial). Both are pure functions of the known map,
+/// the planner parameters and the goal, so a trial that takes them from here plans exactly
+/// as one that builds its own, in any order and with any number of threads. Thread-safe.
+class KnownMapCache {
+ public:
+  /// The planner over `map` with `params`, before any sensed cells; built on first use.
+  const planner::GlobalPlanner& planner(const planner::OccupancyGrid& map, const planner::GlobalPlannerParams& params);
+  /// That planner's compute_goal_field(goal), computed on first use.
+  std::shared_ptr<const planner::GoalField> goal_field(const planner::OccupancyGrid& map,
+                                                       const planner::GlobalPlannerParams& params,
+                                                       const planner::Vec2& goal);
+
+ private:
+  struct Entry {
+    planner::OccupancyGrid map;
+    planner::GlobalPlannerParams params;
+    std::unique_ptr<const planner::GlobalPlanner> planner;
+    std::vector<std::pair<planner::Vec2, std::shared_ptr<const planner::GoalField>>> fields;
+  };
+  Entry& entry(const planner::OccupancyGrid& map, const planner::GlobalPlannerParams& params);  ///< under mutex_
+
+  std::mutex mutex_;
+  std::vector<std::unique_ptr<Entry>> entries_;  // never removed: planner() references stay valid
+};
+
 class GlobalPathProvider {
  public:
   /// The known map is inflated by `robot_radius` [m] (costmap_2d inscribed radius);
-  /// `planner_params` supplies everything else (its inflation_radius is replaced).
+  /// `planner_params` supplies everything else (its inflation_radius is replaced). With a
+  /// `cache`, the known-map planner and goal fields come from it (same paths, less work).
   GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
-                     const GlobalPathParams& params = {}, const planner::GlobalPlannerParams& planner_params = {});
+                     const GlobalPathParams& params = {}, const planner::GlobalPlannerParams& planner_params = {},
+                     KnownMapCache* cache = nullptr);
 
   /// One scan into the obstacle layer (world frame: sensor position, returned beams' end
   /// points). Ignored unless plan_with_sensed_obstacles.
@@ -46,6 +77,8 @@ class GlobalPathProvider {
   bool uses_sensed_obstacles() const { return use_sensed_; }
 
  private:
+  planner::GlobalPlannerParams planner_params_;  ///< with the robot's inflation
+  KnownMapCache* cache_;
   planner::GlobalPlanner known_;   ///< known map only, cached goal field
   planner::GlobalPlanner sensed_;  ///< known map + obstacle layer, A* per replan
   planner::ObstacleLayer layer_;

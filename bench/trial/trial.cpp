@@ -132,7 +132,7 @@ class TrialLoop {
         grid_(world_.known_grid()),
         ctx_(make_stack_context(scenario_, registry.preset(request.method), &grid_, world_.control_period())),
         stack_(make_stack(registry, request.method)),
-        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, ctx_.planner.global),
+        global_planner_(grid_, scenario_.robot.radius, GlobalPathParams{}, ctx_.planner.global, request.known_maps),
         score_tracks_(stack_.perception && stack_.perception->tracks_obstacles()),
         observing_(static_cast<bool>(request.observer)) {
     if (observing_) map_view_ = make_map_view(world_);

@@ -15,6 +15,8 @@
 
 namespace sidestep::bench {
 
+class KnownMapCache;  // bench/trial/global_path.hpp
+
 enum class Outcome { success, collision, timeout };
 const char* to_string(Outcome o);
 
@@ -65,6 +67,7 @@ struct TrialRequest {
   std::uint64_t seed = 1;
   const StackRegistry* registry = nullptr;  ///< null: builtin_stacks()
   TickObserver observer;                    ///< optional, called once per control tick
+  KnownMapCache* known_maps = nullptr;      ///< optional: known-map planners shared by an experiment's trials
 };
 
 /// Runs the trial to success, collision or the scenario's time limit.

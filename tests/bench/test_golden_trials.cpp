@@ -18,6 +18,7 @@
 #include <string>
 
 #include "bench/experiment/seed.hpp"
+#include "bench/trial/global_path.hpp"
 #include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 #include "tests/skip.hpp"
@@ -72,11 +73,15 @@ void hash_result(BitHash& hash, const bench::TrialResult& r) {
 }
 
 /// Trial 0 of the study's experiment (its base seed, no sweep condition), as `experiment` seeds it.
-std::uint64_t golden_trial_hash(const std::string& study, const std::string& method) {
+/// With `known_maps`, the trial takes its known-map planner and goal fields from it, as an
+/// experiment's trials do.
+std::uint64_t golden_trial_hash(const std::string& study, const std::string& method,
+                                bench::KnownMapCache* known_maps = nullptr) {
   const sim::Scenario s = sim::load_scenario(std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios" / (study + ".yaml"));
   bench::TrialRequest req;
   req.scenario = &s;
   req.method = method;
+  req.known_maps = known_maps;
   req.seed = bench::derive_trial_seed(1, study, "", 0);
   BitHash hash;
   req.observer = [&](const bench::FrameSnapshot& f) { hash_frame(hash, f); };
@@ -136,6 +141,18 @@ TEST_CASE("golden trial hashes zshape6") { check_study("zshape6"); }
 TEST_CASE("golden trial hashes forest") { check_study("forest"); }
 TEST_CASE("golden trial hashes person") { check_study("person"); }
 TEST_CASE("golden trial hashes headon") { check_study("headon"); }
+
+TEST_CASE("golden trial hashes with a known-map cache shared by the trials") {
+  // The first trial of each study fills the cache, the other methods' trials take its
+  // planner and goal field: every hash is still the golden one.
+  const auto golden = read_golden();
+  bench::KnownMapCache cache;
+  for (const char* study : {"zshape6", "headon"})
+    for (const char* method : kMethods) {
+      INFO(study << ' ' << method);
+      CHECK(golden_trial_hash(study, method, &cache) == golden.at(std::string(study) + ' ' + method));
+    }
+}
 
 TEST_CASE("golden trial hash changes when the trial's bits change") {
   // A different seed moves the start jitter and obstacle offsets, so every tick differs.
