@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <iterator>
 #include <numbers>
 
 #include "planner/raytrace.hpp"
@@ -49,37 +48,52 @@ void ObstacleLayer::raytrace_clear(const Vec2& from, const Vec2& to) {
 // asin(kNear / distance)) is not traced: the same marks, without the walk.
 namespace {
 constexpr double kNear = 3.0;  ///< [cells] > 0.5 + sqrt(2) / 2, with margin
+constexpr int kBins = 4096;    ///< bearing bins over the diamond angle's [0, 4)
+
+/// A monotone stand-in for the bearing of (x, y) in [0, 4) without trigonometry (the
+/// "diamond angle"); it turns by at most one unit per radian, so a cone of half-width h
+/// [rad] lies within +- h of its centre's value (up to the wrap at 4).
+double diamond_angle(double x, double y) {
+  if (x == 0.0 && y == 0.0) return 0.0;
+  if (y >= 0.0) return x >= 0.0 ? y / (x + y) : 1.0 - x / (-x + y);
+  return x < 0.0 ? 2.0 - y / (-x - y) : 3.0 + x / (x - y);
+}
+
+int bin_of(double diamond) { return std::clamp(static_cast<int>(diamond * (kBins / 4.0)), 0, kBins - 1); }
 }  // namespace
 
 bool ObstacleLayer::clearing_bearings(const Vec2& sensor) {
-  constexpr double pi = std::numbers::pi;
-  const double near = kNear * resolution_;
-  bearings_.clear();
+  const double near = kNear * resolution_, reach = raytrace_range_ + near;
+  std::vector<int>& starts = bin_starts_;  // +1 where a cone's bins begin, -1 after they end
+  starts.assign(kBins + 1, 0);
+  auto add = [&](int lo, int hi) { ++starts[static_cast<std::size_t>(lo)], --starts[static_cast<std::size_t>(hi) + 1]; };
   for (int j : marked_) {
-    const Vec2 centre = origin_ + resolution_ * Vec2(j % width_ + 0.5, j / width_ + 0.5);
-    const Vec2 v = centre - sensor;
-    const double d = v.norm();
-    if (d <= near) return false;
-    if (d > raytrace_range_ + near) continue;  // beyond every clipped ray
-    const double bearing = std::atan2(v.y(), v.x()), half = std::asin(near / d) + 1e-9;
-    bearings_.emplace_back(std::max(-pi, bearing - half), std::min(pi, bearing + half));
-    if (bearing - half < -pi) bearings_.emplace_back(bearing - half + 2.0 * pi, pi);
-    if (bearing + half > pi) bearings_.emplace_back(-pi, bearing + half - 2.0 * pi);
+    const Vec2 v = origin_ + resolution_ * Vec2(j % width_ + 0.5, j / width_ + 0.5) - sensor;
+    const double d2 = v.squaredNorm();
+    if (d2 <= near * near) return false;
+    if (d2 > reach * reach) continue;  // beyond every clipped ray
+    // The cone's edges: v turned by -+ asin(near / d), without trigonometry.
+    const double sin_a = near / std::sqrt(d2), cos_a = std::sqrt(1.0 - sin_a * sin_a);
+    const int lo = (bin_of(diamond_angle(cos_a * v.x() + sin_a * v.y(), cos_a * v.y() - sin_a * v.x())) - 1 + kBins) % kBins;
+    const int hi = (bin_of(diamond_angle(cos_a * v.x() - sin_a * v.y(), cos_a * v.y() + sin_a * v.x())) + 1) % kBins;
+    if (lo <= hi) {
+      add(lo, hi);
+    } else {  // across the wrap at 4
+      add(lo, kBins - 1);
+      add(0, hi);
+    }
   }
-  std::sort(bearings_.begin(), bearings_.end());
-  std::size_t kept = 0;  // merge overlapping intervals in place
-  for (const auto& b : bearings_) {
-    if (kept > 0 && b.first <= bearings_[kept - 1].second) bearings_[kept - 1].second = std::max(bearings_[kept - 1].second, b.second);
-    else bearings_[kept++] = b;
+  bearings_.resize(kBins);
+  int depth = 0;
+  for (int k = 0; k < kBins; ++k) {
+    depth += starts[static_cast<std::size_t>(k)];
+    bearings_[static_cast<std::size_t>(k)] = depth > 0 ? 1 : 0;
   }
-  bearings_.resize(kept);
   return true;
 }
 
-bool ObstacleLayer::may_clear(double bearing) const {
-  auto after = std::upper_bound(bearings_.begin(), bearings_.end(), bearing,
-                                [](double b, const std::pair<double, double>& r) { return b < r.first; });
-  return after != bearings_.begin() && bearing <= std::prev(after)->second;
+bool ObstacleLayer::may_clear(const Vec2& direction) const {
+  return bearings_[static_cast<std::size_t>(bin_of(diamond_angle(direction.x(), direction.y())))] != 0;
 }
 
 void ObstacleLayer::update(const Vec2& sensor_origin, const std::vector<Vec2>& hit_points) {
@@ -90,7 +104,7 @@ void ObstacleLayer::update(const Vec2& sensor_origin, const std::vector<Vec2>& h
   for (const Vec2& hit : hit_points) {
     if (!std::isfinite(hit.x()) || !std::isfinite(hit.y())) continue;
     const Vec2 v = hit - sensor_origin;
-    if (every_ray || may_clear(std::atan2(v.y(), v.x()))) raytrace_clear(sensor_origin, hit);
+    if (every_ray || may_clear(v)) raytrace_clear(sensor_origin, hit);
   }
   std::erase_if(marked_, [&](int j) { return marks_[static_cast<std::size_t>(j)] == 0; });
   for (const Vec2& hit : hit_points) {

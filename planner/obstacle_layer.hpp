@@ -6,7 +6,6 @@
 /// The global planner plans over known map + these cells (GlobalPlanner::set_sensed_cells),
 /// as move_base's global planner does over its global costmap.
 #include <cstdint>
-#include <utility>
 #include <vector>
 
 #include "planner/params.hpp"
@@ -30,10 +29,10 @@ class ObstacleLayer {
  private:
   bool cell_of(const Vec2& p, int& ix, int& iy) const;
   void raytrace_clear(const Vec2& from, const Vec2& to);
-  /// The bearing intervals from `sensor` (sorted, disjoint, within [-pi, pi]) outside which
-  /// no clearing ray can pass a marked cell; false: any ray may (a mark is next to the sensor).
+  /// Marks the bearing bins from `sensor` outside which no clearing ray can pass a marked
+  /// cell; false: any ray may (a mark is next to the sensor).
   bool clearing_bearings(const Vec2& sensor);
-  bool may_clear(double bearing) const;
+  bool may_clear(const Vec2& direction) const;  ///< direction: hit - sensor
 
   Vec2 origin_;
   double resolution_;
@@ -41,7 +40,8 @@ class ObstacleLayer {
   double obstacle_range_, raytrace_range_;
   std::vector<std::uint8_t> marks_;
   std::vector<int> marked_;                          ///< the cells with marks_ set, unordered
-  std::vector<std::pair<double, double>> bearings_;  ///< [rad] scratch of clearing_bearings()
+  std::vector<std::uint8_t> bearings_;  ///< bearing bins a clearing ray may change a mark in
+  std::vector<int> bin_starts_;         ///< scratch of clearing_bearings()
 };
 
 }  // namespace sidestep::planner
