@@ -49,6 +49,7 @@ void ObstacleLayer::raytrace_clear(const Vec2& from, const Vec2& to) {
 namespace {
 constexpr double kNear = 3.0;  ///< [cells] > 0.5 + sqrt(2) / 2, with margin
 constexpr int kBins = 4096;    ///< bearing bins over the diamond angle's [0, 4)
+constexpr std::size_t kMaxCones = 400;  ///< more marked cells: every ray is traced (cost only)
 
 /// A monotone stand-in for the bearing of (x, y) in [0, 4) without trigonometry (the
 /// "diamond angle"); it turns by at most one unit per radian, so a cone of half-width h
@@ -64,6 +65,7 @@ int bin_of(double diamond) { return std::clamp(static_cast<int>(diamond * (kBins
 
 bool ObstacleLayer::clearing_bearings(const Vec2& sensor) {
   const double near = kNear * resolution_, reach = raytrace_range_ + near;
+  if (marked_.size() > kMaxCones) return false;  // the cones would cost about what they save
   std::vector<int>& starts = bin_starts_;  // +1 where a cone's bins begin, -1 after they end
   starts.assign(kBins + 1, 0);
   auto add = [&](int lo, int hi) { ++starts[static_cast<std::size_t>(lo)], --starts[static_cast<std::size_t>(hi) + 1]; };
