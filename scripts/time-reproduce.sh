@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Wall time of the full `sidestep reproduce` (3,800 trials) on this machine with --jobs 2,
-# the load before and after, and whether its summary.csv (timing columns aside) equals the
-# committed results/summary.csv. Writes results/reproduce_time.txt. Usage: scripts/time-reproduce.sh [BUILD_DIR]
+# the load before and after, and whether each row of its summary.csv (timing columns aside)
+# equals the committed results/summary.csv's row of the same experiment, method and condition
+# (that file comes from `reproduce --extended`, a superset). Writes results/reproduce_time.txt.
+# Usage: scripts/time-reproduce.sh [BUILD_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
@@ -21,9 +23,12 @@ end=$(date +%s.%N)
 import csv, sys
 timing = {"mean_perception_us", "mean_planning_us", "wall_time_s", "real_time_factor"}
 def rows(path):
-    return [{k: v for k, v in r.items() if k not in timing} for r in csv.DictReader(open(path))]
-same = rows(sys.argv[1]) == rows(sys.argv[2])
-print("summary.csv without its timing columns:", "identical to" if same else "DIFFERS from", "results/summary.csv")
+    return {(r["experiment"], r["method"], r["condition"]): {k: v for k, v in r.items() if k not in timing}
+            for r in csv.DictReader(open(path))}
+run, committed = rows(sys.argv[1]), rows(sys.argv[2])
+differ = [k for k in run if run[k] != committed.get(k)]
+print(f"summary.csv without its timing columns: {len(run) - len(differ)} of {len(run)} rows identical to",
+      "results/summary.csv" + ("" if not differ else "; DIFFER: " + ", ".join("/".join(k) for k in differ)))
 PY
 } > results/reproduce_time.txt
 cat results/reproduce_time.txt
