@@ -29,12 +29,19 @@ class ObstacleLayer {
  private:
   bool cell_of(const Vec2& p, int& ix, int& iy) const;
   void raytrace_clear(const Vec2& from, const Vec2& to);
+  /// Marks the bearing bins from `sensor` outside which no clearing ray can pass a marked
+  /// cell; false: any ray may (a mark is next to the sensor).
+  bool clearing_bearings(const Vec2& sensor);
+  bool may_clear(const Vec2& direction) const;  ///< direction: hit - sensor
 
   Vec2 origin_;
   double resolution_;
   int width_, height_;
   double obstacle_range_, raytrace_range_;
   std::vector<std::uint8_t> marks_;
+  std::vector<int> marked_;                          ///< the cells with marks_ set, unordered
+  std::vector<std::uint8_t> bearings_;  ///< bearing bins a clearing ray may change a mark in
+  std::vector<int> bin_starts_;         ///< scratch of clearing_bearings()
 };
 
 }  // namespace sidestep::planner
