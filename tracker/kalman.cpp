@@ -78,6 +78,18 @@ void kalman_predict(KalmanState& k, double s, const TrackerParams::Kalman& p) {
   }
 }
 
+void kalman_add_maneuver_noise(KalmanState& k, double s, const TrackerParams::Kalman& p) {
+  const double dq = p.maneuver_accel_std * p.maneuver_accel_std - p.accel_std * p.accel_std;
+  if (!(s > 0.0) || !(dq > 0.0)) return;
+  const double half_s2 = 0.5 * s * s;
+  for (int b = 0; b < 2; ++b) {  // the x and y blocks of G Q G^T, eq. (18)
+    k.P(2 * b, 2 * b) += dq * half_s2 * half_s2;
+    k.P(2 * b, 2 * b + 1) += dq * half_s2 * s;
+    k.P(2 * b + 1, 2 * b) += dq * half_s2 * s;
+    k.P(2 * b + 1, 2 * b + 1) += dq * s * s;
+  }
+}
+
 void kalman_update(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p) {
   const Eigen::Matrix<double, 3, 6> h = measurement_matrix();
   const Eigen::Matrix<double, 6, 3> pht = k.P * h.transpose();

@@ -28,6 +28,11 @@ KalmanState kalman_init(const Eigen::Vector3d& m, const TrackerParams::Kalman& p
 /// A <- F A, P <- F P F^T + G Q G^T. s <= 0 leaves the state unchanged.
 void kalman_predict(KalmanState& k, double s, const TrackerParams::Kalman& p);
 
+/// Kalman::maneuver_nis: the last prediction over period s [s] redone with maneuver_accel_std
+/// for x and y, i.e. P += G diag(dq, dq, 0) G^T with dq = maneuver_accel_std^2 - accel_std^2
+/// (nothing when dq <= 0 or s <= 0). The state is unchanged.
+void kalman_add_maneuver_noise(KalmanState& k, double s, const TrackerParams::Kalman& p);
+
 /// Eq. (14), (16), (19) with measurement m = (x, y, r):
 /// K = P H^T (H P H^T + R)^-1, A <- A + K (m - H A), P <- P - K H P.
 void kalman_update(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p);

@@ -222,6 +222,13 @@ struct TrackerParams {
     double radius_std = 0.05;       ///< [m] ours: std of v for r
     double initial_speed_std = 1.0; ///< [m/s] ours: std of the first velocity (walking speed)
     double initial_radius_rate_std = 0.1;  ///< [m/s] ours
+    /// [-] ours, maneuver detection by noise-level switching (Bar-Shalom, Li, Kirubarajan 2001,
+    /// Sec. 11.2): a hit whose position innovation's squared Mahalanobis distance under the
+    /// prediction exceeds this has its last prediction redone with maneuver_accel_std before the
+    /// update, so a walker that starts, stops or turns is followed within a few scans instead of
+    /// lagging. 0 (the paper: one fixed Q) turns it off; 5.99 is chi-square 2 dof at 95 %
+    double maneuver_nis = 0.0;
+    double maneuver_accel_std = 3.0;  ///< [m/s^2] ours (maneuver_nis): a walker's start or turn-back
     template <class A>
     void serialize(A& a) {
       a.field("accel_std", accel_std, "m/s^2", "(0, inf)", "ours: eq. (7)/(12) process noise of x, y");
@@ -231,6 +238,10 @@ struct TrackerParams {
       a.field("initial_speed_std", initial_speed_std, "m/s", "(0, inf)",
               "ours: first velocity (walking speed)");
       a.field("initial_radius_rate_std", initial_radius_rate_std, "m/s", "(0, inf)", "ours");
+      a.field("maneuver_nis", maneuver_nis, "-", "[0, inf)",
+              "ours (Bar-Shalom 2001 11.2): innovation above this redoes the prediction with maneuver_accel_std; 0 = off");
+      a.field("maneuver_accel_std", maneuver_accel_std, "m/s^2", "(0, inf)",
+              "ours (maneuver_nis): process noise of a start or turn-back");
     }
   } kalman;
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tracker/association.hpp"
 #include "tracker/kalman.hpp"
 
 namespace sidestep::tracker {
@@ -44,6 +45,8 @@ Track fuse_tracks(const std::vector<const Track*>& olds) {
 }
 
 void record_hit(Track& t, const Circle& c, double stamp, const TrackerParams& p) {
+  if (p.kalman.maneuver_nis > 0.0 && squared_mahalanobis(t, c.center, p.kalman) > p.kalman.maneuver_nis)
+    kalman_add_maneuver_noise(t.kf, t.period, p.kalman);  // a maneuver: the fixed-Q prediction was too sure
   kalman_update(t.kf, Eigen::Vector3d(c.center.x(), c.center.y(), c.true_radius), p.kalman);
   t.kf.x(4) = std::max(0.0, t.kf.x(4));  // a radius is never negative
   t.last_hit_stamp = stamp;

@@ -17,7 +17,8 @@ Track start_track(const Circle& c, std::int64_t id, double stamp, const TrackerP
 /// confirmed when any is; last_hit_stamp is the latest.
 Track fuse_tracks(const std::vector<const Track*>& olds);
 
-/// Kalman update with circle c, then the bookkeeping of a hit at `stamp`.
+/// Kalman update with circle c (after the Kalman::maneuver_nis switch), then the bookkeeping
+/// of a hit at `stamp`.
 void record_hit(Track& t, const Circle& c, double stamp, const TrackerParams& p);
 
 /// Bookkeeping of a scan without a match (the prediction stands: coasting).

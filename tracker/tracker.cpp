@@ -147,7 +147,8 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
 void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
                    const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space) {
   for (Track& t : tracks) {
-    kalman_predict(t.kf, stamp - t.stamp, p.kalman);
+    t.period = stamp - t.stamp;
+    kalman_predict(t.kf, t.period, p.kalman);
     t.stamp = stamp;
     t.age += 1;
   }

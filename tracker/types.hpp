@@ -81,6 +81,7 @@ struct Track {
   std::int64_t id = -1;      ///< persistent, never reused
   KalmanState kf;
   double stamp = 0.0;        ///< [s] time kf describes
+  double period = 0.0;       ///< [s] span of the last prediction (Kalman::maneuver_nis redoes it)
   double first_stamp = 0.0;  ///< [s] first detection
   double last_hit_stamp = 0.0;  ///< [s] last matched detection
   int age = 0;               ///< [scans] since creation

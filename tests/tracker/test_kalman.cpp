@@ -47,6 +47,34 @@ TEST_CASE("kalman: predict over the actual sampling period, eq. (15) and (18)") 
   CHECK(k.P == before.P);
 }
 
+TEST_CASE("kalman: maneuver noise redoes the prediction's x-y process noise with maneuver_accel_std") {
+  TrackerParams::Kalman p;
+  p.accel_std = 0.5;           // q = 0.25
+  p.maneuver_accel_std = 3.0;  // q_m = 9: dq = 8.75
+  KalmanState k;
+  k.x << 1, 2, 0, -1, 0.3, 0.1;
+  k.P.setIdentity();
+  kalman_add_maneuver_noise(k, 0.1, p);
+  // G dq G^T with B = [s^2/2; s] = [0.005; 0.1]: P00 += 8.75 * 0.005^2 = 2.1875e-4,
+  // P01 += 8.75 * 0.005 * 0.1 = 4.375e-3, P11 += 8.75 * 0.01 = 0.0875; the same for y; r untouched.
+  CHECK(k.P(0, 0) == Approx(1.0 + 2.1875e-4));
+  CHECK(k.P(0, 1) == Approx(4.375e-3));
+  CHECK(k.P(1, 0) == Approx(4.375e-3));
+  CHECK(k.P(1, 1) == Approx(1.0875));
+  CHECK(k.P(2, 2) == Approx(1.0 + 2.1875e-4));
+  CHECK(k.P(3, 3) == Approx(1.0875));
+  CHECK(k.P(4, 4) == 1.0);
+  CHECK(k.P(5, 5) == 1.0);
+  CHECK(k.P(0, 2) == 0.0);
+  CHECK(k.x == (Eigen::Matrix<double, 6, 1>() << 1, 2, 0, -1, 0.3, 0.1).finished());
+  // No period, or a maneuver noise not above the model's, changes nothing.
+  const KalmanState before = k;
+  kalman_add_maneuver_noise(k, 0.0, p);
+  p.maneuver_accel_std = 0.5;
+  kalman_add_maneuver_noise(k, 0.1, p);
+  CHECK(k.P == before.P);
+}
+
 TEST_CASE("kalman: update, eq. (14), (16), (19)") {
   TrackerParams::Kalman p;
   p.position_std = 0.08;  // R = 0.0064

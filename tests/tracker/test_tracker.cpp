@@ -231,3 +231,45 @@ TEST_CASE("Tracker: maneuver_recovery keeps a walker's id when it turns back") {
   CHECK(vy_on < -0.8);
   CHECK(after_off != before_off);  // the case recovery is for
 }
+
+TEST_CASE("Tracker: maneuver_nis follows a walker that turns back, same id, dynamic again within a few scans") {
+  // The turn-back of the maneuver_recovery test (1.2 m/s along +y at x = 3, back at t = 2 s),
+  // with the experiments' speed gate (dynamic above 0.2 m/s) and recovery on. With one fixed Q
+  // (accel_std 0.5, velocity variance +0.0025 per scan) the filter trusts the +1.2 m/s
+  // prediction and turns its velocity slowly. With maneuver_nis 5.99 (chi-square 2 dof, 95 %)
+  // each large innovation redoes the prediction with 3 m/s^2 (velocity variance +8.75 x 0.01
+  // per scan), so the update moves the velocity toward the innovation at once: the track is
+  // dynamic toward -y in fewer scans (5 against 7 here, printed), with the same id.
+  auto run = [](double maneuver_nis) {
+    tracker::TrackerParams p = short_chord_circles();
+    p.association.gate = tracker::GateVariant::mahalanobis;
+    p.association.maneuver_recovery = true;
+    p.kalman.accel_std = 0.5;
+    p.kalman.maneuver_nis = maneuver_nis;
+    p.management.dynamic_speed = 0.2;
+    p.management.static_speed = 0.1;
+    tracker::Tracker trk(p);
+    auto walker_y = [](double t) { return t < 2.0 ? -1.5 + 1.2 * t : 0.9 - 1.2 * (t - 2.0); };
+    std::int64_t id_before = -1, id_after = -1;
+    int scans_to_follow = -1;  // scans after the turn until the track is dynamic toward -y
+    for (int k = 0; k <= 35; ++k) {
+      const double t = 0.1 * k;
+      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, {Disc{3.0, walker_y(t), 0.15}}, {}, t));
+      for (const auto& c : out.tracks) {
+        if (!c.confirmed || std::hypot(c.center.x() - 3.0, c.center.y() - walker_y(out.stamp)) > 0.5) continue;
+        if (out.stamp < 1.95) id_before = c.id;
+        if (out.stamp > 3.35) id_after = c.id;
+        if (out.stamp > 2.05 && scans_to_follow < 0 && c.dynamic && c.velocity.y() < -0.2)
+          scans_to_follow = static_cast<int>(std::lround((out.stamp - 2.0) / 0.1));
+      }
+    }
+    return std::tuple(id_before, id_after, scans_to_follow);
+  };
+  const auto [before_on, after_on, follow_on] = run(5.99);
+  const auto [before_off, after_off, follow_off] = run(0.0);
+  WARN("scans to follow: maneuver_nis on " << follow_on << ", off " << follow_off);
+  REQUIRE(before_on >= 0);
+  CHECK(after_on == before_on);
+  REQUIRE(follow_on > 0);
+  CHECK(follow_on < follow_off);
+}
