@@ -4,11 +4,13 @@
 # and results/ablations/FIELD.md gets the table and the command. The fields come from
 # `sidestep params --preset experiments` (its bold rows), so a new preset entry gets its
 # ablation the next time this runs.
-#   scripts/ablations.sh [BUILD_DIR] [TRIALS]     (defaults: build, 20)
+#   scripts/ablations.sh [BUILD_DIR] [TRIALS] [FIELDS]   (defaults: build, 20, every field)
+# FIELDS: an extended regex; only matching preset fields are (re)run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
 trials=${2:-20}
+only=${3:-}
 sidestep="$build/sidestep"
 work="$build/ablations"
 mkdir -p results/ablations "$work"
@@ -26,6 +28,7 @@ PY
 )
 for entry in "${fields[@]}"; do
   IFS='|' read -r key preset default <<< "$entry"
+  if [[ -n "$only" ]] && ! [[ "$key" =~ $only ]]; then continue; fi
   mkdir -p "$work/$key"
   for s in "${studies[@]}"; do
     IFS='|' read -r study extra <<< "$s"
