@@ -113,9 +113,10 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
           // EdgeDynamicObstacle: every pose against every dynamic obstacle at t_i
           // (skipped only when far beyond any penalty's reach).
           const double t = times[static_cast<std::size_t>(i)];
-          const double d = flat_obstacle_distance(o, k, p, t, true, teb_.dynamic_obstacle_uncertainty_growth,
-                                                      teb_.dynamic_obstacle_uncertainty_max).distance -
-                           robot_.radius;
+          const PredictedCircle c = predicted_circle(o.circles[static_cast<std::size_t>(k)], t, true,
+                                                     teb_.dynamic_obstacle_uncertainty_growth,
+                                                     teb_.dynamic_obstacle_uncertainty_max);
+          const double d = offset_distance(p - c.center, c.radius).distance() - robot_.radius;
           if (d < std::max(cutoff_d, teb_.dynamic_obstacle_inflation_dist) + 1.0)
             links_.push_back({i, k, t, true, min_d});
           continue;
@@ -150,6 +151,17 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
       }
     }
   }
+  // The circles of the links at their times, once per association (add_terms reuses them).
+  link_circles_.clear();
+  if (problem.obstacles) {
+    const std::vector<CircleObstacle>& circles = problem.obstacles->circles;
+    for (const TebObstacleLink& l : links_)
+      link_circles_.push_back(l.obstacle < static_cast<int>(circles.size())
+                                  ? predicted_circle(circles[static_cast<std::size_t>(l.obstacle)], l.t, l.dynamic,
+                                                     teb_.dynamic_obstacle_uncertainty_growth,
+                                                     teb_.dynamic_obstacle_uncertainty_max)
+                                  : PredictedCircle{});
+  }
   // Via-points: each to the closest pose at or after the previous one's (teb AddEdgesViaPoints).
   int from = 1;
   for (const Vec2& via : problem.via_points) {
@@ -178,8 +190,16 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
   for (int j = 0; j + 2 < n; ++j) add_acceleration_edge(c, j, rows);
   add_acceleration_end_edge(c, 0, problem.start_v, problem.start_omega, 1.0, rows);
   add_acceleration_end_edge(c, n - 2, 0.0, 0.0, -1.0, rows);
-  if (problem.obstacles)
-    for (const TebObstacleLink& l : links_) add_obstacle_edge(c, *problem.obstacles, l, multiplier, rows);
+  if (problem.obstacles) {
+    const int circles = static_cast<int>(problem.obstacles->circles.size());
+    for (std::size_t k = 0; k < links_.size(); ++k) {
+      const TebObstacleLink& l = links_[k];
+      if (l.obstacle < circles)
+        add_circle_obstacle_edge(c, link_circles_[k], l, multiplier, rows);
+      else
+        add_obstacle_edge(c, *problem.obstacles, l, multiplier, rows);
+    }
+  }
   for (const ViaLink& v : vias_) add_via_point_edge(c, v.pose, v.point, rows);
 }
 
@@ -192,10 +212,13 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   const int w = W > 0 ? W : w_runtime;
   double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
   const double d = row[0];
+#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) row[k] /= d;
+#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
     double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
     const double rk = row[k];
+#pragma GCC unroll 10
     for (int l = k; l <= w; ++l) target[l] -= rk * row[l];
   }
 }

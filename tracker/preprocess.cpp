@@ -4,21 +4,28 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <memory>
 
 namespace sidestep::tracker {
 
 std::vector<double> range_filter(const Scan& scan) {
+  std::vector<double> out;
+  range_filter(scan, out);
+  return out;
+}
+
+void range_filter(const Scan& scan, std::vector<double>& out) {
   const std::size_t n = scan.ranges.size();
-  std::vector<double> out(n);
+  out.resize(n);
   const double* in = scan.ranges.data();
+  double* __restrict o = out.data();
+  const double lo = scan.range_min, hi = scan.range_max;
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < n; ++i) {
-    // 0 < r < inf rejects NaN, +-inf, 0 and negatives.
+    // 0 < r < inf rejects NaN, +-inf, 0 and negatives. Non-short-circuit & keeps it branch-free.
     const double r = in[i];
-    out[i] = r > 0.0 && r < inf && r >= scan.range_min && r <= scan.range_max ? r : 0.0;
+    const bool valid = (r > 0.0) & (r < inf) & (r >= lo) & (r <= hi);
+    o[i] = valid ? r : 0.0;
   }
-  return out;
 }
 
 namespace {
@@ -27,6 +34,21 @@ inline void sort2(double& a, double& b) {
   const double lo = std::min(a, b);
   b = std::max(a, b);
   a = lo;
+}
+
+/// Each beam's column (a[j], b[j], c[j]) sorted into lo[j] <= mid[j] <= hi[j]. Out of line:
+/// inlined into median_filter, GCC 12 does not vectorize it.
+[[gnu::noinline]] void sort_columns(const double* __restrict a, const double* __restrict b, const double* __restrict c, std::size_t n,
+                  double* __restrict lo, double* __restrict mid, double* __restrict hi) {
+  for (std::size_t j = 0; j < n; ++j) {
+    double x = a[j], y = b[j], z = c[j];
+    sort2(x, y);
+    sort2(y, z);
+    sort2(x, y);
+    lo[j] = x;
+    mid[j] = y;
+    hi[j] = z;
+  }
 }
 
 /// Median of three values.
@@ -73,13 +95,20 @@ double median_of_valid(const std::array<double, 9>& entries) {
 
 std::vector<double> median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b,
                                   const std::vector<double>* row_c) {
+  std::vector<double> out, columns;
+  median_filter(row_a, row_b, row_c, out, columns);
+  return out;
+}
+
+void median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b, const std::vector<double>* row_c,
+                   std::vector<double>& out, std::vector<double>& columns) {
   const std::size_t n = row_b.size();
-  std::vector<double> out(n, 0.0);
+  out.resize(n);  // every entry written below
   const std::array<const std::vector<double>*, 3> rows{row_a, &row_b, row_c};
   const bool full = row_a != nullptr && row_c != nullptr && row_a->size() == n && row_c->size() == n;
   if (!full || n < 3) {
     for (std::size_t i = 0; i < n; ++i) out[i] = median_with_gaps(rows, i, n);
-    return out;
+    return;
   }
   const double* a = row_a->data();
   const double* b = row_b.data();
@@ -89,19 +118,11 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
   // median of the 9 (the classic 3x3 median decomposition). Computed for every beam in
   // branch-free passes; the edge beams and any window with an invalid entry then take the
   // general path.
-  const auto columns = std::make_unique_for_overwrite<double[]>(3 * n);  // every entry written below
-  double* __restrict lo = columns.get();
+  columns.resize(3 * n);  // every entry written below
+  double* __restrict lo = columns.data();
   double* __restrict mid = lo + n;
   double* __restrict hi = mid + n;
-  for (std::size_t j = 0; j < n; ++j) {
-    double x = a[j], y = b[j], z = c[j];
-    sort2(x, y);
-    sort2(y, z);
-    sort2(x, y);
-    lo[j] = x;
-    mid[j] = y;
-    hi[j] = z;
-  }
+  sort_columns(a, b, c, n, lo, mid, hi);
   double* __restrict o = out.data();
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double max_lo = std::max(lo[i - 1], std::max(lo[i], lo[i + 1]));
@@ -119,17 +140,18 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
     done = std::max(done, j + 2);
   }
   out[n - 1] = median_with_gaps(rows, n - 1, n);
-  return out;
 }
 
 BeamTable make_beam_table(double angle_min, double angle_increment, std::size_t n) {
   BeamTable t;
   t.angle_min = angle_min;
   t.angle_increment = angle_increment;
+  t.angle.resize(n);
   t.cos.resize(n);
   t.sin.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     const double a = angle_min + static_cast<double>(i) * angle_increment;
+    t.angle[i] = a;
     t.cos[i] = std::cos(a);
     t.sin[i] = std::sin(a);
   }
@@ -152,8 +174,7 @@ std::vector<Block> find_blocks(const std::vector<double>& ranges, const BeamTabl
     b.points.reserve(end - i);
     while (i < n && ranges[i] > 0.0) {
       const double r = ranges[i];
-      b.points.push_back(ScanPoint{Vec2(r * beams.cos[i], r * beams.sin[i]), r,
-                                   beams.angle_min + static_cast<double>(i) * beams.angle_increment, false});
+      b.points.push_back(ScanPoint{Vec2(r * beams.cos[i], r * beams.sin[i]), r, beams.angle[i], false});
       ++i;
     }
     b.last_beam = i - 1;

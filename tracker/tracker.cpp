@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 #include "tracker/association.hpp"
 #include "tracker/background.hpp"
@@ -39,7 +40,7 @@ struct Rigid {
 
 /// With the free_space variant the speed gate's dynamic flag holds only while the track
 /// violated free space within hold_time; its surface is kept for later tests.
-void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSpaceHistory* history,
+void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSpaceScans* history,
                            const TrackerParams& p) {
   if (p.motion_evidence.variant != MotionEvidenceVariant::free_space || history == nullptr) return;
   if (t.dynamic) {
@@ -52,9 +53,9 @@ void apply_motion_evidence(Track& t, const Circle& c, double stamp, const FreeSp
 /// With end_coasting_seen_free, true when the scan at `stamp` saw unmatched track t's predicted
 /// disc free (beams reach past its centre by its radius plus the margin): whatever t followed
 /// is not where t predicts it (it turned, stopped or left).
-bool coasting_seen_free(const Track& t, double stamp, const FreeSpaceHistory* history, const TrackerParams& p) {
+bool coasting_seen_free(const Track& t, const FreeSpaceScans* history, const TrackerParams& p) {
   if (!p.motion_evidence.end_coasting_seen_free || history == nullptr) return false;
-  const FreeSpaceScan* now = history->at(stamp);
+  const FreeSpaceScan* now = history->now;
   return now != nullptr &&
          seen_free(Vec2(t.kf.x(0), t.kf.x(2)), *now, std::max(0.0, t.kf.x(4)) + p.motion_evidence.margin,
                    p.motion_evidence.lateral_clearance);
@@ -106,8 +107,31 @@ void recover_maneuvers(std::vector<Track>& tracks, const std::vector<Circle>& ne
   }
 }
 
+/// Keeps tracks[i] where keep[i], adds `added` and orders them all by id (unique), sorting
+/// indices (a Track is large to swap); already ordered (the common case: old ids first, new ones
+/// ascending after them), nothing moves.
+void replace_tracks(std::vector<Track>& tracks, const std::vector<bool>& keep, std::vector<Track>& added) {
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < tracks.size(); ++i)
+    if (keep[i]) {
+      if (kept != i) tracks[kept] = std::move(tracks[i]);
+      ++kept;
+    }
+  tracks.erase(tracks.begin() + static_cast<std::ptrdiff_t>(kept), tracks.end());
+  for (Track& t : added) tracks.push_back(std::move(t));
+  const auto by_id = [](const Track& a, const Track& b) { return a.id < b.id; };
+  if (std::is_sorted(tracks.begin(), tracks.end(), by_id)) return;
+  std::vector<std::size_t> order(tracks.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return tracks[a].id < tracks[b].id; });
+  std::vector<Track> sorted;
+  sorted.reserve(tracks.size());
+  for (std::size_t k : order) sorted.push_back(std::move(tracks[k]));
+  tracks = std::move(sorted);
+}
+
 /// record_hit, then the motion evidence.
-void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const FreeSpaceHistory* history) {
+void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const FreeSpaceScans* history) {
   record_hit(t, c, stamp, p);
   apply_motion_evidence(t, c, stamp, history, p);
 }
@@ -117,22 +141,31 @@ void hit(Track& t, const Circle& c, double stamp, const TrackerParams& p, const 
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
                             const TrackerParams& p, const OccupancyGrid* background,
                             const std::vector<double>* unfiltered_ranges) {
-  const PointRuns segmented = find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation);
-  const PointRuns merged = merge_runs(segmented, p.segmentation);
-  const RunClassification classes = classify_runs(merged, p.classification);
+  DetectionWorkspace ws;
+  return detect_obstacles(filtered_ranges, scan, beams, p, background, unfiltered_ranges, ws);
+}
+
+Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
+                            const TrackerParams& p, const OccupancyGrid* background,
+                            const std::vector<double>* unfiltered_ranges, DetectionWorkspace& ws) {
+  find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation, ws.segmented);
+  merge_runs(ws.segmented, p.segmentation, ws.merged);
+  classify_runs(ws.merged, p.classification, ws.classes);
+  const PointRuns& merged = ws.merged;
+  const RunClassification& classes = ws.classes;
 
   Detections out;
   const Rigid to_world(scan.sensor_pose);
   out.segments.reserve(classes.segments.size());
   for (const Segment& s : classes.segments) out.segments.push_back(Segment{to_world(s.first_point), to_world(s.last_point)});
   out.circles.reserve(classes.circle_runs.size());
-  std::vector<Vec2> world_points;
+  std::vector<Vec2>& world_points = ws.world_points;
   for (const PointRun& r : classes.circle_runs) {
     const std::span<const ScanPoint> points(merged.points.data() + r.begin, r.size());
     Circle c = circle_from_points(points, p.classification);
     c.center = to_world(c.center);
     if (p.motion_evidence.variant == MotionEvidenceVariant::free_space && unfiltered_ranges != nullptr)
-      c.surface = sample_surface(points, scan, *unfiltered_ranges, p.motion_evidence.margin);
+      c.surface = sample_surface(points, scan, beams, *unfiltered_ranges, p.motion_evidence.margin);
     if (background != nullptr) {
       world_points.clear();
       for (const ScanPoint& q : points) world_points.push_back(to_world(q.p));
@@ -162,19 +195,22 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
 
   recover_maneuvers(tracks, news, stamp, p, fine);
 
-  std::vector<Track> next;
-  next.reserve(tracks.size() + news.size());
-  for (const Correspondence& c : fine.one_to_one) {
-    Track t = tracks[static_cast<std::size_t>(c.old_index)];
-    hit(t, news[static_cast<std::size_t>(c.new_index)], stamp, p, free_space);
-    next.push_back(std::move(t));
-  }
+  std::optional<FreeSpaceScans> scans;  // the same for every track of this scan
+  if (free_space != nullptr) scans = scans_at(*free_space, stamp, p.motion_evidence);
+  const FreeSpaceScans* history = scans ? &*scans : nullptr;
+  // Tracks matched one to one and coasting ones are updated in place; the rest (fused, split,
+  // started) are built in `added` from the olds as they were, and their olds leave.
+  std::vector<bool> keep(tracks.size(), true);
+  std::vector<Track> added;
+  for (const Correspondence& c : fine.one_to_one)
+    hit(tracks[static_cast<std::size_t>(c.old_index)], news[static_cast<std::size_t>(c.new_index)], stamp, p, history);
   for (const Fusion& f : fine.fusions) {
     std::vector<const Track*> olds;
     for (int i : f.olds) olds.push_back(&tracks[static_cast<std::size_t>(i)]);
     Track t = fuse_tracks(olds);
-    hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p, free_space);
-    next.push_back(std::move(t));
+    hit(t, news[static_cast<std::size_t>(f.new_index)], stamp, p, history);
+    added.push_back(std::move(t));
+    for (int i : f.olds) keep[static_cast<std::size_t>(i)] = false;
   }
   for (const Fission& f : fine.fissions) {
     for (std::size_t k = 0; k < f.news.size(); ++k) {
@@ -186,30 +222,28 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
         t.hits = 0;
         t.consecutive_hits = 0;
         t.confirmed = false;
-        t.past_surfaces = {};
+        for (Track::StampedSurface& past : t.past_surfaces) {  // none yet (points past n are never read)
+          past.stamp = -std::numeric_limits<double>::infinity();
+          past.surface.n = 0;
+        }
         t.last_motion_evidence = -std::numeric_limits<double>::infinity();
       }
-      hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p, free_space);
-      next.push_back(std::move(t));
+      hit(t, news[static_cast<std::size_t>(f.news[k])], stamp, p, history);
+      added.push_back(std::move(t));
     }
+    keep[static_cast<std::size_t>(f.old_index)] = false;
   }
   for (int i : fine.unmatched_old) {
-    Track& t = tracks[static_cast<std::size_t>(i)];  // each old is used once: updated in place
+    Track& t = tracks[static_cast<std::size_t>(i)];
     record_miss(t);
-    if (!should_delete(t, stamp, p.management) && !coasting_seen_free(t, stamp, free_space, p))
-      next.push_back(std::move(t));
+    if (should_delete(t, stamp, p.management) || coasting_seen_free(t, history, p)) keep[static_cast<std::size_t>(i)] = false;
   }
   for (int j : fine.unmatched_new) {
     const Circle& c = news[static_cast<std::size_t>(j)];
-    next.push_back(start_track(c, next_id++, stamp, p));
-    if (free_space != nullptr) remember_surface(next.back(), c, stamp, p.motion_evidence);
+    added.push_back(start_track(c, next_id++, stamp, p));
+    if (free_space != nullptr) remember_surface(added.back(), c, stamp, p.motion_evidence);
   }
-  // By id (unique), sorting indices: a Track is large to swap.
-  std::vector<std::size_t> by_id(next.size());
-  std::iota(by_id.begin(), by_id.end(), std::size_t{0});
-  std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return next[a].id < next[b].id; });
-  tracks.clear();
-  for (std::size_t k : by_id) tracks.push_back(std::move(next[k]));
+  replace_tracks(tracks, keep, added);
 }
 
 Tracker::Tracker(TrackerParams params, std::optional<OccupancyGrid> background)
@@ -235,20 +269,30 @@ TrackerOutput Tracker::process(const Scan& scan) {
   last_stamp_ = scan.stamp;
 
   FilteredRow row;
+  if (history_.size() == 3) {  // the oldest row leaves below: reuse its storage
+    row = std::move(history_.front());
+    history_.pop_front();
+  }
   row.geometry = Scan{scan.stamp, scan.angle_min, scan.angle_increment, scan.range_min, scan.range_max, {},
                       scan.sensor_pose};
-  row.ranges = range_filter(scan);
-  if (params_.motion_evidence.variant == MotionEvidenceVariant::free_space)  // the median's latency on top
-    free_space_.push(FreeSpaceScan{scan.stamp, scan.sensor_pose, scan.angle_min, scan.angle_increment, scan.range_max,
-                                   scan.ranges},
-                     params_.motion_evidence.max_age + kFreeSpaceLatencyAllowance);
+  range_filter(scan, row.ranges);
+  if (params_.motion_evidence.variant == MotionEvidenceVariant::free_space) {  // the median's latency on top
+    FreeSpaceScan f = free_space_.recycled();
+    f.stamp = scan.stamp;
+    f.sensor_pose = scan.sensor_pose;
+    f.angle_min = scan.angle_min;
+    f.angle_increment = scan.angle_increment;
+    f.range_max = scan.range_max;
+    f.ranges.assign(scan.ranges.begin(), scan.ranges.end());
+    free_space_.push(std::move(f), params_.motion_evidence.max_age + kFreeSpaceLatencyAllowance);
+  }
   if (!history_.empty() && history_.back().ranges.size() != row.ranges.size()) history_.clear();
   history_.push_back(std::move(row));
   while (history_.size() > 3) history_.pop_front();
 
   const std::size_t n = history_.size();
   const FilteredRow* target = &history_.back();
-  std::vector<double> filtered;
+  std::vector<double>& filtered = filtered_;
   switch (params_.preprocess.median_mode) {
     case MedianMode::centered:
       if (n < 2) {
@@ -256,14 +300,15 @@ TrackerOutput Tracker::process(const Scan& scan) {
         return out;
       }
       target = &history_[n - 2];
-      filtered = median_filter(n == 3 ? &history_[0].ranges : nullptr, target->ranges, &history_[n - 1].ranges);
+      median_filter(n == 3 ? &history_[0].ranges : nullptr, target->ranges, &history_[n - 1].ranges, filtered,
+                    median_columns_);
       break;
     case MedianMode::causal:
-      filtered = median_filter(n >= 3 ? &history_[n - 3].ranges : nullptr, n >= 2 ? history_[n - 2].ranges : target->ranges,
-                               n >= 2 ? &target->ranges : nullptr);
+      median_filter(n >= 3 ? &history_[n - 3].ranges : nullptr, n >= 2 ? history_[n - 2].ranges : target->ranges,
+                    n >= 2 ? &target->ranges : nullptr, filtered, median_columns_);
       break;
     case MedianMode::spatial:
-      filtered = median_filter(nullptr, target->ranges, nullptr);
+      median_filter(nullptr, target->ranges, nullptr, filtered, median_columns_);
       break;
     case MedianMode::off:
       filtered = target->ranges;
@@ -274,7 +319,7 @@ TrackerOutput Tracker::process(const Scan& scan) {
     beams_ = make_beam_table(geometry.angle_min, geometry.angle_increment, filtered.size());
 
   Detections d = detect_obstacles(filtered, geometry, beams_, params_, background_ ? &*background_ : nullptr,
-                                  &target->ranges);
+                                  &target->ranges, detection_);
   const bool free_space = params_.motion_evidence.variant == MotionEvidenceVariant::free_space;
   update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_, free_space ? &free_space_ : nullptr);
 
