@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/geometry.hpp"
 #include "planner/distance.hpp"
 
 namespace sidestep::planner {
@@ -45,6 +46,25 @@ bool better(const RolloutScore& a, const RolloutScore& b, double step) {
 }
 
 bool same(const RolloutScore& a, const RolloutScore& b, double step) { return !better(a, b, step) && !better(b, a, step); }
+
+/// The obstacles a rollout can come within min_obstacle_dist of: the others stay farther than
+/// the cap at every step (the robot moves at most v_max x horizon, a circle |v| x horizon, and
+/// a distance changes no faster than the point moves), so dropping them leaves every score as is.
+ObstacleSet within_reach(const RobotState& state, const ObstacleSet& obstacles, const RobotLimits& robot,
+                         const TebParams& teb) {
+  const double horizon = std::ceil(teb.mover_evasion_horizon / rollout_step(teb)) * rollout_step(teb);
+  const double v_max = std::max({robot.max_v, robot.max_v_backwards, std::abs(state.v)});
+  const double reach = v_max * horizon + robot.radius + teb.min_obstacle_dist + 1e-6;
+  const Vec2& p = state.position;
+  ObstacleSet near;
+  for (const CircleObstacle& c : obstacles.circles)
+    if ((p - c.center).norm() - c.radius <= reach + c.velocity.norm() * horizon) near.circles.push_back(c);
+  for (const SegmentObstacle& g : obstacles.segments)
+    if ((p - closest_point_on_segment(p, g.first_point, g.last_point)).norm() <= reach) near.segments.push_back(g);
+  for (const PolygonObstacle& poly : obstacles.polygons)
+    if (distance_to_polygon(p, poly.vertices).distance <= reach) near.polygons.push_back(poly);
+  return near;
+}
 
 }  // namespace
 
@@ -89,13 +109,14 @@ VelocityCommand escape_command(const RobotState& state, const std::optional<Move
   if (rear_away)
     for (int j = -4; j <= 4; ++j) fan.push_back({-robot.max_v_backwards, 0.25 * j * robot.max_omega});
   const double step = rollout_step(teb);
+  const ObstacleSet near = within_reach(state, obstacles, robot, teb);
   const auto distance = [&](const VelocityCommand& c) {
     return std::abs(c.v - preferred.v) / robot.max_v + std::abs(c.omega - preferred.omega) / robot.max_omega;
   };
   VelocityCommand best = fan.front();
-  RolloutScore best_score = score_rollout(state, best, obstacles, robot, teb);
+  RolloutScore best_score = score_rollout(state, best, near, robot, teb);
   for (std::size_t i = 1; i < fan.size(); ++i) {
-    const RolloutScore s = score_rollout(state, fan[i], obstacles, robot, teb);
+    const RolloutScore s = score_rollout(state, fan[i], near, robot, teb);
     if (better(s, best_score, step) || (same(s, best_score, step) && distance(fan[i]) < distance(best))) {
       best = fan[i];
       best_score = s;
