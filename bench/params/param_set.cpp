@@ -18,8 +18,8 @@ std::vector<Preset> presets() {
            {"tracker.segmentation.variant", "growing"},
            // At 0.36 deg a near person gives >= T_N points and would become a line, never tracked.
            {"tracker.classification.circle_rule", "point_count_or_chord"},
-           // Two leg blocks closer than this are one person, not two tracks.
-           {"tracker.classification.circle_merge_distance", "0.45"},
+           // Two leg blocks closer than this are one person, not two tracks (0.45 m split a fast walker's stride).
+           {"tracker.classification.circle_merge_distance", "0.6"},
            // The paper's 5 m gates make every new person near an old track a fission of it.
            {"tracker.association.gate", "mahalanobis"},
            // Walking people keep their velocity over a scan; 1.0 lets the leg swing in.
@@ -34,6 +34,15 @@ std::vector<Preset> presets() {
            {"tracker.motion_evidence.variant", "free_space"},
            // A walker hidden for 1 s behind another keeps its track and id.
            {"tracker.management.deletion_time", "1.5"},
+           // The temporal median drops a leg that moves more than its width per scan and delays every track a scan.
+           {"tracker.preprocess.median_mode", "spatial"},
+           // Free-space evidence keeps static structure static; a 0.3 m/s gate held slow walkers and starts static.
+           {"tracker.management.dynamic_speed", "0.15"},
+           {"tracker.management.static_speed", "0.1"},
+           // A walker who turns back leaves the Mahalanobis gate; its own track takes it back instead of a ghost.
+           {"tracker.association.maneuver_recovery", "true"},
+           // Starts, stops and turns are followed within a few scans instead of lagging the fixed-Q prediction.
+           {"tracker.kalman.maneuver_nis", "5.99"},
        }},
   };
 }

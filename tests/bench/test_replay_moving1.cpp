@@ -24,7 +24,7 @@ TEST_CASE("replay_moving1: general_tracking_moving_1 replays with sane CLEAR MOT
     opt.params = bench::experiment_tracker_params();  // what `sidestep track` runs by default
     opt.params.classification.circle_variant = variant;
     const auto s = bench::run_replay(log, opt, nullptr);
-    CHECK(s.processed == 872);  // the first scan only warms the centred median up
+    CHECK(s.processed == 873);  // the spatial median (experiments preset) needs no warm-up scan
     CHECK(s.rejected == 0);
     REQUIRE(s.mot.has_value());
     // 153 annotations in 123 scans (README); only annotated scans are scored.

@@ -209,9 +209,9 @@ TEST_CASE("replay_readers: sidestep track --preset picks the tracker, per-varian
     return WEXITSTATUS(status);
   };
   std::string text;
-  // Default: the experiments' tracker (least-squares circles, growing eq. (4)).
+  // Default: the experiments' tracker (least-squares circles, growing eq. (4), spatial median).
   CHECK(run("", text) == 0);
-  CHECK(text.find("preset=experiments circle=lsq segmentation=growing median=centered") != std::string::npos);
+  CHECK(text.find("preset=experiments circle=lsq segmentation=growing median=spatial") != std::string::npos);
   // The paper as printed, then one variant swapped back.
   CHECK(run("--preset paper", text) == 0);
   CHECK(text.find("preset=paper circle=chord segmentation=printed") != std::string::npos);

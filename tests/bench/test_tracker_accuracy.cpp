@@ -122,8 +122,9 @@ std::string describe(const tracker::MotSummary& m) {
 // a 0.06 m leg is noisy) and that of the chord-midpoint variant 0.088..0.090.
 
 TEST_CASE("tracker_accuracy: the experiments' tracker meets MOTA >= 0.9 and velocity RMSE <= 0.15") {
-  // experiment_tracker_params(): least-squares circles, Mahalanobis gate, accel_std 0.5.
-  // Measured: MOTA 0.956, MOTP 0.086 m, 10 misses, 3 FP, 0 ID switches, RMSE 0.103 m/s.
+  // experiment_tracker_params(): least-squares circles, Mahalanobis gate, accel_std 0.5,
+  // spatial median. Measured: MOTA 0.963, MOTP 0.058 m, 9 misses, 2 FP, 0 ID switches,
+  // RMSE 0.132 m/s.
   const Result r = run_scene(bench::experiment_tracker_params());
   INFO(describe(r.mot));
   REQUIRE(r.mot.gt_objects > 250);  // 3 people visible for most of the 10 s (100 scans)
@@ -133,8 +134,8 @@ TEST_CASE("tracker_accuracy: the experiments' tracker meets MOTA >= 0.9 and velo
 }
 
 TEST_CASE("tracker_accuracy: the paper's chord-midpoint circle on the experiments' tracker") {
-  // The issue's comparison of the two circle variants on moving legs. Measured: MOTA 0.959,
-  // MOTP 0.076 m, RMSE 0.088 m/s: on walking legs the chord midpoint is the steadier centre
+  // The issue's comparison of the two circle variants on moving legs. Measured: MOTA 0.963,
+  // MOTP 0.070 m, RMSE 0.061 m/s: on walking legs the chord midpoint is the steadier centre
   // (on static posts it slides with the viewpoint; see stack_proposed.cpp).
   tracker::TrackerParams p = bench::experiment_tracker_params();
   p.classification.circle_variant = tracker::CircleVariant::chord_midpoint;
@@ -153,23 +154,24 @@ TEST_CASE("tracker_accuracy: the paper as printed loses walking people") {
   const Result paper = run_scene(tracker::TrackerParams{});
   const Result ours = run_scene(bench::experiment_tracker_params());
   INFO("paper: " << describe(paper.mot) << "; experiments: " << describe(ours.mot));
-  CHECK(paper.mot.gt_objects == ours.mot.gt_objects);  // same scene, same ground truth
+  // Same scene; the paper's centred median reports each scan one scan later, so its last scan
+  // (3 people in view) is never scored.
+  CHECK(paper.mot.gt_objects + 3 == ours.mot.gt_objects);
   CHECK(paper.mot.mota < ours.mot.mota - 0.2);
   CHECK(paper.mot.velocity_rmse > ours.mot.velocity_rmse);
 }
 
 TEST_CASE("tracker_accuracy: one variant at a time on the experiments' tracker") {
   const Result ours = run_scene(bench::experiment_tracker_params());
-  SECTION("spatial median instead of eq. (2)'s centred one") {
-    // Measured: MOTA 0.906 (20 FP: the swinging leg survives the median and splits off as
-    // its own circle and track), RMSE 0.092 m/s (no latency, the leg is not erased).
+  SECTION("eq. (2)'s centred median instead of the spatial one") {
+    // Measured: MOTA 0.942, 15 misses against 9: the centred median reads three scans
+    // and drops a leg that moved more than its width meanwhile, and it reports a scan late.
     tracker::TrackerParams p = bench::experiment_tracker_params();
-    p.preprocess.median_mode = tracker::MedianMode::spatial;
+    p.preprocess.median_mode = tracker::MedianMode::centered;
     const Result r = run_scene(p);
     INFO(describe(r.mot));
-    CHECK(r.mot.false_positives > ours.mot.false_positives);
+    CHECK(r.mot.misses > ours.mot.misses);
     CHECK(r.mot.mota < ours.mot.mota);
-    CHECK(r.mot.mota >= 0.85);
   }
   SECTION("motion gate and accel_std 1.0 instead of Mahalanobis and 0.5") {
     // Measured: MOTA 0.929, RMSE 0.277 m/s: a coasting track's gate grows 2.5 m/s x time,
