@@ -26,7 +26,10 @@ def rows(path):
     return {(r["experiment"], r["method"], r["condition"]): {k: v for k, v in r.items() if k not in timing}
             for r in csv.DictReader(open(path))}
 run, committed = rows(sys.argv[1]), rows(sys.argv[2])
-differ = [k for k in run if run[k] != committed.get(k)]
+# The extended summary has extra axis columns (its grids): compare the columns both files have.
+def same(a, b):
+    return b is not None and all(a[c] == b[c] for c in a.keys() & b.keys())
+differ = [k for k in run if not same(run[k], committed.get(k))]
 print(f"summary.csv without its timing columns: {len(run) - len(differ)} of {len(run)} rows identical to",
       "results/summary.csv" + ("" if not differ else "; DIFFER: " + ", ".join("/".join(k) for k in differ)))
 PY
