@@ -498,11 +498,17 @@ LocalPlan TebPlanner::stop_at_goal(const RobotState& state) {
   const RobotLimits& robot = params_.robot;
   LocalPlan out;
   out.trajectory.push_back({state.position, state.theta, 0.0});
-  const double dv = teb.control_period > 0.0 ? robot.acc_v * teb.control_period : 1e9;
-  const double dw = teb.control_period > 0.0 ? robot.acc_omega * teb.control_period : 1e9;
-  out.command.v = state.v > 0.0 ? std::max(0.0, state.v - dv) : std::min(0.0, state.v + dv);
-  out.command.omega = state.omega > 0.0 ? std::max(0.0, state.omega - dw) : std::min(0.0, state.omega + dw);
+  out.command = braking_command(state, robot, teb.control_period);
   return out;
+}
+
+VelocityCommand braking_command(const RobotState& state, const RobotLimits& robot, double control_period) {
+  const double dv = control_period > 0.0 ? robot.acc_v * control_period : 1e9;
+  const double dw = control_period > 0.0 ? robot.acc_omega * control_period : 1e9;
+  VelocityCommand cmd;
+  cmd.v = state.v > 0.0 ? std::max(0.0, state.v - dv) : std::min(0.0, state.v + dv);
+  cmd.omega = state.omega > 0.0 ? std::max(0.0, state.omega - dw) : std::min(0.0, state.omega + dw);
+  return cmd;
 }
 
 LocalPlan TebPlanner::recover(const RobotState& state, const Vec2& goal) {

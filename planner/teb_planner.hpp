@@ -131,4 +131,8 @@ bool band_crosses_obstacle(const Band& band, const ObstacleSet& obstacles, std::
 /// `lookahead` [m] of arc length (teb transformGlobalPlan, max_global_plan_lookahead_dist).
 std::vector<Vec2> lookahead_path(const std::vector<Vec2>& path, const Vec2& position, double lookahead);
 
+/// Toward standstill at the acceleration limits over one control period (control_period <= 0:
+/// at once); the stop of a reached goal, and of an infeasible plan.
+VelocityCommand braking_command(const RobotState& state, const RobotLimits& robot, double control_period);
+
 }  // namespace sidestep::planner

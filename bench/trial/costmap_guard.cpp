@@ -1,9 +1,8 @@
 #include "bench/trial/costmap_guard.hpp"
 
-#include <algorithm>
-
 #include "bench/trial/stack_baseline.hpp"
 #include "planner/costmap_feasibility.hpp"
+#include "planner/teb_planner.hpp"
 
 namespace sidestep::bench {
 
@@ -20,9 +19,7 @@ bool CostmapFeasibilityGuard::check(const planner::RobotState& state, planner::L
                                               ctx_.planner.teb.feasibility_check_no_poses))
     return true;
   ++infeasible_cycles_;
-  const double dv = ctx_.robot.acc_v * ctx_.control_period, dw = ctx_.robot.acc_omega * ctx_.control_period;
-  plan.command.v = state.v > 0.0 ? std::max(0.0, state.v - dv) : std::min(0.0, state.v + dv);
-  plan.command.omega = state.omega > 0.0 ? std::max(0.0, state.omega - dw) : std::min(0.0, state.omega + dw);
+  plan.command = planner::braking_command(state, ctx_.robot, ctx_.control_period);
   plan.status = planner::PlanStatus::recovering;
   return false;
 }

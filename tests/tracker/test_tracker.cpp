@@ -196,6 +196,11 @@ TEST_CASE("Tracker: causal and off median modes report without latency") {
   }
 }
 
+namespace {
+/// [m] y of the turn-back tests' walker at x = 3: 1.2 m/s along +y from -1.5, back at t = 2 s.
+double turn_back_walker_y(double t) { return t < 2.0 ? -1.5 + 1.2 * t : 0.9 - 1.2 * (t - 2.0); }
+}  // namespace
+
 TEST_CASE("Tracker: maneuver_recovery keeps a walker's id when it turns back") {
   // Sensor still at the origin; a 0.15 m disc walks +y at 1.2 m/s along x = 3 from y = -1.5
   // and at t = 2 s (y = 0.9) turns back at the same speed. The constant-velocity prediction
@@ -210,14 +215,13 @@ TEST_CASE("Tracker: maneuver_recovery keeps a walker's id when it turns back") {
     p.kalman.accel_std = 0.5;
     p.association.maneuver_recovery = recovery;
     tracker::Tracker trk(p);
-    auto walker_y = [](double t) { return t < 2.0 ? -1.5 + 1.2 * t : 0.9 - 1.2 * (t - 2.0); };
     std::int64_t id_before = -1, id_after = -1;
     double vy_after = 0.0;
     for (int k = 0; k <= 35; ++k) {
       const double t = 0.1 * k;
-      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, {Disc{3.0, walker_y(t), 0.15}}, {}, t));
+      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, {Disc{3.0, turn_back_walker_y(t), 0.15}}, {}, t));
       for (const auto& c : out.tracks) {
-        if (!c.confirmed || std::hypot(c.center.x() - 3.0, c.center.y() - walker_y(out.stamp)) > 0.5) continue;
+        if (!c.confirmed || std::hypot(c.center.x() - 3.0, c.center.y() - turn_back_walker_y(out.stamp)) > 0.5) continue;
         if (out.stamp < 1.95) id_before = c.id;
         if (out.stamp > 3.35) id_after = c.id, vy_after = c.velocity.y();
       }
@@ -249,14 +253,13 @@ TEST_CASE("Tracker: maneuver_nis follows a walker that turns back, same id, dyna
     p.management.dynamic_speed = 0.2;
     p.management.static_speed = 0.1;
     tracker::Tracker trk(p);
-    auto walker_y = [](double t) { return t < 2.0 ? -1.5 + 1.2 * t : 0.9 - 1.2 * (t - 2.0); };
     std::int64_t id_before = -1, id_after = -1;
     int scans_to_follow = -1;  // scans after the turn until the track is dynamic toward -y
     for (int k = 0; k <= 35; ++k) {
       const double t = 0.1 * k;
-      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, {Disc{3.0, walker_y(t), 0.15}}, {}, t));
+      const tracker::TrackerOutput out = trk.process(cast_scan(Pose2{}, {Disc{3.0, turn_back_walker_y(t), 0.15}}, {}, t));
       for (const auto& c : out.tracks) {
-        if (!c.confirmed || std::hypot(c.center.x() - 3.0, c.center.y() - walker_y(out.stamp)) > 0.5) continue;
+        if (!c.confirmed || std::hypot(c.center.x() - 3.0, c.center.y() - turn_back_walker_y(out.stamp)) > 0.5) continue;
         if (out.stamp < 1.95) id_before = c.id;
         if (out.stamp > 3.35) id_after = c.id;
         if (out.stamp > 2.05 && scans_to_follow < 0 && c.dynamic && c.velocity.y() < -0.2)
