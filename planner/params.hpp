@@ -349,12 +349,33 @@ struct ConverterParams {
 };
 
 /// The planner module's parameters.
+/// Online actuation-delay estimate (ours, issue 12; bench/trial/latency_compensation.hpp): a
+/// stack not told its delay measures it from its commands against its odometry and predicts
+/// across it as with a known delay. Any stack.
+struct DelayEstimateParams {
+  bool enabled = false;    ///< off = the paper's stack, which plans from the measured state
+  double max_s = 0.5;      ///< [s] largest candidate delay
+  double step_s = 0.01;    ///< [s] candidate spacing (a 100 Hz wheel controller's tick)
+  double memory_s = 10.0;  ///< [s] time constant of the errors' exponential forgetting
+  double tolerance = 0.25; ///< [1] the smallest candidate within (1 + this) x the least cost wins
+
+  template <class A>
+  void serialize(A& a) {
+    a.field("enabled", enabled, "", "", "ours: estimate the actuation delay online and predict across it");
+    a.field("max_s", max_s, "s", "[0, 10]", "ours: the delays a wheel controller plausibly adds");
+    a.field("step_s", step_s, "s", "(0, 10]", "ours: resolution of the estimate");
+    a.field("memory_s", memory_s, "s", "(0, inf)", "ours: old evidence fades, so a changed delay is followed");
+    a.field("tolerance", tolerance, "1", "[0, inf)", "ours: ties go to the shorter delay (less prediction)");
+  }
+};
+
 struct PlannerParams {
   RobotLimits robot;
   GlobalPlannerParams global;
   TebParams teb;
   CostmapParams costmap;
   ConverterParams converter;
+  DelayEstimateParams delay_estimate;
 
   /// `robot` is not visited: a trial takes the robot's limits from the scenario's robot block.
   template <class A>
@@ -363,6 +384,7 @@ struct PlannerParams {
     a.group("teb", teb);
     a.group("costmap", costmap);
     a.group("converter", converter);
+    a.group("delay_estimate", delay_estimate);
   }
 };
 

@@ -39,23 +39,66 @@ planner::RobotState predict_state(const planner::RobotState& state, double horiz
   return s;
 }
 
+ActuationDelayEstimator::ActuationDelayEstimator(const planner::DelayEstimateParams& params, const StackContext& ctx)
+    : params_(params),
+      ctx_(ctx),
+      cost_(static_cast<std::size_t>(std::floor(params.max_s / params.step_s + 1e-9)) + 1, 0.0) {}
+
+void ActuationDelayEstimator::measure(const planner::RobotState& measured) {
+  if (previous_) {
+    const double period = ctx_.control_period;
+    const double keep = std::exp(-period / params_.memory_s);
+    const double unit_v = ctx_.robot.acc_v * period, unit_omega = ctx_.robot.acc_omega * period;
+    for (std::size_t k = 0; k < cost_.size(); ++k) {
+      const planner::RobotState p = predict_state(*previous_, period, issued_, k * params_.step_s, ctx_);
+      const double ev = (p.v - measured.v) / unit_v, eo = (p.omega - measured.omega) / unit_omega;
+      cost_[k] = keep * cost_[k] + ev * ev + eo * eo;
+    }
+    // Float odometry and rounding leave about 1e-12 per call; the floor counts that as no evidence.
+    const double least = *std::min_element(cost_.begin(), cost_.end());
+    std::size_t k = 0;
+    while (cost_[k] > (1.0 + params_.tolerance) * least + 1e-6) ++k;
+    estimate_s_ = k * params_.step_s;
+  }
+  previous_ = measured;
+}
+
+void ActuationDelayEstimator::issue(const planner::VelocityCommand& command) {
+  const double period = ctx_.control_period;
+  for (auto& entry : issued_) entry.first -= period;
+  issued_.emplace_back(0.0, command);
+  // An entry older than the oldest any candidate can still be driving (max_s + one period) is superseded.
+  while (issued_.size() > 1 && issued_[1].first + params_.max_s < -period) issued_.pop_front();
+}
+
 LatencyCompensatedPlanner::LatencyCompensatedPlanner(std::unique_ptr<LocalPlanner> inner, KnownDelays delays,
                                                      const StackContext& ctx)
     : inner_(std::move(inner)), delays_(delays), ctx_(ctx) {}
 
+LatencyCompensatedPlanner::LatencyCompensatedPlanner(std::unique_ptr<LocalPlanner> inner,
+                                                     const planner::DelayEstimateParams& estimate,
+                                                     const StackContext& ctx)
+    : inner_(std::move(inner)), ctx_(ctx), estimator_(std::in_place, estimate, ctx) {}
+
 planner::LocalPlan LatencyCompensatedPlanner::plan(const planner::RobotState& state,
                                                    const std::vector<planner::Vec2>& global_path,
                                                    const planner::ObstacleSet& obstacles) {
+  if (estimator_) {
+    estimator_->measure(state);
+    delays_.actuation_s = estimator_->estimate_s();
+  }
   const planner::RobotState ahead = predict_state(state, delays_.actuation_s, in_flight_, delays_.actuation_s, ctx_);
   planner::ObstacleSet predicted = obstacles;
   const double lead = delays_.perception_s + delays_.actuation_s;
   for (auto& c : predicted.circles)
     if (c.dynamic) c.center += lead * c.velocity;
   planner::LocalPlan plan = inner_->plan(ahead, global_path, predicted);
+  if (estimator_) estimator_->issue(plan.command);
   // Age the in-flight commands by one period; keep those the wheels have not reached yet.
   for (auto& entry : in_flight_) entry.first -= ctx_.control_period;
   in_flight_.emplace_back(-ctx_.control_period, plan.command);  // issued now = one period before the next call
-  while (!in_flight_.empty() && in_flight_.front().first + delays_.actuation_s < -ctx_.control_period - 1e-9)
+  const double longest = estimator_ ? ctx_.planner.delay_estimate.max_s : delays_.actuation_s;
+  while (!in_flight_.empty() && in_flight_.front().first + longest < -ctx_.control_period - 1e-9)
     in_flight_.pop_front();
   return plan;
 }

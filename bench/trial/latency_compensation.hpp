@@ -7,6 +7,8 @@
 /// dynamic obstacles predicted to that instant. Works for every stack.
 #include <deque>
 #include <memory>
+#include <optional>
+#include <vector>
 
 #include "bench/trial/stack.hpp"
 
@@ -24,9 +26,37 @@ planner::RobotState predict_state(const planner::RobotState& state, double horiz
                                   const std::deque<std::pair<double, planner::VelocityCommand>>& schedule,
                                   double actuation_s, const StackContext& ctx);
 
+/// Online estimate of the actuation delay (ours, issue 12) for a stack that is not told it.
+/// Each control call compares the measured velocities with those every candidate delay
+/// (0, step_s, ..., max_s) predicts (predict_state) from the previous call's measurement and
+/// the commands issued so far; the squared errors, in units of one period's acceleration
+/// limit, add up with exponential forgetting. The estimate is the smallest candidate whose
+/// cost is within a tolerance of the least: 0 until a command change shows a delay.
+class ActuationDelayEstimator {
+ public:
+  ActuationDelayEstimator(const planner::DelayEstimateParams& params, const StackContext& ctx);
+  /// The velocities measured at this call (one control period after the previous one).
+  void measure(const planner::RobotState& measured);
+  /// The command issued at this call, after measure().
+  void issue(const planner::VelocityCommand& command);
+  double estimate_s() const { return estimate_s_; }  ///< [s]
+
+ private:
+  planner::DelayEstimateParams params_;
+  StackContext ctx_;
+  std::vector<double> cost_;  ///< per candidate delay k * step_s
+  double estimate_s_ = 0.0;
+  std::optional<planner::RobotState> previous_;  ///< the last call's measurement
+  /// Commands with their issue times relative to the last call (<= 0).
+  std::deque<std::pair<double, planner::VelocityCommand>> issued_;
+};
+
 class LatencyCompensatedPlanner : public LocalPlanner {
  public:
   LatencyCompensatedPlanner(std::unique_ptr<LocalPlanner> inner, KnownDelays delays, const StackContext& ctx);
+  /// Delays not told: the actuation delay is estimated online (ActuationDelayEstimator), the perception delay 0.
+  LatencyCompensatedPlanner(std::unique_ptr<LocalPlanner> inner, const planner::DelayEstimateParams& estimate,
+                            const StackContext& ctx);
   planner::LocalPlan plan(const planner::RobotState& state, const std::vector<planner::Vec2>& global_path,
                           const planner::ObstacleSet& obstacles) override;
   void clear() override { inner_->clear(); }
@@ -35,6 +65,7 @@ class LatencyCompensatedPlanner : public LocalPlanner {
   std::unique_ptr<LocalPlanner> inner_;
   KnownDelays delays_;
   StackContext ctx_;
+  std::optional<ActuationDelayEstimator> estimator_;  ///< set when the delays are not told
   /// Commands issued in the last actuation_s, with their issue times relative to now (<= 0).
   std::deque<std::pair<double, planner::VelocityCommand>> in_flight_;
 };

@@ -162,13 +162,19 @@ class TrialLoop {
   }
 
  private:
-  /// The method's stack; with delays.compensation: predict its planner knows the delays.
+  /// The method's stack; with delays.compensation: predict its planner knows the delays, else
+  /// with planner.delay_estimate.enabled it estimates its actuation delay.
   Stack make_stack(const StackRegistry& registry, const std::string& method) const {
     Stack stack = registry.make(method, ctx_);
     const sim::DelaySpec& d = scenario_.delays;
-    if (d.compensation == sim::LatencyCompensation::predict && (d.perception_s > 0.0 || d.actuation_s > 0.0))
-      stack.local_planner = std::make_unique<LatencyCompensatedPlanner>(
-          std::move(stack.local_planner), KnownDelays{d.perception_s, d.actuation_s}, ctx_);
+    if (d.compensation == sim::LatencyCompensation::predict) {
+      if (d.perception_s > 0.0 || d.actuation_s > 0.0)
+        stack.local_planner = std::make_unique<LatencyCompensatedPlanner>(
+            std::move(stack.local_planner), KnownDelays{d.perception_s, d.actuation_s}, ctx_);
+    } else if (ctx_.planner.delay_estimate.enabled) {
+      stack.local_planner = std::make_unique<LatencyCompensatedPlanner>(std::move(stack.local_planner),
+                                                                        ctx_.planner.delay_estimate, ctx_);
+    }
     return stack;
   }
 

@@ -67,3 +67,72 @@ TEST_CASE("latency_compensation the inner planner sees the state and the movers 
   CHECK(seen->last_state.v == Approx(0.1).margin(1e-9));
   CHECK(seen->last_state.position.x() == Approx(0.0055).margin(1e-9));
 }
+
+namespace {
+
+planner::RobotState moving(double v, double omega) {
+  planner::RobotState s;
+  s.v = v;
+  s.omega = omega;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("latency_compensation the delay estimate is the lag that explains the odometry by the commands") {
+  bench::StackContext ctx;  // control period 0.1 s, acc_v 1 m/s^2, acc_omega 2 rad/s^2
+  bench::ActuationDelayEstimator estimator(planner::DelayEstimateParams{}, ctx);
+  // From rest the stack commands (0.5 m/s, 0) at every call; the wheels get each command
+  // 0.2 s late and accelerate at 1 m/s^2, so the odometry reads 0 at calls 0, 1, 2 and then
+  // 0.1, 0.2, ... (0.1 m/s per period) until 0.5.
+  const double measured_v[] = {0.0, 0.0, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.5, 0.5};
+  std::vector<double> estimates;
+  for (double v : measured_v) {
+    estimator.measure(moving(v, 0.0));
+    estimates.push_back(estimator.estimate_s());
+    estimator.issue({0.5, 0.0});
+  }
+  // Call 0: no history, 0. Call 1: v still 0 rules out delays below 0.1 s (a delay d < 0.1
+  // predicts (0.1 - d) m/s); the shortest delay left is 0.1. Call 2: v still 0 rules out
+  // d < 0.2; from call 3 on, 0.1 m/s exactly is what only d = 0.2 predicts (d = 0.21 predicts 0.09).
+  CHECK(estimates[0] == 0.0);
+  CHECK(estimates[1] == Approx(0.1));
+  for (std::size_t k = 2; k < estimates.size(); ++k) CHECK(estimates[k] == Approx(0.2));
+  // Steady driving is no evidence either way: the estimate holds.
+  for (int k = 0; k < 100; ++k) {
+    estimator.measure(moving(0.5, 0.0));
+    estimator.issue({0.5, 0.0});
+  }
+  CHECK(estimator.estimate_s() == Approx(0.2));
+}
+
+TEST_CASE("latency_compensation the delay estimate of a robot without delay is 0, also in turns") {
+  bench::StackContext ctx;
+  bench::ActuationDelayEstimator estimator(planner::DelayEstimateParams{}, ctx);
+  // Commands alternate omega = +1 / -1 rad/s each call and reach the wheels at once; omega
+  // changes by at most 2 rad/s^2 x 0.1 s = 0.2 rad/s per period, so it reads 0, 0.2, 0, 0.2, ...
+  // Every delay > 0 predicts a different omega somewhere, so the estimate stays 0.
+  for (int k = 0; k < 20; ++k) {
+    estimator.measure(moving(0.0, k % 2 == 0 ? 0.0 : 0.2));
+    estimator.issue({0.0, k % 2 == 0 ? 1.0 : -1.0});
+    CHECK(estimator.estimate_s() == 0.0);
+  }
+}
+
+TEST_CASE("latency_compensation a planner not told its delay predicts across the delay it estimated") {
+  bench::StackContext ctx;
+  auto inner = std::make_unique<RecordingPlanner>();  // commands (0.5, 0) at every call
+  RecordingPlanner* seen = inner.get();
+  bench::LatencyCompensatedPlanner p(std::move(inner), planner::DelayEstimateParams{}, ctx);
+  planner::ObstacleSet none;
+  // The odometry of the first test (0.2 s delay); from call 2 on the estimate is 0.2 s, so the
+  // planner sees the velocity 0.2 s on: the measured one + 0.2 (two periods at 1 m/s^2), at most 0.5.
+  const double measured_v[] = {0.0, 0.0, 0.0, 0.1, 0.2, 0.3};
+  std::vector<double> planned_v;
+  for (double v : measured_v) {
+    p.plan(moving(v, 0.0), {}, none);
+    planned_v.push_back(seen->last_state.v);
+  }
+  CHECK(planned_v[0] == 0.0);  // no estimate yet: the measured state
+  for (std::size_t k = 2; k < planned_v.size(); ++k) CHECK(planned_v[k] == Approx(std::min(0.5, measured_v[k] + 0.2)));
+}
