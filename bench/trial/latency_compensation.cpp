@@ -15,8 +15,7 @@ double step_toward(double value, double target, double max_change) {
 
 }  // namespace
 
-planner::RobotState predict_state(const planner::RobotState& state, double horizon_s,
-                                  const std::deque<std::pair<double, planner::VelocityCommand>>& schedule,
+planner::RobotState predict_state(const planner::RobotState& state, double horizon_s, const CommandSchedule& schedule,
                                   double actuation_s, const StackContext& ctx) {
   planner::RobotState s = state;
   if (!(horizon_s > 0.0)) return s;
@@ -44,13 +43,14 @@ ActuationDelayEstimator::ActuationDelayEstimator(const planner::DelayEstimatePar
       ctx_(ctx),
       cost_(static_cast<std::size_t>(std::floor(params.max_s / params.step_s + 1e-9)) + 1, 0.0) {}
 
-void ActuationDelayEstimator::measure(const planner::RobotState& measured) {
+void ActuationDelayEstimator::measure(const planner::RobotState& measured, const CommandSchedule& issued) {
   if (previous_) {
     const double period = ctx_.control_period;
     const double keep = std::exp(-period / params_.memory_s);
     const double unit_v = ctx_.robot.acc_v * period, unit_omega = ctx_.robot.acc_omega * period;
     for (std::size_t k = 0; k < cost_.size(); ++k) {
-      const planner::RobotState p = predict_state(*previous_, period, issued_, k * params_.step_s, ctx_);
+      // From the previous call (one period ago) a command issued at t reaches the wheels at t + d + period.
+      const planner::RobotState p = predict_state(*previous_, period, issued, k * params_.step_s + period, ctx_);
       const double ev = (p.v - measured.v) / unit_v, eo = (p.omega - measured.omega) / unit_omega;
       cost_[k] = keep * cost_[k] + ev * ev + eo * eo;
     }
@@ -61,14 +61,6 @@ void ActuationDelayEstimator::measure(const planner::RobotState& measured) {
     estimate_s_ = k * params_.step_s;
   }
   previous_ = measured;
-}
-
-void ActuationDelayEstimator::issue(const planner::VelocityCommand& command) {
-  const double period = ctx_.control_period;
-  for (auto& entry : issued_) entry.first -= period;
-  issued_.emplace_back(0.0, command);
-  // An entry older than the oldest any candidate can still be driving (max_s + one period) is superseded.
-  while (issued_.size() > 1 && issued_[1].first + params_.max_s < -period) issued_.pop_front();
 }
 
 LatencyCompensatedPlanner::LatencyCompensatedPlanner(std::unique_ptr<LocalPlanner> inner, KnownDelays delays,
@@ -84,22 +76,26 @@ planner::LocalPlan LatencyCompensatedPlanner::plan(const planner::RobotState& st
                                                    const std::vector<planner::Vec2>& global_path,
                                                    const planner::ObstacleSet& obstacles) {
   if (estimator_) {
-    estimator_->measure(state);
+    estimator_->measure(state, in_flight_);
     delays_.actuation_s = estimator_->estimate_s();
   }
   const planner::RobotState ahead = predict_state(state, delays_.actuation_s, in_flight_, delays_.actuation_s, ctx_);
-  planner::ObstacleSet predicted = obstacles;
   const double lead = delays_.perception_s + delays_.actuation_s;
-  for (auto& c : predicted.circles)
-    if (c.dynamic) c.center += lead * c.velocity;
-  planner::LocalPlan plan = inner_->plan(ahead, global_path, predicted);
-  if (estimator_) estimator_->issue(plan.command);
+  planner::LocalPlan plan;
+  if (lead > 0.0) {
+    planner::ObstacleSet predicted = obstacles;
+    for (auto& c : predicted.circles)
+      if (c.dynamic) c.center += lead * c.velocity;
+    plan = inner_->plan(ahead, global_path, predicted);
+  } else {
+    plan = inner_->plan(ahead, global_path, obstacles);  // no delay known or found: the stack as it is
+  }
   // Age the in-flight commands by one period; keep those the wheels have not reached yet.
-  for (auto& entry : in_flight_) entry.first -= ctx_.control_period;
-  in_flight_.emplace_back(-ctx_.control_period, plan.command);  // issued now = one period before the next call
-  const double longest = estimator_ ? ctx_.planner.delay_estimate.max_s : delays_.actuation_s;
-  while (!in_flight_.empty() && in_flight_.front().first + longest < -ctx_.control_period - 1e-9)
-    in_flight_.pop_front();
+  const double period = ctx_.control_period;
+  for (auto& entry : in_flight_) entry.first -= period;
+  in_flight_.emplace_back(-period, plan.command);  // issued now = one period before the next call
+  const double longest = estimator_ ? ctx_.planner.delay_estimate.max_s + period : delays_.actuation_s;
+  while (!in_flight_.empty() && in_flight_.front().first + longest < -period - 1e-9) in_flight_.pop_front();
   return plan;
 }
 

@@ -19,11 +19,13 @@ struct KnownDelays {
   double actuation_s = 0.0;   ///< [s] command issue to the wheels
 };
 
+/// Commands with their issue times relative to now [s] (<= 0), oldest first.
+using CommandSchedule = std::deque<std::pair<double, planner::VelocityCommand>>;
+
 /// The state `horizon_s` after `state`, driving the commands of `schedule` (issue time
 /// relative to now, command), each applied from its issue time + actuation_s, under the
 /// acceleration limits of `ctx`; Euler steps of at most 0.01 s.
-planner::RobotState predict_state(const planner::RobotState& state, double horizon_s,
-                                  const std::deque<std::pair<double, planner::VelocityCommand>>& schedule,
+planner::RobotState predict_state(const planner::RobotState& state, double horizon_s, const CommandSchedule& schedule,
                                   double actuation_s, const StackContext& ctx);
 
 /// Online estimate of the actuation delay (ours, issue 12) for a stack that is not told it.
@@ -35,10 +37,9 @@ planner::RobotState predict_state(const planner::RobotState& state, double horiz
 class ActuationDelayEstimator {
  public:
   ActuationDelayEstimator(const planner::DelayEstimateParams& params, const StackContext& ctx);
-  /// The velocities measured at this call (one control period after the previous one).
-  void measure(const planner::RobotState& measured);
-  /// The command issued at this call, after measure().
-  void issue(const planner::VelocityCommand& command);
+  /// The velocities measured now, one control period after the previous call; `issued` holds
+  /// every command of the last max_s + one period, the newest issued at the previous call.
+  void measure(const planner::RobotState& measured, const CommandSchedule& issued);
   double estimate_s() const { return estimate_s_; }  ///< [s]
 
  private:
@@ -46,9 +47,7 @@ class ActuationDelayEstimator {
   StackContext ctx_;
   std::vector<double> cost_;  ///< per candidate delay k * step_s
   double estimate_s_ = 0.0;
-  std::optional<planner::RobotState> previous_;  ///< the last call's measurement
-  /// Commands with their issue times relative to the last call (<= 0).
-  std::deque<std::pair<double, planner::VelocityCommand>> issued_;
+  std::optional<planner::RobotState> previous_;  ///< the previous call's measurement
 };
 
 class LatencyCompensatedPlanner : public LocalPlanner {
@@ -66,8 +65,8 @@ class LatencyCompensatedPlanner : public LocalPlanner {
   KnownDelays delays_;
   StackContext ctx_;
   std::optional<ActuationDelayEstimator> estimator_;  ///< set when the delays are not told
-  /// Commands issued in the last actuation_s, with their issue times relative to now (<= 0).
-  std::deque<std::pair<double, planner::VelocityCommand>> in_flight_;
+  /// Commands issued in the last actuation_s (estimating: max_s + one period), times relative to now.
+  CommandSchedule in_flight_;
 };
 
 }  // namespace sidestep::bench

@@ -77,21 +77,30 @@ planner::RobotState moving(double v, double omega) {
   return s;
 }
 
+/// The estimator fed as a stack would: measure now, then issue this call's command, one period per call.
+struct EstimatorHarness {
+  bench::StackContext ctx;  // control period 0.1 s, acc_v 1 m/s^2, acc_omega 2 rad/s^2
+  bench::ActuationDelayEstimator estimator{planner::DelayEstimateParams{}, ctx};
+  bench::CommandSchedule issued;
+
+  double call(const planner::RobotState& measured, const planner::VelocityCommand& command) {
+    estimator.measure(measured, issued);
+    for (auto& entry : issued) entry.first -= ctx.control_period;
+    issued.emplace_back(-ctx.control_period, command);  // as seen from the next call
+    return estimator.estimate_s();
+  }
+};
+
 }  // namespace
 
 TEST_CASE("latency_compensation the delay estimate is the lag that explains the odometry by the commands") {
-  bench::StackContext ctx;  // control period 0.1 s, acc_v 1 m/s^2, acc_omega 2 rad/s^2
-  bench::ActuationDelayEstimator estimator(planner::DelayEstimateParams{}, ctx);
+  EstimatorHarness h;
   // From rest the stack commands (0.5 m/s, 0) at every call; the wheels get each command
   // 0.2 s late and accelerate at 1 m/s^2, so the odometry reads 0 at calls 0, 1, 2 and then
   // 0.1, 0.2, ... (0.1 m/s per period) until 0.5.
   const double measured_v[] = {0.0, 0.0, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.5, 0.5};
   std::vector<double> estimates;
-  for (double v : measured_v) {
-    estimator.measure(moving(v, 0.0));
-    estimates.push_back(estimator.estimate_s());
-    estimator.issue({0.5, 0.0});
-  }
+  for (double v : measured_v) estimates.push_back(h.call(moving(v, 0.0), {0.5, 0.0}));
   // Call 0: no history, 0. Call 1: v still 0 rules out delays below 0.1 s (a delay d < 0.1
   // predicts (0.1 - d) m/s); the shortest delay left is 0.1. Call 2: v still 0 rules out
   // d < 0.2; from call 3 on, 0.1 m/s exactly is what only d = 0.2 predicts (d = 0.21 predicts 0.09).
@@ -99,24 +108,16 @@ TEST_CASE("latency_compensation the delay estimate is the lag that explains the 
   CHECK(estimates[1] == Approx(0.1));
   for (std::size_t k = 2; k < estimates.size(); ++k) CHECK(estimates[k] == Approx(0.2));
   // Steady driving is no evidence either way: the estimate holds.
-  for (int k = 0; k < 100; ++k) {
-    estimator.measure(moving(0.5, 0.0));
-    estimator.issue({0.5, 0.0});
-  }
-  CHECK(estimator.estimate_s() == Approx(0.2));
+  for (int k = 0; k < 100; ++k) h.call(moving(0.5, 0.0), {0.5, 0.0});
+  CHECK(h.estimator.estimate_s() == Approx(0.2));
 }
 
 TEST_CASE("latency_compensation the delay estimate of a robot without delay is 0, also in turns") {
-  bench::StackContext ctx;
-  bench::ActuationDelayEstimator estimator(planner::DelayEstimateParams{}, ctx);
+  EstimatorHarness h;
   // Commands alternate omega = +1 / -1 rad/s each call and reach the wheels at once; omega
   // changes by at most 2 rad/s^2 x 0.1 s = 0.2 rad/s per period, so it reads 0, 0.2, 0, 0.2, ...
   // Every delay > 0 predicts a different omega somewhere, so the estimate stays 0.
-  for (int k = 0; k < 20; ++k) {
-    estimator.measure(moving(0.0, k % 2 == 0 ? 0.0 : 0.2));
-    estimator.issue({0.0, k % 2 == 0 ? 1.0 : -1.0});
-    CHECK(estimator.estimate_s() == 0.0);
-  }
+  for (int k = 0; k < 20; ++k) CHECK(h.call(moving(0.0, k % 2 == 0 ? 0.0 : 0.2), {0.0, k % 2 == 0 ? 1.0 : -1.0}) == 0.0);
 }
 
 TEST_CASE("latency_compensation a planner not told its delay predicts across the delay it estimated") {
