@@ -43,6 +43,8 @@ std::vector<Preset> presets() {
            {"tracker.association.maneuver_recovery", "true"},
            // Starts, stops and turns are followed within a few scans instead of lagging the fixed-Q prediction.
            {"tracker.kalman.maneuver_nis", "5.99"},
+           // Weaving under an actuation delay the stack is not told: it measures the delay and predicts across it.
+           {"planner.delay_estimate.enabled", "true"},
        }},
   };
 }
