@@ -13,10 +13,10 @@ double step_toward(double value, double target, double max_change) {
   return value + std::clamp(target - value, -max_change, max_change);
 }
 
-}  // namespace
-
-planner::RobotState predict_state(const planner::RobotState& state, double horizon_s, const CommandSchedule& schedule,
-                                  double actuation_s, const StackContext& ctx) {
+/// predict_state; without kPose only the velocities (the delay estimate needs no pose).
+template <bool kPose>
+planner::RobotState roll_forward(const planner::RobotState& state, double horizon_s, const CommandSchedule& schedule,
+                                 double actuation_s, const StackContext& ctx) {
   planner::RobotState s = state;
   if (!(horizon_s > 0.0)) return s;
   const int steps = static_cast<int>(std::ceil(horizon_s / 0.01));
@@ -32,10 +32,19 @@ planner::RobotState predict_state(const planner::RobotState& state, double horiz
       s.omega = step_toward(s.omega, std::clamp(cmd->omega, -ctx.robot.max_omega, ctx.robot.max_omega),
                             ctx.robot.acc_omega * dt);
     }
-    s.position += dt * s.v * planner::Vec2(std::cos(s.theta), std::sin(s.theta));
-    s.theta = wrap_angle(s.theta + dt * s.omega);
+    if constexpr (kPose) {
+      s.position += dt * s.v * planner::Vec2(std::cos(s.theta), std::sin(s.theta));
+      s.theta = wrap_angle(s.theta + dt * s.omega);
+    }
   }
   return s;
+}
+
+}  // namespace
+
+planner::RobotState predict_state(const planner::RobotState& state, double horizon_s, const CommandSchedule& schedule,
+                                  double actuation_s, const StackContext& ctx) {
+  return roll_forward<true>(state, horizon_s, schedule, actuation_s, ctx);
 }
 
 ActuationDelayEstimator::ActuationDelayEstimator(const planner::DelayEstimateParams& params, const StackContext& ctx)
@@ -50,7 +59,7 @@ void ActuationDelayEstimator::measure(const planner::RobotState& measured, const
     const double unit_v = ctx_.robot.acc_v * period, unit_omega = ctx_.robot.acc_omega * period;
     for (std::size_t k = 0; k < cost_.size(); ++k) {
       // From the previous call (one period ago) a command issued at t reaches the wheels at t + d + period.
-      const planner::RobotState p = predict_state(*previous_, period, issued, k * params_.step_s + period, ctx_);
+      const planner::RobotState p = roll_forward<false>(*previous_, period, issued, k * params_.step_s + period, ctx_);
       const double ev = (p.v - measured.v) / unit_v, eo = (p.omega - measured.omega) / unit_omega;
       cost_[k] = keep * cost_[k] + ev * ev + eo * eo;
     }
