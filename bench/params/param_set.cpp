@@ -10,7 +10,7 @@ std::vector<Preset> presets() {
   return {
       {"paper", "every tracker stage as the paper prints it (the struct defaults)", {}},
       {"experiments",
-       "the tracker variants the experiments run (docs/variants.md); planner defaults",
+       "the tracker variants the experiments run (docs/variants.md); planner defaults and the online delay estimate",
        {
            // Each entry's reason in a line; its measured effect: results/ablations/KEY.md
            // (scripts/ablations.sh, both values on the same seeds).
