@@ -2,8 +2,12 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include "bench/trial/latency_compensation.hpp"
+#include "bench/trial/trial.hpp"
+#include "sim/scenario.hpp"
 
 using namespace sidestep;
 
@@ -136,4 +140,25 @@ TEST_CASE("latency_compensation a planner not told its delay predicts across the
   }
   CHECK(planned_v[0] == 0.0);  // no estimate yet: the measured state
   for (std::size_t k = 2; k < planned_v.size(); ++k) CHECK(planned_v[k] == Approx(std::min(0.5, measured_v[k] + 0.2)));
+}
+
+TEST_CASE("latency_compensation a stack not told its 0.3 s actuation delay measures it and reaches the goal") {
+  // Head-on at 0.4 m/s with 0.3 s between a command and the wheels, not told
+  // (headon_stress's cell; 50 trials: 14 of 50 successes without the estimate, 50 with it).
+  // Without the estimate the robot weaves around its path until the 30 s limit; with it the
+  // estimate is 0.3 s from the fourth call on and the robot passes the cylinder in about 15 s.
+  for (const bool estimate : {true, false}) {
+    const sim::Scenario s = sim::load_scenario(
+        std::filesystem::path(SIDESTEP_SOURCE_DIR) / "scenarios" / "headon.yaml",
+        {"obstacles.0.speed=0.4", "delays.actuation_s=0.3",
+         std::string("planner.delay_estimate.enabled=") + (estimate ? "true" : "false")});
+    for (std::uint64_t seed : {1, 2, 3}) {
+      INFO("estimate " << estimate << ", seed " << seed);
+      bench::TrialRequest req;
+      req.scenario = &s;
+      req.method = "proposed";
+      req.seed = seed;
+      CHECK(bench::run_trial(req).outcome == (estimate ? bench::Outcome::success : bench::Outcome::timeout));
+    }
+  }
 }
