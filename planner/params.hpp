@@ -348,7 +348,6 @@ struct ConverterParams {
   }
 };
 
-/// The planner module's parameters.
 /// Online actuation-delay estimate (ours, issue 12; bench/trial/latency_compensation.hpp): a
 /// stack not told its delay measures it from its commands against its odometry and predicts
 /// across it as with a known delay. Any stack.
@@ -363,12 +362,13 @@ struct DelayEstimateParams {
   void serialize(A& a) {
     a.field("enabled", enabled, "", "", "ours: estimate the actuation delay online and predict across it");
     a.field("max_s", max_s, "s", "[0, 10]", "ours: the delays a wheel controller plausibly adds");
-    a.field("step_s", step_s, "s", "(0, 10]", "ours: resolution of the estimate");
+    a.field("step_s", step_s, "s", "[0.001, 10]", "ours: resolution of the estimate");
     a.field("memory_s", memory_s, "s", "(0, inf)", "ours: old evidence fades, so a changed delay is followed");
     a.field("tolerance", tolerance, "1", "[0, inf)", "ours: ties go to the shorter delay (less prediction)");
   }
 };
 
+/// The planner module's parameters.
 struct PlannerParams {
   RobotLimits robot;
   GlobalPlannerParams global;

@@ -103,7 +103,7 @@ planner::LocalPlan LatencyCompensatedPlanner::plan(const planner::RobotState& st
   const double period = ctx_.control_period;
   for (auto& entry : in_flight_) entry.first -= period;
   in_flight_.emplace_back(-period, plan.command);  // issued now = one period before the next call
-  const double longest = estimator_ ? ctx_.planner.delay_estimate.max_s + period : delays_.actuation_s;
+  const double longest = estimator_ ? estimator_->max_s() + period : delays_.actuation_s;
   while (!in_flight_.empty() && in_flight_.front().first + longest < -period - 1e-9) in_flight_.pop_front();
   return plan;
 }

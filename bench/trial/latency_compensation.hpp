@@ -41,6 +41,7 @@ class ActuationDelayEstimator {
   /// every command of the last max_s + one period, the newest issued at the previous call.
   void measure(const planner::RobotState& measured, const CommandSchedule& issued);
   double estimate_s() const { return estimate_s_; }  ///< [s]
+  double max_s() const { return params_.max_s; }      ///< [s] the longest candidate
 
  private:
   planner::DelayEstimateParams params_;
