@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the README's tables from results/ (never edit them by hand):
-#   headline  results/summary.csv (sidestep reproduce) + results/baseline/*/summary.csv
+#   headline  results/summary.csv (sidestep reproduce --extended: both stacks on every study)
 #   speed     results/benchmarks.txt (build/sidestep_bench medians), goals listed below
 #   suite     results/summary.csv (sidestep reproduce --extended): the generalization suite, in
 #             docs/robustness.md
@@ -100,7 +100,7 @@ headline_table() {
     label=${row#*|}
     p=$(overall_rate "$study" proposed results/summary.csv)
     [ -n "$p" ] || continue
-    b=$(overall_rate "$study" baseline results/summary.csv "results/baseline/$study/summary.csv")
+    b=$(overall_rate "$study" baseline results/summary.csv)
     IFS='|' read -r p_rate p_trials p_paper <<<"$p"
     local b_rate="not run"
     [ -n "$b" ] && b_rate=${b%%|*}

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Regenerates everything under results/ from the code (each file names its command):
 #   results/summary.md, summary.csv, <study>/, *.svg  sidestep reproduce --extended (the paper's
-#                                                     3,800 trials, issue 11's stress grids, issue 12's
-#                                                     generalization suite)
+#                                                     3,800 trials with the baseline beside proposed
+#                                                     on every study, issue 11's stress grids, issue
+#                                                     12's generalization suite)
 #   results/variants/zshape3/                         proposed vs proposed-paper on zshape3
-#   results/baseline/<study>/                         the baseline on the four Z-map studies
 #   results/ablations/<field>.md                      scripts/ablations.sh: each experiments-preset
 #                                                     field against its default (10 trials)
 #   results/options/<key>.md                          scripts/planner-options.sh: planner options on both
@@ -26,11 +26,6 @@ $B params --preset experiments --format md > docs/parameters.md
 $B reproduce --extended --out results
 
 $B experiment zshape3 --methods proposed,proposed-paper --out results/variants/zshape3 > /dev/null
-
-# The paper runs its baseline on head-on only; the Z-map studies with it, for comparison.
-for study in zshape3 zshape6 forest person; do
-  $B experiment "$study" --methods baseline --out "results/baseline/$study" > /dev/null
-done
 
 bash scripts/ablations.sh build 10
 bash scripts/planner-options.sh build 20

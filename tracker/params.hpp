@@ -58,6 +58,17 @@ constexpr EnumNames<CircleRule, 2> enum_names(CircleRule) {
            {CircleRule::point_count_or_chord, "point_count_or_chord"}}};
 }
 
+/// How a detection that no dynamic track explains reaches the planner (TrackerOutput users).
+enum class StaticShape {
+  circle,        ///< the paper: every obstacle is its circle (radius with the safety margin)
+  surface_hull,  ///< ours: where the circle misfits its surface sample (Circle::surface; a point
+                 ///< farther than circle_fit_tolerance from it), the sample's convex hull: the
+                 ///< returns the lidar saw, so a box's fitted circle no longer closes the gap beside it
+};
+constexpr EnumNames<StaticShape, 2> enum_names(StaticShape) {
+  return {{{StaticShape::circle, "circle"}, {StaticShape::surface_hull, "surface_hull"}}};
+}
+
 /// When Algorithm 1 stops splitting a block and keeps it as one line.
 enum class SplitCriterion {
   relative_chord,  ///< the paper: a line when D_max < split_ratio |S|. With a long chord this
@@ -144,6 +155,11 @@ struct TrackerParams {
     /// are more than W apart gives two blocks). 0 (the paper: no merging) turns it off; the
     /// experiments use 0.45 (ours; obstacle_detector also merges overlapping circles)
     double circle_merge_distance = 0.0;
+    /// how a static detection reaches the planner; surface_hull samples Circle::surface
+    StaticShape static_shape = StaticShape::circle;
+    /// [m] ours (surface_hull): a circle fits its detection when every sampled return lies within
+    /// this of it (5 x the 0.01 m range noise of the simulated Hokuyo); 0 = always the hull
+    double circle_fit_tolerance = 0.05;
     template <class A>
     void serialize(A& a) {
       a.field("t_n", t_n, "points", "[1, inf)", "Algorithm 1 T_N");
@@ -166,6 +182,10 @@ struct TrackerParams {
               "ours: larger fits fall back; obstacle_detector 0.6");
       a.field("circle_merge_distance", circle_merge_distance, "m", "[0, inf)",
               "ours: closer circles merge; 0 = paper");
+      a.field("static_shape", static_shape, "", "",
+              "ours: a static detection to the planner as its circle (paper) or its surface hull");
+      a.field("circle_fit_tolerance", circle_fit_tolerance, "m", "[0, inf)",
+              "ours (surface_hull): a circle farther than this from a return misfits");
     }
   } classification;
 

@@ -164,7 +164,9 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
     const std::span<const ScanPoint> points(merged.points.data() + r.begin, r.size());
     Circle c = circle_from_points(points, p.classification);
     c.center = to_world(c.center);
-    if (p.motion_evidence.variant == MotionEvidenceVariant::free_space && unfiltered_ranges != nullptr)
+    const bool wants_surface = p.motion_evidence.variant == MotionEvidenceVariant::free_space ||
+                               p.classification.static_shape == StaticShape::surface_hull;
+    if (wants_surface && unfiltered_ranges != nullptr)
       c.surface = sample_surface(points, scan, beams, *unfiltered_ranges, p.motion_evidence.margin);
     if (background != nullptr) {
       world_points.clear();

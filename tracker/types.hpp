@@ -51,7 +51,8 @@ struct Segment {
   Vec2 last_point = Vec2::Zero();   ///< [m]
 };
 
-/// A few surface points of one detection, world frame: the free-space test's sample
+/// A few surface points of one detection, world frame: the free-space test's sample and the
+/// planner's surface hull (StaticShape::surface_hull)
 /// (tracker/motion_evidence.hpp).
 struct SurfacePoints {
   static constexpr int kCapacity = 6;

@@ -127,7 +127,7 @@ void register_reproduce(CLI::App& app, int&) {
       "reproduce", "run the paper's four simulation studies (3,800 trials; --quick: 380) and write summary.md");
   cmd->add_flag("--quick", args->quick, "10 % of the trials: 5+5+5+5 + 9 speeds x 20 x 2 methods = 380");
   cmd->add_flag("--extended", args->extended,
-                "also the extended studies (headon_stress, headon_compute; 50 trials per cell)");
+                "also the baseline on every paper study, and the extended studies (issues 11-12; 50 trials per cell)");
   auto* jobs = cmd->add_option("--jobs", args->jobs, "worker threads (default: all cores)");
   cmd->add_option("--out", *out, "output directory (default: results/, or out/quick with --quick)");
   cmd->add_flag("--resume", args->resume, "continue each study's trials.jsonl");

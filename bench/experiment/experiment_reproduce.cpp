@@ -117,6 +117,9 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
     ea.resume = args.resume;
     ea.out = out / study;
     PreparedExperiment prepared = prepare_experiment(ea, known_methods);
+    std::vector<std::string>& methods = prepared.spec.methods;
+    if (args.extended && std::find(methods.begin(), methods.end(), "baseline") == methods.end())
+      methods.push_back("baseline");  // every study compares the stacks (the trials are paired by seed)
     if (args.quick) {
       prepared.spec.trials = quick_trials(prepared.spec.trials);
       ea.trials = prepared.spec.trials;

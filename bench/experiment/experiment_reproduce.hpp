@@ -6,7 +6,8 @@
 /// Full:   zshape3 50 + zshape6 50 + forest 50 + person 50 + headon 9 x 200 x 2 = 3,800 trials.
 /// --quick: every study at round(trials / 10) (at least 1) trials per method per condition:
 ///          5 + 5 + 5 + 5 + 9 x 20 x 2 = 380 trials, exactly 10 %.
-/// --extended: the paper's studies, then extended_studies() at their blocks' sizes.
+/// --extended: the paper's studies with the baseline beside proposed in each (+200 trials), then
+///             extended_studies() at their blocks' sizes.
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -20,6 +20,8 @@ std::vector<Preset> presets() {
            {"tracker.classification.circle_rule", "point_count_or_chord"},
            // Two leg blocks closer than this are one person, not two tracks (0.45 m split a fast walker's stride).
            {"tracker.classification.circle_merge_distance", "0.6"},
+           // A box's fitted circle (up to max_fit_radius plus the margin) closes the gap beside it: the planner gets what the lidar saw.
+           {"tracker.classification.static_shape", "surface_hull"},
            // The paper's 5 m gates make every new person near an old track a fission of it.
            {"tracker.association.gate", "mahalanobis"},
            // Walking people keep their velocity over a scan; 1.0 lets the leg swing in.

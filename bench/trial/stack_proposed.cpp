@@ -1,9 +1,11 @@
 // The `proposed` stack: tracker + TEB.
 #include "bench/trial/stack_proposed.hpp"
 
+#include <cmath>
 #include <memory>
 
 #include "bench/params/param_set.hpp"
+#include "planner/costmap_to_polygons.hpp"
 
 namespace sidestep::bench {
 
@@ -18,9 +20,23 @@ bool explained_by_dynamic_track(const tracker::Circle& c, const std::vector<trac
   return false;
 }
 
+/// True when some sampled return lies farther than `tolerance` from the detection's circle.
+bool circle_misfits(const tracker::Circle& c, double tolerance) {
+  for (int k = 0; k < c.surface.n; ++k)
+    if (std::abs((c.surface.p[k] - c.center).norm() - c.true_radius) > tolerance) return true;
+  return false;
+}
+
+/// The detection's surface sample as a CCW convex polygon (a point or a line when degenerate).
+planner::PolygonObstacle surface_hull(const tracker::SurfacePoints& surface) {
+  std::vector<planner::Vec2> points(surface.p.begin(), surface.p.begin() + surface.n);
+  return {planner::convex_hull(std::move(points), 0.0)};
+}
+
 }  // namespace
 
-planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out) {
+planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out,
+                                     const tracker::TrackerParams::Classification& shape) {
   planner::ObstacleSet set;
   set.segments.reserve(out.segments.size());
   for (const auto& s : out.segments) set.segments.push_back({s.first_point, s.last_point});
@@ -37,6 +53,11 @@ planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out) {
   }
   for (const auto& d : out.circles) {
     if (explained_by_dynamic_track(d, out.tracks)) continue;
+    if (shape.static_shape == tracker::StaticShape::surface_hull && d.surface.n > 0 &&
+        circle_misfits(d, shape.circle_fit_tolerance)) {
+      set.polygons.push_back(surface_hull(d.surface));
+      continue;
+    }
     planner::CircleObstacle c;
     c.center = d.center;
     c.radius = d.radius;
@@ -49,10 +70,11 @@ planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out) {
 
 TrackerPerception::TrackerPerception(const tracker::TrackerParams& params, const planner::OccupancyGrid* known_map)
     : tracker_(params, known_map ? std::optional<OccupancyGrid>(*known_map)
-                                 : std::nullopt) {}
+                                 : std::nullopt),
+      shape_(params.classification) {}
 
 planner::ObstacleSet TrackerPerception::perceive(const Scan& scan) {
-  return to_obstacle_set(tracker_.process(scan));
+  return to_obstacle_set(tracker_.process(scan), shape_);
 }
 
 TebLocalPlanner::TebLocalPlanner(const planner::PlannerParams& params, const StackContext& ctx)

@@ -15,8 +15,11 @@ namespace sidestep::bench {
 /// - every confirmed dynamic track as a dynamic circle, its centre moved forward by the
 ///   output's latency (the centred median reports the previous scan), velocity kept;
 /// - every detection circle (background ones included: known structure is still solid)
-///   that no confirmed dynamic track explains, as a static circle.
-planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out);
+///   that no confirmed dynamic track explains, as a static circle; with shape.static_shape
+///   surface_hull, one whose circle misfits its surface sample by more than
+///   shape.circle_fit_tolerance as the sample's convex hull instead.
+planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out,
+                                     const tracker::TrackerParams::Classification& shape = {});
 
 class TrackerPerception final : public Perception {
  public:
@@ -26,6 +29,7 @@ class TrackerPerception final : public Perception {
 
  private:
   tracker::Tracker tracker_;
+  tracker::TrackerParams::Classification shape_;  ///< static_shape and circle_fit_tolerance
 };
 
 /// The TEB local planner behind the LocalPlanner interface (shared by proposed and baseline).

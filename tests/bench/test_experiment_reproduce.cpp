@@ -1,6 +1,9 @@
 // reproduce's sizes come from the scenario files' experiment blocks: the paper's 3,800
-// trials in full, exactly 380 with --quick; --extended adds the stress grids.
+// trials in full, exactly 380 with --quick; --extended adds the baseline to every paper study
+// and the stress grids.
 #include <catch2/catch.hpp>
+
+#include <set>
 
 #include "bench/experiment/experiment_command.hpp"
 #include "bench/experiment/experiment_reproduce.hpp"
@@ -81,8 +84,18 @@ TEST_CASE("experiment_reproduce: --quick --extended writes each extended study, 
   long stress_rows = 0;
   for (const auto& r : rows) stress_rows += r.experiment == "headon_stress";
   CHECK(stress_rows == 72);  // 36 cells x 2 methods, no pooled row
+  auto methods_of = [](const std::vector<SummaryRow>& rs, const std::string& study) {
+    std::set<std::string> m;
+    for (const auto& r : rs)
+      if (r.experiment == study) m.insert(r.method);
+    return m;
+  };
+  // --extended compares the stacks on the paper's proposed-only studies too.
+  for (const std::string paper_study : {"zshape3", "zshape6", "forest", "person"})
+    CHECK(methods_of(rows, paper_study) == std::set<std::string>{"baseline", "proposed"});
   args.extended = false;
   args.out = sidestep::testing::scratch_dir("reproduce-quick-only");
-  run_reproduce(args, "test", known, sidestep::testing::fake_trial);
+  const auto quick_rows = run_reproduce(args, "test", known, sidestep::testing::fake_trial);
   CHECK_FALSE(std::filesystem::exists(args.out / "headon_stress"));
+  CHECK(methods_of(quick_rows, "zshape6") == std::set<std::string>{"proposed"});
 }

@@ -140,7 +140,7 @@ TEST_CASE("params: unknown key, wrong type and out of range name file, line, key
   CHECK(error_of(lines, {"planner.teb.narrow_passage_min_dist=false"}) == "no error");
 }
 
-TEST_CASE("params: the experiments preset is the paper defaults with the fifteen variants") {
+TEST_CASE("params: the experiments preset is the paper defaults with the sixteen variants") {
   const std::vector<FieldInfo> paper = bench::field_list(bench::preset_params("paper"));
   const std::vector<FieldInfo> defaults = bench::field_list(bench::ParamSet{});
   const std::vector<FieldInfo> experiments = bench::field_list(bench::preset_params("experiments"));
@@ -156,7 +156,8 @@ TEST_CASE("params: the experiments preset is the paper defaults with the fifteen
                                          "tracker.classification.safety_margin", "tracker.motion_evidence.variant",
                                          "tracker.management.deletion_time", "tracker.preprocess.median_mode",
                                          "tracker.management.dynamic_speed", "tracker.management.static_speed",
-                                         "tracker.association.maneuver_recovery", "tracker.kalman.maneuver_nis"});
+                                         "tracker.association.maneuver_recovery", "tracker.kalman.maneuver_nis",
+                                         "tracker.classification.static_shape"});
   const tracker::TrackerParams e = bench::preset_params("experiments").tracker;
   CHECK(e.classification.circle_merge_distance == 0.6);
   CHECK(e.preprocess.median_mode == tracker::MedianMode::spatial);

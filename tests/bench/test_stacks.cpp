@@ -57,6 +57,51 @@ TEST_CASE("stacks: to_obstacle_set moves dynamic tracks by the latency and drops
   CHECK_FALSE(set.circles[1].dynamic);
 }
 
+TEST_CASE("stacks: to_obstacle_set hands a static detection whose circle misfits over as its surface hull") {
+  tracker::TrackerOutput out;
+  tracker::Circle box_corner;  // an L of returns around a box corner at (1, 1), fitted circle r 0.55
+  box_corner.center = Vec2(1.2, 1.2);
+  box_corner.radius = 0.65;
+  box_corner.true_radius = 0.55;
+  const Vec2 returns[] = {Vec2(0.5, 1.0), Vec2(0.75, 1.0), Vec2(1.0, 1.0), Vec2(1.0, 1.25), Vec2(1.0, 1.5)};
+  for (const Vec2& q : returns) box_corner.surface.p[box_corner.surface.n++] = q;
+  tracker::Circle post;  // returns on its own circle (3, 0) r 0.2 at -135, 180 and 135 degrees
+  post.center = Vec2(3.0, 0.0);
+  post.radius = 0.3;
+  post.true_radius = 0.2;
+  const double d = 0.2 / std::sqrt(2.0);
+  for (const Vec2& q : {Vec2(3.0 - d, -d), Vec2(2.8, 0.0), Vec2(3.0 - d, d)}) post.surface.p[post.surface.n++] = q;
+  tracker::Circle unsampled;  // no surface sample: stays a circle
+  unsampled.center = Vec2(5.0, 0.0);
+  unsampled.radius = 0.2;
+  out.circles = {box_corner, post, unsampled};
+
+  const planner::ObstacleSet circles = bench::to_obstacle_set(out);  // the paper's shape
+  CHECK(circles.circles.size() == 3);
+  CHECK(circles.polygons.empty());
+
+  tracker::TrackerParams::Classification shape;
+  shape.static_shape = tracker::StaticShape::surface_hull;
+  shape.circle_fit_tolerance = 0.05;
+  const planner::ObstacleSet hulls = bench::to_obstacle_set(out, shape);
+  // (0.5, 1) is |(-0.7, -0.2)| = 0.73 from the box's centre, 0.18 off its circle: misfit.
+  // The post's returns are 0.2 from its centre (to rounding): it fits and stays a circle.
+  REQUIRE(hulls.circles.size() == 2);
+  CHECK(hulls.circles[0].center.isApprox(Vec2(3.0, 0.0)));
+  CHECK(hulls.circles[1].center.isApprox(Vec2(5.0, 0.0)));
+  REQUIRE(hulls.polygons.size() == 1);
+  // The hull of the L is the CCW triangle (0.5, 1), (1, 1), (1, 1.5): the collinear (0.75, 1)
+  // and (1, 1.25) drop out; every vertex is a return, none is the fitted circle's.
+  const std::vector<Vec2>& v = hulls.polygons[0].vertices;
+  REQUIRE(v.size() == 3);
+  CHECK(v[0].isApprox(Vec2(0.5, 1.0)));
+  CHECK(v[1].isApprox(Vec2(1.0, 1.0)));
+  CHECK(v[2].isApprox(Vec2(1.0, 1.5)));
+
+  shape.circle_fit_tolerance = 0.0;  // always the hull: the post becomes its arc's triangle
+  CHECK(bench::to_obstacle_set(out, shape).polygons.size() == 2);
+}
+
 TEST_CASE("stacks: scan_end_points skips NaN and cuts no-return beams at the given length") {
   Scan scan;
   scan.angle_min = 0.0;

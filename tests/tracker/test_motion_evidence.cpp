@@ -167,3 +167,24 @@ TEST_CASE("motion_evidence end_coasting_seen_free: a track coasting into space s
   CHECK(run(true) < 0.0);     // never reported coasting: ended on the first unmatched scan
   CHECK(run(false) == Approx(3.3));
 }
+
+TEST_CASE("motion_evidence static_shape surface_hull samples each detection's surface without the free-space test") {
+  // A 0.2 m post at (3, 0) seen from the origin: its returns lie on the visible arc, within
+  // 0.2 m + the scan noise of the centre. The circle shape never samples with the speed gate.
+  const Scan s = cast_scan(Pose2{0.0, 0.0, 0.0}, {Disc{3.0, 0.0, 0.2}}, {}, 0.0);
+  tracker::TrackerParams p = evidence_params(tracker::MotionEvidenceVariant::speed_gate);
+  p.preprocess.median_mode = tracker::MedianMode::spatial;  // output for this very scan
+  p.classification.static_shape = tracker::StaticShape::surface_hull;
+  const tracker::TrackerOutput hull = tracker::Tracker(p).process(s);
+  REQUIRE(hull.circles.size() == 1);
+  const tracker::SurfacePoints& surface = hull.circles[0].surface;
+  REQUIRE(surface.n == tracker::SurfacePoints::kCapacity);
+  for (int k = 0; k < surface.n; ++k) {
+    CHECK(std::hypot(surface.p[k].x() - 3.0, surface.p[k].y()) == Approx(0.2).margin(0.03));
+    CHECK(surface.p[k].x() < 3.0);  // the side facing the lidar
+  }
+  p.classification.static_shape = tracker::StaticShape::circle;
+  const tracker::TrackerOutput circle = tracker::Tracker(p).process(s);
+  REQUIRE(circle.circles.size() == 1);
+  CHECK(circle.circles[0].surface.n == 0);
+}
