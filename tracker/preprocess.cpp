@@ -91,15 +91,16 @@ double median_of_valid(const std::array<double, 9>& entries) {
   return valid[static_cast<std::size_t>((n_valid - 1) / 2)];
 }
 
-/// median_with_gaps of one row's interior beam (3 entries): the median when all are valid,
-/// the smaller of two valid ones, else 0. Selections only, so the same value.
-double median_of_three_valid(double a, double b, double c) {
-  const bool va = a > 0.0, vb = b > 0.0, vc = c > 0.0;
-  if (va && vb && vc) return std::max(std::min(a, b), std::min(std::max(a, b), c));
-  if (va && vb) return std::min(a, b);
-  if (va && vc) return std::min(a, c);
-  if (vb && vc) return std::min(b, c);
-  return 0.0;
+/// median_with_gaps of one row's interior beams (3 entries each) by selection, branch-free so
+/// that GCC vectorizes it: with the invalid entries as +0, median3 is the median when all three
+/// are valid, the smaller of two valid ones (the 0 is the minimum), else 0: the same values.
+[[gnu::noinline]] void median_of_three_valid(const double* __restrict row, std::size_t n, double* __restrict out) {
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const double a = row[i - 1] > 0.0 ? row[i - 1] : 0.0;
+    const double b = row[i] > 0.0 ? row[i] : 0.0;
+    const double c = row[i + 1] > 0.0 ? row[i + 1] : 0.0;
+    out[i] = median3(a, b, c);
+  }
 }
 
 }  // namespace
@@ -119,7 +120,7 @@ void median_filter(const std::vector<double>* row_a, const std::vector<double>& 
   const bool full = row_a != nullptr && row_c != nullptr && row_a->size() == n && row_c->size() == n;
   if (row_a == nullptr && row_c == nullptr && n >= 3) {  // one row (the spatial median)
     out[0] = median_with_gaps(rows, 0, n);
-    for (std::size_t i = 1; i + 1 < n; ++i) out[i] = median_of_three_valid(row_b[i - 1], row_b[i], row_b[i + 1]);
+    median_of_three_valid(row_b.data(), n, out.data());
     out[n - 1] = median_with_gaps(rows, n - 1, n);
     return;
   }

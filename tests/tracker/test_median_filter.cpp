@@ -1,5 +1,11 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
 #include "tracker/preprocess.hpp"
 
 using sidestep::tracker::median_filter;
@@ -62,5 +68,30 @@ TEST_CASE("median_filter: fast path equals the brute-force median on random rows
     std::vector<double> v{a[i - 1], a[i], a[i + 1], b[i - 1], b[i], b[i + 1], c[i - 1], c[i], c[i + 1]};
     std::sort(v.begin(), v.end());
     REQUIRE(m[i] == v[4]);
+  }
+}
+
+TEST_CASE("median_filter: the one-row (spatial) median equals the majority rule on random rows with gaps") {
+  // Entries are valid (> 0, +inf included) or invalid (0, negative, NaN). Per interior beam,
+  // with v valid of the 3: v = 3 gives the middle one, v = 2 the smaller, v <= 1 gives 0.
+  std::uint64_t state = 987;
+  const auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 33;
+  };
+  const double kinds[] = {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  std::vector<double> row(400);
+  for (double& r : row) {
+    const auto k = next() % 8;
+    r = k < 4 ? kinds[k] : 0.1 + static_cast<double>(next() % 1000) / 100.0;  // repeats make ties
+  }
+  const auto m = median_filter(nullptr, row, nullptr);
+  for (std::size_t i = 1; i + 1 < row.size(); ++i) {
+    std::vector<double> valid;
+    for (std::size_t j = i - 1; j <= i + 1; ++j)
+      if (row[j] > 0.0) valid.push_back(row[j]);
+    std::sort(valid.begin(), valid.end());
+    const double expected = valid.size() >= 2 ? valid[(valid.size() - 1) / 2] : 0.0;
+    REQUIRE(std::bit_cast<std::uint64_t>(m[i]) == std::bit_cast<std::uint64_t>(expected));
   }
 }
