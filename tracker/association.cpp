@@ -83,7 +83,10 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
   Candidates out;
   out.offset.reserve(olds.size() + 1);
   out.offset.push_back(0);
+  out.new_index.reserve(olds.size() + news.size());  // a guess that usually holds: about one pair each
+  out.distance.reserve(olds.size() + news.size());
   std::vector<std::pair<int, double>> found;
+  found.reserve(news.size());
   for (const Track& t : olds) {
     auto first = by_x.begin(), last = by_x.end();
     const double x = t.kf.x(0);
@@ -126,6 +129,7 @@ CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, co
   out.new_to_old.assign(static_cast<std::size_t>(n_new), -1);
   out.old_to_new.assign(static_cast<std::size_t>(n_old), -1);
   std::vector<double> best_of_new(static_cast<std::size_t>(n_new), inf);
+  out.m_r.reserve(static_cast<std::size_t>(n_old + n_new));  // each pair is some old's or some new's nearest
   for (int i = 0; i < n_old; ++i) {
     double best = inf;
     const auto [begin, end] = pairs_of(i);
@@ -166,6 +170,9 @@ bool closer(const Correspondence& a, const Correspondence& b) {
 
 FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int n_new) {
   FineAssociation out;
+  out.one_to_one.reserve(static_cast<std::size_t>(n_new));  // at most one pair per new, none per left-out old
+  out.unmatched_old.reserve(static_cast<std::size_t>(n_old));
+  out.unmatched_new.reserve(static_cast<std::size_t>(n_new));
   // Union-find over olds [0, n_old) and news [n_old, n_old + n_new); a root is its
   // component's smallest old index.
   Components components(n_old + n_new);

@@ -202,6 +202,9 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
   // started) are built in `added` from the olds as they were, and their olds leave.
   std::vector<bool> keep(tracks.size(), true);
   std::vector<Track> added;
+  std::size_t n_added = fine.fusions.size() + fine.unmatched_new.size();  // one allocation, no regrowth
+  for (const Fission& f : fine.fissions) n_added += f.news.size();
+  added.reserve(n_added);
   for (const Correspondence& c : fine.one_to_one)
     hit(tracks[static_cast<std::size_t>(c.old_index)], news[static_cast<std::size_t>(c.new_index)], stamp, p, history);
   for (const Fusion& f : fine.fusions) {
