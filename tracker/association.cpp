@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <utility>
 
 namespace sidestep::tracker {
@@ -46,23 +45,33 @@ struct Candidates {
   std::vector<double> distance;
 };
 
-/// The distance of the pair (old t, new c) when it passes every gate, else infinity.
-double gated_distance(const Track& t, double motion_gate, const Innovation& s, const Circle& c,
-                      const TrackerParams& params) {
-  const TrackerParams::Association& p = params.association;
+/// What the gates read of one new obstacle, copied out so that the window scans an array.
+struct GateInput {
+  double x, y, true_radius;
+  int index;  ///< in news
+};
+
+/// What the gates read of one old obstacle, in locals for the scan over its window.
+struct OldGate {
+  double x, y, true_radius;  ///< the prediction
+  double motion_gate;        ///< [m] GateVariant::motion_gate
+  Innovation s;              ///< GateVariant::mahalanobis
+};
+
+/// The distance of the pair (old o, new c) when it passes every gate, else infinity.
+double gated_distance(const OldGate& o, const GateInput& c, const TrackerParams::Association& p) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  const auto& x = t.kf.x;
   // The gates in order of cost; a pair fails the same gates as in any order. hypot(a, b)
   // >= |a| (faithful rounding), so an axis offset at the threshold fails the position gate.
-  const double d_r = std::abs(c.true_radius - x(4));
+  const double d_r = std::abs(c.true_radius - o.true_radius);
   if (!(d_r < p.radius_threshold)) return inf;
-  const double ex = c.center.x() - x(0), ey = c.center.y() - x(2);
+  const double ex = c.x - o.x, ey = c.y - o.y;
   if (!(std::abs(ex) < p.position_threshold) || !(std::abs(ey) < p.position_threshold)) return inf;
-  if (p.gate == GateVariant::mahalanobis && !(squared_mahalanobis(s, ex, ey) <= p.innovation_gate))
+  if (p.gate == GateVariant::mahalanobis && !(squared_mahalanobis(o.s, ex, ey) <= p.innovation_gate))
     return inf;
   const double d_pos = std::hypot(ex, ey);
   if (!(d_pos < p.position_threshold)) return inf;
-  if (p.gate == GateVariant::motion_gate && d_pos > motion_gate) return inf;
+  if (p.gate == GateVariant::motion_gate && d_pos > o.motion_gate) return inf;
   return std::hypot(d_pos, d_r);
 }
 
@@ -72,13 +81,13 @@ double gated_distance(const Track& t, double motion_gate, const Innovation& s, c
 Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>& news, double stamp,
                        const TrackerParams& params) {
   const TrackerParams::Association& p = params.association;
-  std::vector<int> by_x(news.size());
-  std::iota(by_x.begin(), by_x.end(), 0);
+  std::vector<GateInput> by_x(news.size());
+  for (std::size_t j = 0; j < news.size(); ++j)
+    by_x[j] = GateInput{news[j].center.x(), news[j].center.y(), news[j].true_radius, static_cast<int>(j)};
   constexpr std::size_t kSortFrom = 16;  // [news] ours: below, testing every pair is cheaper than sorting
   const bool by_range = news.size() >= kSortFrom &&
                         std::all_of(news.begin(), news.end(), [](const Circle& c) { return std::isfinite(c.center.x()); });
-  const auto x_of = [&](int j) { return news[static_cast<std::size_t>(j)].center.x(); };
-  if (by_range) std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return x_of(a) < x_of(b); });
+  if (by_range) std::sort(by_x.begin(), by_x.end(), [](const GateInput& a, const GateInput& b) { return a.x < b.x; });
   const double reach = p.position_threshold * (1.0 + 1e-9) + 1e-9;  // covers the rounding of c.x - x
   Candidates out;
   out.offset.reserve(olds.size() + 1);
@@ -88,19 +97,20 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
   std::vector<std::pair<int, double>> found;
   found.reserve(news.size());
   for (const Track& t : olds) {
-    auto first = by_x.begin(), last = by_x.end();
+    auto first = by_x.cbegin(), last = by_x.cend();
     const double x = t.kf.x(0);
     if (by_range && std::isfinite(x)) {
-      first = std::lower_bound(by_x.begin(), by_x.end(), x - reach, [&](int j, double v) { return x_of(j) < v; });
-      last = std::upper_bound(first, by_x.end(), x + reach, [&](double v, int j) { return v < x_of(j); });
+      first = std::lower_bound(by_x.cbegin(), by_x.cend(), x - reach, [](const GateInput& c, double v) { return c.x < v; });
+      last = std::upper_bound(first, by_x.cend(), x + reach, [](double v, const GateInput& c) { return v < c.x; });
     }
     const double since_hit = std::max(0.0, stamp - t.last_hit_stamp);
-    const double motion_gate = p.max_speed * since_hit + p.gate_slack;
-    const Innovation s = innovation_covariance(t, params.kalman);
+    const OldGate o{x, t.kf.x(2), t.kf.x(4), p.max_speed * since_hit + p.gate_slack,
+                    innovation_covariance(t, params.kalman)};
+    const TrackerParams::Association gates = p;  // a local copy: found's stores cannot alias it
     found.clear();
     for (auto it = first; it != last; ++it) {
-      const double d = gated_distance(t, motion_gate, s, news[static_cast<std::size_t>(*it)], params);
-      if (d < std::numeric_limits<double>::infinity()) found.emplace_back(*it, d);
+      const double d = gated_distance(o, *it, gates);
+      if (d < std::numeric_limits<double>::infinity()) found.emplace_back(it->index, d);
     }
     std::sort(found.begin(), found.end());  // indices are distinct: by index
     for (const auto& [j, d] : found) {
