@@ -71,20 +71,41 @@ SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan
     const double r = unfiltered_ranges[static_cast<std::size_t>(beam)];
     return r > 0.0 && std::abs(r - q.range) <= max_median_change ? r : 0.0;  // else the median made it up
   };
+  // The first pass counts the measured points and keeps the place and range of the first
+  // kKept; the samples are then read from there (or found by a second pass past kKept).
+  constexpr std::size_t kKept = 128;
+  std::array<std::size_t, kKept> place;
+  std::array<double, kKept> range;
   std::size_t n = 0;
-  for (const ScanPoint& q : points) n += measured_range(q) > 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double r = measured_range(points[i]);
+    if (!(r > 0.0)) continue;
+    if (n < kKept) {
+      place[n] = i;
+      range[n] = r;
+    }
+    ++n;
+  }
   SurfacePoints s;
   const std::size_t take = std::min<std::size_t>(n, SurfacePoints::kCapacity);
   const double c = std::cos(scan.sensor_pose.theta), sn = std::sin(scan.sensor_pose.theta);
-  std::size_t k = 0, index = 0;  // sample k is measured point k (n-1) / (take-1): evenly spread, both ends
-  for (const ScanPoint& q : points) {
-    if (k == take) break;
-    const double r = measured_range(q);
-    if (!(r > 0.0)) continue;
-    if (index++ != (take == 1 ? 0 : k * (n - 1) / (take - 1))) continue;
+  const auto to_world = [&](const ScanPoint& q, double r) {
     const Vec2 u = unit_vector(q.angle, beams);
     const Vec2 local(r * u.x(), r * u.y());
-    s.p[k++] = Vec2(c * local.x() - sn * local.y() + scan.sensor_pose.x, sn * local.x() + c * local.y() + scan.sensor_pose.y);
+    return Vec2(c * local.x() - sn * local.y() + scan.sensor_pose.x, sn * local.x() + c * local.y() + scan.sensor_pose.y);
+  };
+  // Sample k is measured point k (n-1) / (take-1): evenly spread, both ends.
+  const auto measured_index = [&](std::size_t k) { return take == 1 ? 0 : k * (n - 1) / (take - 1); };
+  if (n <= kKept) {
+    for (std::size_t k = 0; k < take; ++k) s.p[k] = to_world(points[place[measured_index(k)]], range[measured_index(k)]);
+  } else {
+    std::size_t k = 0, index = 0;
+    for (const ScanPoint& q : points) {
+      if (k == take) break;
+      const double r = measured_range(q);
+      if (!(r > 0.0)) continue;
+      if (index++ == measured_index(k)) s.p[k++] = to_world(q, r);
+    }
   }
   s.n = static_cast<int>(take);
   return s;

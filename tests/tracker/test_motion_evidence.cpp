@@ -167,3 +167,32 @@ TEST_CASE("motion_evidence end_coasting_seen_free: a track coasting into space s
   CHECK(run(true) < 0.0);     // never reported coasting: ended on the first unmatched scan
   CHECK(run(false) == Approx(3.3));
 }
+
+TEST_CASE("motion_evidence sample_surface: measured returns evenly spread with both ends, on short and long blocks") {
+  // Beams every 0.01 rad from -1 at range 2 + i / 1000; every third point compensated (not a
+  // measured return). n measured points give samples k (n - 1) / 5, k = 0..5: the ends and
+  // four between. 300 points (200 measured) also go past the points the first pass keeps.
+  for (const std::size_t count : {std::size_t{20}, std::size_t{300}}) {
+    Scan scan{0.0, -1.0, 0.01, 0.1, 30.0, {}, Pose2{1.0, -2.0, 0.5}};
+    const tracker::BeamTable beams = tracker::make_beam_table(scan.angle_min, scan.angle_increment, count);
+    std::vector<double> unfiltered(count);
+    std::vector<tracker::ScanPoint> points;
+    std::vector<std::size_t> measured;  // beam of each measured point
+    for (std::size_t i = 0; i < count; ++i) {
+      unfiltered[i] = 2.0 + static_cast<double>(i) / 1000.0;
+      const bool compensated = i % 3 == 1;
+      points.push_back({Vec2(unfiltered[i] * beams.cos[i], unfiltered[i] * beams.sin[i]), unfiltered[i], beams.angle[i], compensated});
+      if (!compensated) measured.push_back(i);
+    }
+    const tracker::SurfacePoints s = tracker::sample_surface(points, scan, beams, unfiltered, 0.1);
+    REQUIRE(s.n == 6);
+    const std::size_t n = measured.size();
+    for (std::size_t k = 0; k < 6; ++k) {
+      const std::size_t i = measured[k * (n - 1) / 5];
+      const double x = unfiltered[i] * beams.cos[i], y = unfiltered[i] * beams.sin[i];
+      const double c = std::cos(0.5), sn = std::sin(0.5);
+      CHECK(s.p[k].x() == Approx(c * x - sn * y + 1.0).margin(1e-12));
+      CHECK(s.p[k].y() == Approx(sn * x + c * y - 2.0).margin(1e-12));
+    }
+  }
+}
