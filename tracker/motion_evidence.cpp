@@ -29,12 +29,44 @@ Vec2 unit_vector(double a, const BeamTable& beams) {
   return Vec2(std::cos(a), std::sin(a));
 }
 
+/// A beam inside seen_free's window (nearest +- beam_window, beam_window >= 1), found from
+/// approx_atan2's bearing without std::atan2, or -1. Its bearing is within kError of the exact
+/// one, so away from the wrap at 0 = 2 pi and with beams wider than 4 kError its nearest beam is
+/// within one of the exact nearest. Outside the guards (tiny or huge distance, |theta| +
+/// |angle_min| >= 1000 rad where the subtractions round by more, finer beams): -1.
+long beam_in_window(double dx, double dy, double distance, const FreeSpaceScan& scan) {
+  constexpr double kError = 1e-4;  // [rad] > approx_atan2's error + the roundings here (< 1e-12)
+  constexpr double kTurn = 2.0 * std::numbers::pi;
+  const double inc = scan.angle_increment;
+  if (!(distance > 1e-20 && distance < 1e20) || !(inc > 4.0 * kError) ||
+      !(std::abs(scan.sensor_pose.theta) + std::abs(scan.angle_min) < 1e3))
+    return -1;
+  const double a = approx_atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min;
+  const double bearing = a - kTurn * std::floor(a / kTurn);  // in [0, 2 pi] up to rounding
+  if (!(bearing >= 2.0 * kError && bearing <= kTurn - 2.0 * kError)) return -1;
+  const long beam = round_to_long(bearing / inc);
+  return beam >= 0 && beam < static_cast<long>(scan.ranges.size()) ? beam : -1;
+}
+
 }  // namespace
+
+double approx_atan2(double y, double x) {
+  // atan on [0, 1] by an odd polynomial of degree 9 (least-squares minimax fit, ours).
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double t = std::min(ax, ay) / std::max(ax, ay), t2 = t * t;
+  double a = t * (0.99986683 + t2 * (-0.33031307 + t2 * (0.18019445 + t2 * (-0.085209878 + t2 * 0.020871696))));
+  if (ay > ax) a = 0.5 * std::numbers::pi - a;
+  if (x < 0.0) a = std::numbers::pi - a;
+  return y < 0.0 ? -a : a;
+}
 
 bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance) {
   const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
   const double distance = std::hypot(dx, dy);
   if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
+  // Most points are not free: one beam of the window that ends before p decides without atan2.
+  const long probe = beam_in_window(dx, dy, distance, scan);
+  if (probe >= 0 && !(reach(scan, probe) > distance + margin)) return false;
   const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
   const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
   const long nearest = round_to_long(beam);

@@ -27,6 +27,10 @@ struct FreeSpaceScan {
   std::vector<double> ranges;    ///< [m] raw; NaN, 0 or below range_min: unknown
 };
 
+/// atan2(y, x) [rad] within 2e-5 (tested), cheaper than std::atan2: seen_free's first look at a
+/// point's beam. (x, y) must not be (0, 0).
+double approx_atan2(double y, double x);
+
 /// True when every beam whose ray passes within `lateral_clearance` [m] of world point `p` (at
 /// least the nearest beam and one neighbour on each side) reached beyond p by more than
 /// `margin` [m]: the scan saw p, and the space beside it, free. A beam that is invalid, or

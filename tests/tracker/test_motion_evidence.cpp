@@ -2,9 +2,15 @@
 // fitted centre that slides with the viewpoint.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "core/angle.hpp"
 
 #include "bench/fixtures/synthetic_scan.hpp"
 #include "tracker/motion_evidence.hpp"
@@ -195,4 +201,68 @@ TEST_CASE("motion_evidence sample_surface: measured returns evenly spread with b
       CHECK(s.p[k].y() == Approx(sn * x + c * y - 2.0).margin(1e-12));
     }
   }
+}
+
+TEST_CASE("motion_evidence approx_atan2: within 2e-5 rad of std::atan2 in every octant") {
+  // Angles on a 1e-4 rad grid round the circle at three magnitudes, and the axes with signed zeros.
+  double worst = 0.0;
+  for (const double r : {1e-9, 1.0, 1e9})
+    for (double a = -std::numbers::pi; a <= std::numbers::pi; a += 1e-4) {
+      const double x = r * std::cos(a), y = r * std::sin(a);
+      worst = std::max(worst, std::abs(tracker::approx_atan2(y, x) - std::atan2(y, x)));
+    }
+  for (const auto& [y, x] : {std::pair{0.0, 1.0}, {0.0, -1.0}, {1.0, 0.0}, {-1.0, 0.0}, {1.0, 1.0}, {-1.0, -1.0}})
+    worst = std::max(worst, std::abs(tracker::approx_atan2(y, x) - std::atan2(y, x)));
+  CHECK(worst < 2e-5);
+}
+
+namespace {
+
+/// seen_free as specified, with std::atan2 for every point (the reference for its shortcut).
+bool seen_free_reference(const Vec2& p, const tracker::FreeSpaceScan& scan, double margin, double lateral) {
+  const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
+  const double distance = std::hypot(dx, dy);
+  if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
+  const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
+  const long nearest = std::lround((bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment);
+  const long window = std::max(1L, std::lround(std::ceil(lateral / (distance * scan.angle_increment))));
+  const long n = static_cast<long>(scan.ranges.size());
+  if (nearest - window < 0 || nearest + window >= n) return false;
+  for (long i = nearest - window; i <= nearest + window; ++i) {
+    double r = scan.ranges[static_cast<std::size_t>(i)];
+    if (r == std::numeric_limits<double>::infinity()) r = scan.range_max;
+    if (!std::isfinite(r) || r <= 0.0 || !(r > distance + margin)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("motion_evidence seen_free: the same answer as with atan2 for every point, wrap and full turn included") {
+  // Random scans (270 deg at 0.36 deg, a full turn at 0.36 deg, 0.06 deg beams; any heading and
+  // start angle) with short, long, no-return and invalid readings, and random points round the
+  // sensor; both answers occur often, so a wrong shortcut would show.
+  std::mt19937_64 rng(2024);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::pair<int, double> geometries[] = {{751, 4.71238898 / 750}, {1000, 2.0 * std::numbers::pi / 1000}, {1500, 0.001}};
+  int free = 0, not_free = 0;
+  for (int s = 0; s < 60; ++s) {
+    const auto [n, inc] = geometries[s % 3];
+    tracker::FreeSpaceScan f{0.0, Pose2{20 * unit(rng) - 10, 20 * unit(rng) - 10, 20 * unit(rng) - 10},
+                             2 * std::numbers::pi * unit(rng) - std::numbers::pi, inc, 20.0, std::vector<double>(static_cast<std::size_t>(n))};
+    for (double& r : f.ranges) {
+      const double u = unit(rng);
+      r = u < 0.1 ? std::numeric_limits<double>::quiet_NaN() : u < 0.2 ? std::numeric_limits<double>::infinity()
+                                                                      : u < 0.5 ? 0.5 + 5 * unit(rng) : 15 + 5 * unit(rng);
+    }
+    for (int k = 0; k < 3000; ++k) {
+      const double a = 2 * std::numbers::pi * unit(rng), d = 0.05 + 16 * unit(rng);
+      const Vec2 p(f.sensor_pose.x + d * std::cos(a), f.sensor_pose.y + d * std::sin(a));
+      const bool expected = seen_free_reference(p, f, 0.1, 0.02);
+      REQUIRE(tracker::seen_free(p, f, 0.1, 0.02) == expected);
+      (expected ? free : not_free)++;
+    }
+  }
+  CHECK(free > 1000);
+  CHECK(not_free > 1000);
 }
