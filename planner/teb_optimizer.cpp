@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "planner/distance.hpp"
@@ -205,8 +206,13 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
 
 namespace {
 
-/// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below. W > 0: the
-/// width known at compile time; the same operations in the same order.
+/// Two doubles in one SSE register (GCC/Clang vector extension): element-wise IEEE
+/// operations, so a pair computes exactly what two scalar statements compute.
+typedef double Pair __attribute__((vector_size(16)));
+
+/// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below, two
+/// entries at a time. W > 0: the width known at compile time; the same operations on every
+/// entry as the scalar loop.
 template <int W>
 inline void eliminate_row(double* a, int i, int w_runtime) {
   const int w = W > 0 ? W : w_runtime;
@@ -218,8 +224,17 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
     double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
     const double rk = row[k];
+    const Pair rk2 = {rk, rk};
+    int l = k;
 #pragma GCC unroll 10
-    for (int l = k; l <= w; ++l) target[l] -= rk * row[l];
+    for (; l < w; l += 2) {
+      Pair t, r;
+      std::memcpy(&t, target + l, sizeof t);
+      std::memcpy(&r, row + l, sizeof r);
+      t -= rk2 * r;
+      std::memcpy(target + l, &t, sizeof t);
+    }
+    if (l == w) target[l] -= rk * row[l];
   }
 }
 
