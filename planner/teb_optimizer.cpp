@@ -244,12 +244,16 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
   // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
   // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
   // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
+  // R^T y = rhs runs in the same loop, row i as soon as it is final: y[j] still gets its
+  // updates in the order of i and its division last, and the two dependency chains overlap.
   double* a = H.data();
+  double* y = x.data();
   for (int i = 0; i < n; ++i) {
     double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     if (!(row[0] > 0.0)) return false;
     row[0] = std::sqrt(row[0]);
-    int e = std::min(kBandwidth, n - 1 - i);
+    const int w = std::min(kBandwidth, n - 1 - i);
+    int e = w;
     while (e > 0 && row[e] == 0.0) --e;
     switch (e) {
       case kBandwidth: eliminate_row<kBandwidth>(a, i, e); break;
@@ -258,20 +262,26 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
       case kBandwidth - 3: eliminate_row<kBandwidth - 3>(a, i, e); break;
       default: eliminate_row<0>(a, i, e);
     }
-  }
-  double* y = x.data();
-  for (int i = 0; i < n; ++i) {  // R^T y = rhs
-    const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     y[i] /= row[0];
-    const int w = std::min(kBandwidth, n - 1 - i);
     for (int k = 1; k <= w; ++k) y[i + k] -= row[k] * y[i];
   }
-  for (int i = n - 1; i >= 0; --i) {  // R x = y
+  // R x = y. A product with a zero entry of R is +-0 while every y is finite, and
+  // subtracting +-0 leaves a nonzero sum as it is: those terms are applied only to a zero
+  // sum (whose sign they may flip) or after a non-finite y, so x keeps every bit of the
+  // full loop.
+  bool finite = std::all_of(y, y + n, [](double v) { return std::isfinite(v); });
+  for (int i = n - 1; i >= 0; --i) {
     const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     const int w = std::min(kBandwidth, n - 1 - i);
+    int e = w;
+    if (finite)
+      while (e > 0 && row[e] == 0.0) --e;
     double sum = y[i];
-    for (int k = 1; k <= w; ++k) sum -= row[k] * y[i + k];
+    for (int k = 1; k <= e; ++k) sum -= row[k] * y[i + k];
+    if (sum == 0.0)
+      for (int k = e + 1; k <= w; ++k) sum -= row[k] * y[i + k];
     y[i] = sum / row[0];
+    finite = finite && std::isfinite(y[i]);
   }
   return true;
 }
