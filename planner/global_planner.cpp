@@ -34,6 +34,9 @@ GlobalPlanner::GlobalPlanner(const OccupancyGrid& map, const GlobalPlannerParams
   const std::size_t n = static_cast<std::size_t>(w) * h;
   known_occupied_ = map_.occupied;
   known_dist_ = dist_;
+  flags_.assign(static_cast<std::size_t>(w + 2) * static_cast<std::size_t>(h + 2), kOccupiedFlag);  // border: off the map
+  for (int iy = 0; iy < h; ++iy)
+    for (int ix = 0; ix < w; ++ix) refresh_flags(static_cast<std::size_t>(iy) * w + ix);
   is_touched_.assign(n, 0);
   g_.assign(n, 0.0);
   parent_.assign(n, -1);
@@ -69,9 +72,13 @@ void GlobalPlanner::set_sensed_cells(const std::vector<int>& cells) {
   for (int j : touched_) {
     dist_[static_cast<std::size_t>(j)] = known_dist_[static_cast<std::size_t>(j)];
     is_touched_[static_cast<std::size_t>(j)] = 0;
+    refresh_flags(static_cast<std::size_t>(j));
   }
   touched_.clear();
-  for (int j : sensed_) map_.occupied[static_cast<std::size_t>(j)] = known_occupied_[static_cast<std::size_t>(j)];
+  for (int j : sensed_) {
+    map_.occupied[static_cast<std::size_t>(j)] = known_occupied_[static_cast<std::size_t>(j)];
+    refresh_flags(static_cast<std::size_t>(j));
+  }
   sensed_.clear();
   const int n = map_.width * map_.height;
   for (int j : cells) {
@@ -80,7 +87,16 @@ void GlobalPlanner::set_sensed_cells(const std::vector<int>& cells) {
     sensed_.push_back(j);
     stamp_distances(j % map_.width, j / map_.width);
   }
+  for (int j : sensed_) refresh_flags(static_cast<std::size_t>(j));
+  for (int j : touched_) refresh_flags(static_cast<std::size_t>(j));
   field_ = std::make_shared<const GoalField>();  // the cost-to-go field was computed on the old costs
+}
+
+void GlobalPlanner::refresh_flags(std::size_t j) {
+  const int w = map_.width;
+  const std::size_t padded = (j / static_cast<std::size_t>(w) + 1) * static_cast<std::size_t>(w + 2) + j % w + 1;
+  flags_[padded] = static_cast<std::uint8_t>((map_.occupied[j] != 0 ? kOccupiedFlag : 0) |
+                                             (dist_[j] < params_.inflation_radius ? kInflatedFlag : 0));
 }
 
 double GlobalPlanner::obstacle_distance(int ix, int iy) const {
@@ -198,11 +214,18 @@ GlobalPlanResult GlobalPlanner::astar(const Vec2& start, const Vec2& goal, const
 }
 
 bool GlobalPlanner::edge_allowed(int ix, int iy, int k) const {
-  const int jx = ix + kDx[k], jy = iy + kDy[k];
-  if (map_.is_occupied(jx, jy)) return false;
+  // The tests of map_.is_occupied / inflated / obstacle_distance, read from flags_ (cell
+  // (ix, iy) is on the map; its neighbours may be on the border, which counts as occupied).
+  const int pw = map_.width + 2;
+  const std::uint8_t* from = flags_.data() + static_cast<std::ptrdiff_t>(iy + 1) * pw + (ix + 1);
+  const std::uint8_t to = from[kDy[k] * pw + kDx[k]];
+  if (to & kOccupiedFlag) return false;
   // Inflated cells are forbidden, except to leave them (start near a wall).
-  if (inflated(jx, jy) && !(inflated(ix, iy) && obstacle_distance(jx, jy) >= obstacle_distance(ix, iy))) return false;
-  if (k >= 4 && (map_.is_occupied(ix + kDx[k], iy) || map_.is_occupied(ix, iy + kDy[k]))) return false;
+  if ((to & kInflatedFlag) &&
+      !((from[0] & kInflatedFlag) && dist_[static_cast<std::size_t>(iy + kDy[k]) * map_.width + ix + kDx[k]] >=
+                                         dist_[static_cast<std::size_t>(iy) * map_.width + ix]))
+    return false;
+  if (k >= 4 && ((from[kDx[k]] | from[kDy[k] * pw]) & kOccupiedFlag)) return false;
   return true;
 }
 

@@ -83,6 +83,8 @@ class GlobalPlanner {
   std::vector<Vec2> prune(const std::vector<Vec2>& raw) const;
   std::vector<Vec2> resample_and_smooth(const std::vector<Vec2>& pruned) const;
   bool edge_allowed(int from_ix, int from_iy, int k) const;
+  /// flags_ of cell j from map_.occupied and dist_ (after either changes there).
+  void refresh_flags(std::size_t j);
   double step_cost(int to_idx, int k) const;
   GlobalPlanResult astar(const Vec2& start, const Vec2& goal, const std::vector<double>* lower_bound);
   GlobalPlanResult finish(const std::vector<Vec2>& raw_cells, const Vec2& start, const Vec2& goal, int expanded) const;
@@ -98,6 +100,10 @@ class GlobalPlanner {
   std::vector<int> touched_;                  ///< cells whose dist_ differs from known_dist_
   std::vector<unsigned char> is_touched_;
   std::vector<float> dist_;  ///< [m] to nearest occupied cell, capped at cap_
+  static constexpr std::uint8_t kOccupiedFlag = 1, kInflatedFlag = 2;
+  /// Per cell, with a border of one off-map cell around the map ((width + 2) x (height + 2)):
+  /// kOccupiedFlag as map_.is_occupied, kInflatedFlag as inflated(); edge_allowed reads these.
+  std::vector<std::uint8_t> flags_;
   double cap_ = 0.0;
   std::vector<double> g_;
   std::vector<int> parent_;
