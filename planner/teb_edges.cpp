@@ -145,14 +145,14 @@ void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_v * slope;
-    rows.row(TebTermCategory::other, sw_v * val, idx, [&] {
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val, idx, [&] {
       return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
   }
   penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_w * slope;
-    rows.row(TebTermCategory::other, sw_w * val, idx, [&] {
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val, idx, [&] {
       return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
     });
   }
@@ -169,13 +169,13 @@ void add_kinematics_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const int idx[6] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),
                       c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
   const double e = cs * dy - ss * dx;  // upstream |e|; same squared cost
-  rows.row(TebTermCategory::other, sw_nh * e, idx, [&] {
+  rows.row_at<0, 1, 2, 3, 4, 5>(TebTermCategory::other, sw_nh * e, idx, [&] {
     return std::array<double, 6>{sw_nh * ss,  -sw_nh * cs, sw_nh * (-s1 * dy - c1 * dx),
                                  -sw_nh * ss, sw_nh * cs,  sw_nh * (-s2 * dy - c2 * dx)};
   });
   const double proj = c1 * dx + s1 * dy;
   if (proj < 0.0) {  // penaltyBoundFromBelow(proj, 0, 0) = -proj
-    rows.row(TebTermCategory::other, -sw_fd * proj, idx, [&] {
+    rows.row_at<0, 1, 2, 3, 4>(TebTermCategory::other, -sw_fd * proj, idx, [&] {
       return std::array<double, 6>{sw_fd * c1,  sw_fd * s1,  -sw_fd * (-s1 * dx + c1 * dy),
                                    -sw_fd * c1, -sw_fd * s1, 0.0};
     });
@@ -198,7 +198,7 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_a * slope, q = 2.0 / T;
-    rows.row(TebTermCategory::other, sw_a * val, idx, [&] {
+    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val, idx, [&] {
       return std::array<double, 11>{k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
                                     k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
                                     k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
@@ -208,7 +208,7 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_al * slope, q = 2.0 / T;
-    rows.row(TebTermCategory::other, sw_al * val, idx, [&] {
+    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val, idx, [&] {
       return std::array<double, 11>{0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
                                     0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
                                     0.0, 0.0, k * q * s2.dw_dth2};
@@ -230,7 +230,7 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_a * slope * sign / dt;
-    rows.row(TebTermCategory::other, sw_a * val, idx, [&] {
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val, idx, [&] {
       return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
                                    k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
@@ -239,7 +239,7 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_al * slope * sign / dt;
-    rows.row(TebTermCategory::other, sw_al * val, idx, [&] {
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val, idx, [&] {
       return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt,
                                    0.0, 0.0, k * s.dw_dth2};
     });

@@ -5,6 +5,7 @@
 /// Variables: dT_j at 4 j, pose i (1..n-2) x, y, theta at 4 i - 3 .. 4 i - 1; the fixed
 /// first and last poses have index -1.
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct TebCost {
 
 enum class TebTermCategory { time, obstacle, other };
 
+/// Half-bandwidth of J^T J: acceleration terms span pose j .. pose j+2.
+inline constexpr int kTebBandwidth = 10;
+
 /// Where rows go: the cost always; the banded normal equations (hessian, gradient), the
 /// cost split and the dense rows (r_out, j_out, for tests) when set.
 struct TebRows {
@@ -45,6 +49,7 @@ struct TebRows {
 
   /// Most Jacobian entries of one row (EdgeAcceleration: three poses and two dT).
   static constexpr int kMaxRowEntries = 11;
+  static constexpr int kRowStride = kTebBandwidth + 1;  ///< doubles per row of `hessian`
   /// Adds residual r with Jacobian entries J[a] at variables idx[a] (idx < 0: fixed; the free
   /// ones ascending, as every edge lists them), n <= kMaxRowEntries.
   void row(TebTermCategory category, double r, const int* idx, const double* J, int n);
@@ -60,12 +65,37 @@ struct TebRows {
     const std::array<double, N> J = make_jacobian();
     row(category, r, idx, J.data(), static_cast<int>(N));
   }
+  /// The same for a row whose Jacobian is zero outside positions P (ascending): when those
+  /// variables are all free and r and J finite, their products go straight into the normal
+  /// equations without the gather (a zero J[P] then adds +-0, which leaves every entry as it
+  /// is: the entries start at +0 and never become -0); otherwise the general row().
+  template <int... P, std::size_t N, class MakeJacobian>
+  void row_at(TebTermCategory category, double r, const int (&idx)[N], MakeJacobian make_jacobian) {
+    if (hessian == nullptr || r_out != nullptr || ((idx[P] < 0) || ...)) {
+      row(category, r, idx, make_jacobian);
+      return;
+    }
+    const std::array<double, N> J = make_jacobian();
+    if (!std::isfinite(r) || ((!std::isfinite(J[P])) || ...)) {
+      row(category, r, idx, J.data(), static_cast<int>(N));
+      return;
+    }
+    add_cost(category, r);
+    constexpr int kP[] = {P...};
+    constexpr int M = sizeof...(P);
+#pragma GCC unroll 11
+    for (int a = 0; a < M; ++a) {
+      const int ia = idx[kP[a]];
+      const double da = J[static_cast<std::size_t>(kP[a])];
+      gradient[ia] += da * r;
+      double* h = hessian + ia * kRowStride - ia;  // h[ib] = H(ia, ib)
+#pragma GCC unroll 11
+      for (int b = a; b < M; ++b) h[idx[kP[b]]] += da * J[static_cast<std::size_t>(kP[b])];
+    }
+  }
   /// r^2 into the cost and its category of the split.
   void add_cost(TebTermCategory category, double r);
 };
-
-/// Half-bandwidth of J^T J: acceleration terms span pose j .. pose j+2.
-inline constexpr int kTebBandwidth = 10;
 
 /// The band with its per-pose cos/sin and per-segment velocities, computed once per
 /// linearisation.
