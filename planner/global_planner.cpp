@@ -213,7 +213,7 @@ GlobalPlanResult GlobalPlanner::astar(const Vec2& start, const Vec2& goal, const
   return finish(raw, start, goal, out.expanded);
 }
 
-bool GlobalPlanner::edge_allowed(int ix, int iy, int k) const {
+inline bool GlobalPlanner::edge_allowed(int ix, int iy, int k) const {
   // The tests of map_.is_occupied / inflated / obstacle_distance, read from flags_ (cell
   // (ix, iy) is on the map; its neighbours may be on the border, which counts as occupied).
   const int pw = map_.width + 2;
@@ -278,7 +278,8 @@ std::shared_ptr<const GoalField> GlobalPlanner::dijkstra_from(int g_idx) const {
       if (!map_.in_bounds(ix, iy)) continue;
       const int i = iy * w + ix;
       // A settled predecessor has cost <= c < c + step: it would not improve, skip its tests.
-      if (done[static_cast<std::size_t>(i)] || map_.is_occupied(ix, iy) || !edge_allowed(ix, iy, k)) continue;
+      const std::uint8_t flags = flags_[static_cast<std::size_t>(iy + 1) * (w + 2) + (ix + 1)];
+      if (done[static_cast<std::size_t>(i)] || (flags & kOccupiedFlag) || !edge_allowed(ix, iy, k)) continue;
       const double ci = c + step_into_j[k >= 4 ? 1 : 0];
       if (ci < field->cost[static_cast<std::size_t>(i)]) {
         field->cost[static_cast<std::size_t>(i)] = ci;
