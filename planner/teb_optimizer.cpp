@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 #include "core/geometry.hpp"
 #include "planner/distance.hpp"
@@ -375,7 +376,7 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
                        (lambda * step[static_cast<std::size_t>(i)] - gradient_[static_cast<std::size_t>(i)]);
         const double rho = (cost - new_cost) / std::max(predicted, 1e-300);
         if (std::isfinite(new_cost) && new_cost < cost && rho > 0.0) {
-          band = trial;
+          std::swap(band, trial);  // trial is overwritten before its next use
           const double t = 2.0 * rho - 1.0;
           lambda *= std::max(1.0 / 3.0, 1.0 - t * t * t);
           nu = 2.0;
