@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 #include "planner/teb_edges.hpp"
@@ -173,4 +174,26 @@ TEST_CASE("banded_cholesky_solve rejects a matrix that is not positive definite"
   H[2 * (kTebBandwidth + 1)] = 1.0;
   std::vector<double> x{1.0, 1.0, 1.0};
   CHECK_FALSE(banded_cholesky_solve(H, 3, x));
+}
+
+TEST_CASE("banded_cholesky_solve subtracts the zero entries of R as the full back substitution does") {
+  // A = I (2 x 2), so R = I and R(0, 1) = +0. rhs = (-0, -1): R^T y = rhs gives y = (-0, -1)
+  // (y1 = -1 - (+0 * -0) = -1). Back substitution: x1 = -1, x0 = -0 - (+0 * -1) = -0 + 0 = +0.
+  // A solver that skipped the zero entry would return x0 = -0.
+  std::vector<double> H(2 * (kTebBandwidth + 1), 0.0);
+  H[0] = 1.0;
+  H[kTebBandwidth + 1] = 1.0;
+  std::vector<double> x{-0.0, -1.0};
+  REQUIRE(banded_cholesky_solve(H, 2, x));
+  CHECK(x[1] == -1.0);
+  CHECK(x[0] == 0.0);
+  CHECK_FALSE(std::signbit(x[0]));
+  // rhs = (1, inf): x1 = inf and x0 = 1 - (+0 * inf) = NaN, as the full loop computes.
+  H.assign(2 * (kTebBandwidth + 1), 0.0);
+  H[0] = 1.0;
+  H[kTebBandwidth + 1] = 1.0;
+  x = {1.0, std::numeric_limits<double>::infinity()};
+  REQUIRE(banded_cholesky_solve(H, 2, x));
+  CHECK(std::isinf(x[1]));
+  CHECK(std::isnan(x[0]));
 }
