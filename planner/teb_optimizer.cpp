@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <utility>
 
+#include "core/geometry.hpp"
 #include "planner/distance.hpp"
 
 namespace sidestep::planner {
@@ -36,6 +39,23 @@ struct Box {
 };
 
 Box box_of(const Vec2& p) { return Box{p, p}; }
+
+/// flat_obstacle_distance(o, k, p, 0, false), with the gradient of a circle or segment left
+/// zero when distance - radius >= cutoff (build_links drops those, by the same test).
+PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p, double radius, double cutoff) {
+  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
+  if (k >= nc + ns) return flat_obstacle_distance(o, k, p, 0.0, false);
+  OffsetDistance od;
+  if (k < nc) {
+    const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
+    od = offset_distance(p - c.center, c.radius);
+  } else {
+    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
+    od = offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0);
+  }
+  const double d = od.distance();
+  return {d, d - radius >= cutoff ? Vec2(Vec2::Zero()) : od.gradient()};
+}
 
 }  // namespace
 
@@ -121,7 +141,7 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
             links_.push_back({i, k, t, true, min_d});
           continue;
         }
-        const PointDistance pd = flat_obstacle_distance(o, k, p, 0.0, false);
+        const PointDistance pd = static_distance_within(o, k, p, robot_.radius, cutoff_d);
         const double d = pd.distance - robot_.radius;
         if (d >= cutoff_d) continue;
         const Vec2 to_obstacle = -pd.gradient;
@@ -205,8 +225,13 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
 
 namespace {
 
-/// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below. W > 0: the
-/// width known at compile time; the same operations in the same order.
+/// Two doubles in one SSE register (GCC/Clang vector extension): element-wise IEEE
+/// operations, so a pair computes exactly what two scalar statements compute.
+typedef double Pair __attribute__((vector_size(16)));
+
+/// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below, two
+/// entries at a time. W > 0: the width known at compile time; the same operations on every
+/// entry as the scalar loop.
 template <int W>
 inline void eliminate_row(double* a, int i, int w_runtime) {
   const int w = W > 0 ? W : w_runtime;
@@ -218,8 +243,17 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
     double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
     const double rk = row[k];
+    const Pair rk2 = {rk, rk};
+    int l = k;
 #pragma GCC unroll 10
-    for (int l = k; l <= w; ++l) target[l] -= rk * row[l];
+    for (; l < w; l += 2) {
+      Pair t, r;
+      std::memcpy(&t, target + l, sizeof t);
+      std::memcpy(&r, row + l, sizeof r);
+      t -= rk2 * r;
+      std::memcpy(target + l, &t, sizeof t);
+    }
+    if (l == w) target[l] -= rk * row[l];
   }
 }
 
@@ -229,12 +263,16 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
   // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
   // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
   // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
+  // R^T y = rhs runs in the same loop, row i as soon as it is final: y[j] still gets its
+  // updates in the order of i and its division last, and the two dependency chains overlap.
   double* a = H.data();
+  double* y = x.data();
   for (int i = 0; i < n; ++i) {
     double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     if (!(row[0] > 0.0)) return false;
     row[0] = std::sqrt(row[0]);
-    int e = std::min(kBandwidth, n - 1 - i);
+    const int w = std::min(kBandwidth, n - 1 - i);
+    int e = w;
     while (e > 0 && row[e] == 0.0) --e;
     switch (e) {
       case kBandwidth: eliminate_row<kBandwidth>(a, i, e); break;
@@ -243,20 +281,26 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
       case kBandwidth - 3: eliminate_row<kBandwidth - 3>(a, i, e); break;
       default: eliminate_row<0>(a, i, e);
     }
-  }
-  double* y = x.data();
-  for (int i = 0; i < n; ++i) {  // R^T y = rhs
-    const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     y[i] /= row[0];
-    const int w = std::min(kBandwidth, n - 1 - i);
     for (int k = 1; k <= w; ++k) y[i + k] -= row[k] * y[i];
   }
-  for (int i = n - 1; i >= 0; --i) {  // R x = y
+  // R x = y. A product with a zero entry of R is +-0 while every y is finite, and
+  // subtracting +-0 leaves a nonzero sum as it is: those terms are applied only to a zero
+  // sum (whose sign they may flip) or after a non-finite y, so x keeps every bit of the
+  // full loop.
+  bool finite = std::all_of(y, y + n, [](double v) { return std::isfinite(v); });
+  for (int i = n - 1; i >= 0; --i) {
     const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     const int w = std::min(kBandwidth, n - 1 - i);
+    int e = w;
+    if (finite)
+      while (e > 0 && row[e] == 0.0) --e;
     double sum = y[i];
-    for (int k = 1; k <= w; ++k) sum -= row[k] * y[i + k];
+    for (int k = 1; k <= e; ++k) sum -= row[k] * y[i + k];
+    if (sum == 0.0)
+      for (int k = e + 1; k <= w; ++k) sum -= row[k] * y[i + k];
     y[i] = sum / row[0];
+    finite = finite && std::isfinite(y[i]);
   }
   return true;
 }
@@ -332,7 +376,7 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
                        (lambda * step[static_cast<std::size_t>(i)] - gradient_[static_cast<std::size_t>(i)]);
         const double rho = (cost - new_cost) / std::max(predicted, 1e-300);
         if (std::isfinite(new_cost) && new_cost < cost && rho > 0.0) {
-          band = trial;
+          std::swap(band, trial);  // trial is overwritten before its next use
           const double t = 2.0 * rho - 1.0;
           lambda *= std::max(1.0 / 3.0, 1.0 - t * t * t);
           nu = 2.0;
