@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Memory soak (issue 14): 10,000 trials of one experiment in one process, sharding off; samples
-# the process's resident memory (VmRSS) against the trials written so far and writes
+# Memory soak (issue 14): TRIALS trials of one experiment in one process, sharding off; samples
+# the process's resident memory (VmRSS) every 0.25 s against the trials written so far, takes
+# the whole run's peak from the kernel when it ends (getrusage ru_maxrss: it also covers the
+# summaries written after the last trial, which can fall between two samples) and writes
 # results/memory_soak.txt. Usage: scripts/memory-soak.sh [TRIALS] [SCENARIO] [METHOD] [JOBS]
 # (one condition: the scenario's sweep pinned to --speeds 0.8). SIDESTEP_BIN overrides the binary
 # (a copy, so a rebuild during the soak does not replace it).
@@ -12,39 +14,53 @@ method=${3:-proposed}
 jobs=${4:-1}
 bin=${SIDESTEP_BIN:-build/sidestep}
 out=$(mktemp -d)
-samples=$out/samples.txt
-"$bin" experiment "$scenario" --methods "$method" --speeds 0.8 --trials "$trials" --jobs "$jobs" --out "$out/run" \
-  > "$out/log.txt" 2>&1 &
-pid=$!
-while kill -0 "$pid" 2> /dev/null; do
-  rss=$(awk '/VmRSS/ {print $2}' "/proc/$pid/status" 2> /dev/null || true)
-  done_trials=$(wc -l < "$out/run/trials.jsonl" 2> /dev/null || echo 0)
-  [ -n "$rss" ] && echo "$done_trials $rss" >> "$samples"
-  sleep 0.5
-done
-wait "$pid"
-python3 - "$samples" "$trials" "$scenario" "$method" "$jobs" > results/memory_soak.txt <<'PY'
-import sys
-path, trials, scenario, method, jobs = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5]
-rows = [tuple(map(int, l.split())) for l in open(path) if len(l.split()) == 2]
-def rss_at(n):  # first sample at or after n trials written
-    return next(r for t, r in rows if t >= n)
-at_500 = rss_at(min(500, trials))
-last = max(r for t, r in rows if t >= trials * 0.99) if any(t >= trials * 0.99 for t, _ in rows) else rows[-1][1]
-peak_after = max(r for t, r in rows if t >= 500)
+trap 'rm -rf "$out"' EXIT
+python3 - "$bin" "$out" "$trials" "$scenario" "$method" "$jobs" > "$out/report.txt" <<'PY'
+import os, subprocess, sys, time
+binary, out, trials, scenario, method, jobs = sys.argv[1], sys.argv[2], int(sys.argv[3]), *sys.argv[4:]
+cmd = [binary, "experiment", scenario, "--methods", method, "--speeds", "0.8", "--trials", str(trials),
+       "--jobs", jobs, "--out", os.path.join(out, "run")]
+with open(os.path.join(out, "log.txt"), "wb") as log:
+    proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT)
+pid = proc.pid
+trials_file = os.path.join(out, "run", "trials.jsonl")
+rows, written, offset = [], 0, 0  # (trials written, VmRSS kB) samples
+while True:
+    done, status, usage = os.wait4(pid, os.WNOHANG)  # reaps it with its rusage
+    if done == pid:
+        break
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            rss = next(int(l.split()[1]) for l in f if l.startswith("VmRSS:"))
+        with open(trials_file, "rb") as f:  # count the new lines only
+            f.seek(offset)
+            chunk = f.read()
+        offset += len(chunk)
+        written += chunk.count(b"\n")
+        rows.append((written, rss))
+    except (OSError, StopIteration):
+        pass  # not started yet, or just exited
+    time.sleep(0.25)
+proc.returncode = os.waitstatus_to_exitcode(status)
+if proc.returncode != 0:
+    sys.exit(f"memory-soak: {' '.join(cmd)} failed; its log: {open(os.path.join(out, 'log.txt')).read()[-2000:]}")
+peak = usage.ru_maxrss  # [kB] the process's largest resident set over its whole life
+at_500 = next(r for t, r in rows if t >= min(500, trials))
+at_end = [r for t, r in rows if t >= trials]
+last = max(at_end) if at_end else rows[-1][1]
 print(f"$ scripts/memory-soak.sh {trials} {scenario} {method} {jobs}")
 print(f"sidestep experiment {scenario} --methods {method} --speeds 0.8 --trials {trials} --jobs {jobs} (one process, sharding off)")
 print(f"VmRSS at trial 500: {at_500} kB")
-print(f"VmRSS at trial {trials}: {last} kB")
-print(f"peak VmRSS after trial 500: {peak_after} kB")
-print(f"change 500 -> {trials}: {100.0 * (last - at_500) / at_500:+.1f} %, peak {100.0 * (peak_after - at_500) / at_500:+.1f} % (goal: within 5 %)")
-print("trials_written vmrss_kB (every 1000th trial)")
+print(f"VmRSS after trial {trials} (the read-back and the summaries), largest sample: {last} kB")
+print(f"peak resident set of the whole run (getrusage ru_maxrss): {peak} kB")
+print(f"change 500 -> {trials}: {100.0 * (last - at_500) / at_500:+.1f} %, peak {100.0 * (peak - at_500) / at_500:+.1f} % (goal: within 5 %)")
+print(f"trials_written vmrss_kB (the first sample of every 1000 trials, then the last; {len(rows)} samples every 0.25 s)")
 shown = set()
 for t, r in rows:
-    k = t // 1000
-    if k not in shown:
-        shown.add(k)
+    if t // 1000 not in shown:
+        shown.add(t // 1000)
         print(t, r)
+print(*rows[-1])
 PY
+cp "$out/report.txt" results/memory_soak.txt
 cat results/memory_soak.txt
-rm -rf "$out"

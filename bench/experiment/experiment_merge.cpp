@@ -83,7 +83,8 @@ void write_merged(const MergeResult& merged, const fs::path& out_dir, const std:
   const SummaryHeader header{{"command", "`" + command + "`"},
                              {"records", std::to_string(merged.records.size()) + " (" +
                                              std::to_string(merged.duplicates) + " identical duplicates dropped)"}};
-  const auto rows = write_summaries(out_dir, "sidestep merged results", header, merged.specs, merged.records);
+  const auto rows = write_summaries(out_dir, "sidestep merged results", header, merged.specs,
+                                    rows_of(merged.records));
   write_grid_figures(out_dir, merged.specs, rows);
 }
 

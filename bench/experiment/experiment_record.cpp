@@ -214,20 +214,25 @@ bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b) {
          same_bits(x.phantom_dynamic_per_scan, y.phantom_dynamic_per_scan) && same_bits(x.sim_time_s, y.sim_time_s);
 }
 
-TrialsFile read_trials_file(const std::filesystem::path& path) {
-  TrialsFile out;
-  if (!std::filesystem::exists(path)) return out;
-  const std::string text = read_file_bounded(path, kMaxRecordFileBytes);
-  const auto last_newline = text.rfind('\n');
-  out.complete_bytes = last_newline == std::string::npos ? 0 : last_newline + 1;
-  out.partial_tail = out.complete_bytes < text.size();
-  std::size_t start = 0;
+TrialsFileExtent for_each_record(const std::filesystem::path& path,
+                                 const std::function<void(const TrialRecord&, long line)>& visit) {
+  TrialsFileExtent extent;
+  if (!std::filesystem::exists(path)) return extent;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(describe_input_error(path.string(), 0, "", "cannot open file"));
+  std::string row;
   long line = 0;
-  while (start < out.complete_bytes) {
-    const std::size_t end = text.find('\n', start);
+  while (std::getline(in, row)) {
+    if (in.eof()) {  // no '\n' after it: a write cut short
+      extent.partial_tail = true;
+      break;
+    }
     ++line;
-    const std::string row = text.substr(start, end - start);
-    start = end + 1;
+    extent.complete_bytes += row.size() + 1;
+    if (extent.complete_bytes > kMaxRecordFileBytes)
+      throw InputError(describe_input_error(path.string(), static_cast<int>(line), "",
+                                            "input is more than the limit of " +
+                                                std::to_string(kMaxRecordFileBytes) + " bytes"));
     if (row.find_first_not_of(" \t\r") == std::string::npos) continue;
     check_json_depth(row, path.string(), line);
     json j;
@@ -237,8 +242,15 @@ TrialsFile read_trials_file(const std::filesystem::path& path) {
       throw InputError(describe_input_error(path.string(), static_cast<int>(line), "",
                                             "malformed JSON record: " + shorten_for_message(e.what())));
     }
-    out.records.push_back(record_from_json(j, path.string(), line));
+    visit(record_from_json(j, path.string(), line), line);
   }
+  return extent;
+}
+
+TrialsFile read_trials_file(const std::filesystem::path& path) {
+  TrialsFile out;
+  static_cast<TrialsFileExtent&>(out) =
+      for_each_record(path, [&](const TrialRecord& r, long) { out.records.push_back(r); });
   return out;
 }
 

@@ -4,6 +4,7 @@
 /// an output directory was written from (so `merge` needs no scenario files).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <tuple>
@@ -53,14 +54,22 @@ std::string record_line(const TrialRecord& r);
 /// all but wall_time_s, perception_us_median and planning_us_median (wall-clock figures).
 bool same_deterministic_fields(const TrialRecord& a, const TrialRecord& b);
 
-struct TrialsFile {
-  std::vector<TrialRecord> records;  ///< in file order
+/// How much of a trials file is whole lines.
+struct TrialsFileExtent {
   std::uintmax_t complete_bytes = 0; ///< bytes up to and including the last '\n'
   bool partial_tail = false;         ///< bytes after the last '\n' (a killed write) were dropped
 };
 
-/// Reads DIR/trials.jsonl (absent file: empty). A partial last line is dropped and flagged;
-/// a malformed complete line throws InputError naming file and line.
+struct TrialsFile : TrialsFileExtent {
+  std::vector<TrialRecord> records;  ///< in file order
+};
+
+/// Calls visit(record, line) for each record of DIR/trials.jsonl in file order, holding one
+/// line in memory at a time (absent file: no call). A partial last line is dropped and
+/// flagged; a malformed complete line throws InputError naming file and line.
+TrialsFileExtent for_each_record(const std::filesystem::path& path,
+                                 const std::function<void(const TrialRecord&, long line)>& visit);
+/// for_each_record collected into a vector.
 TrialsFile read_trials_file(const std::filesystem::path& path);
 
 /// experiment.json: {"experiments": [spec, ...]}. Sweep values, trials, methods, seed, paper.

@@ -105,7 +105,7 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   const auto started = std::chrono::steady_clock::now();
   std::vector<ExperimentSpec> specs;
   std::optional<PreparedExperiment> headon;  // for Figs. 7-8
-  std::vector<TrialRecord> records;
+  std::vector<TrialRow> records;
   long planned = 0;
   std::vector<std::string> studies = reproduce_studies();
   if (args.extended)
@@ -132,8 +132,8 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   double sim_total = 0.0, trial_wall = 0.0;
   for (const auto& r : records) {
-    if (std::isfinite(r.result.sim_time_s)) sim_total += r.result.sim_time_s;
-    if (std::isfinite(r.result.wall_time_s)) trial_wall += r.result.wall_time_s;
+    if (std::isfinite(r.sim_time_s)) sim_total += r.sim_time_s;
+    if (std::isfinite(r.wall_time_s)) trial_wall += r.wall_time_s;
   }
   char rtf[96];
   std::snprintf(rtf, sizeof rtf, "%.0f s simulated in %.0f s of trial wall time (real-time factor %.1f per core)",

@@ -6,7 +6,9 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
+#include <tuple>
 
 #include "bench/experiment/experiment_parameters.hpp"
 #include "bench/experiment/seed.hpp"
@@ -62,28 +64,58 @@ std::vector<TrialJob> plan_trials(const ExperimentSpec& spec,
 
 namespace {
 
-/// Keeps the planned records already in the file; checks they match the plan.
-std::vector<TrialRecord> planned_records_in_file(const std::vector<TrialRecord>& in_file,
-                                                 const std::map<TrialKey, const TrialJob*>& plan,
-                                                 const fs::path& file) {
-  std::map<TrialKey, TrialRecord> kept;
-  for (const TrialRecord& r : in_file) {
-    const auto p = plan.find(r.key);
-    if (p == plan.end()) continue;
-    if (r.seed != p->second->identity.seed)
-      throw InputError(describe_input_error(
-          file.string(), 0, "seed",
-          "record " + r.key.experiment + "/" + r.key.method + "/" + r.key.condition + "/" +
-              std::to_string(r.key.trial) + " has another seed than this run derives (was it written with "
-              "another --seed?)",
-          std::to_string(r.seed)));
-    const auto [it, inserted] = kept.emplace(r.key, r);
+std::string seed_mismatch(const TrialKey& k) {
+  return "record " + k.experiment + "/" + k.method + "/" + k.condition + "/" + std::to_string(k.trial) +
+         " has another seed than this run derives (was it written with another --seed?)";
+}
+
+/// Throws InputError when two of the records on `lines` of `file` are of one trial and
+/// differ in a deterministic field. Reads the file again: duplicates are rare and only their
+/// full records are held.
+void check_duplicates_agree(const fs::path& file, const std::set<long>& lines) {
+  std::map<TrialKey, TrialRecord> first;
+  for_each_record(file, [&](const TrialRecord& r, long line) {
+    if (!lines.count(line)) return;
+    const auto [it, inserted] = first.emplace(r.key, r);
     if (!inserted && !same_deterministic_fields(it->second, r))
       throw InputError(describe_input_error(file.string(), 0, "trial",
                                             "conflicting duplicate records for trial " + std::to_string(r.key.trial)));
-  }
-  std::vector<TrialRecord> out;
-  for (auto& [k, r] : kept) out.push_back(std::move(r));
+  });
+}
+
+struct PlannedRows {
+  std::vector<TrialRow> rows;  ///< record_order, one per trial
+  TrialsFileExtent extent;
+};
+
+/// The planned trials in `file` as rows, one per trial (the first in the file of identical
+/// duplicates). Streams the file: a batch of any size is read back in the memory of its rows.
+/// Throws InputError for a record with another seed than the plan's, or conflicting duplicates.
+PlannedRows planned_rows_in_file(const fs::path& file, const std::map<TrialKey, const TrialJob*>& plan) {
+  TrialRowMaker make;
+  PlannedRows out;
+  std::vector<TrialRow>& rows = out.rows;
+  rows.reserve(plan.size());
+  out.extent = for_each_record(file, [&](const TrialRecord& r, long line) {
+    const auto p = plan.find(r.key);
+    if (p == plan.end()) return;
+    if (r.seed != p->second->identity.seed)
+      throw InputError(describe_input_error(file.string(), 0, "seed", seed_mismatch(r.key), std::to_string(r.seed)));
+    rows.push_back(make(r, line));
+  });
+  const auto by_key_then_line = [](const TrialRow& a, const TrialRow& b) {
+    const TrialGroup &x = *a.group, &y = *b.group;
+    return std::tie(x.experiment, x.method, x.condition, a.trial, a.line) <
+           std::tie(y.experiment, y.method, y.condition, b.trial, b.line);
+  };
+  const auto same_key = [](const TrialRow& a, const TrialRow& b) { return a.key() == b.key(); };
+  std::sort(rows.begin(), rows.end(), by_key_then_line);
+  std::set<long> duplicate_lines;
+  for (std::size_t i = 1; i < rows.size(); ++i)
+    if (same_key(rows[i - 1], rows[i])) duplicate_lines.insert({rows[i - 1].line, rows[i].line});
+  if (!duplicate_lines.empty()) check_duplicates_agree(file, duplicate_lines);
+  rows.erase(std::unique(rows.begin(), rows.end(), same_key), rows.end());
+  std::sort(rows.begin(), rows.end(), row_order);
   return out;
 }
 
@@ -107,11 +139,11 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   RunReport report;
   report.planned = static_cast<long>(plan.size());
   if (options.resume) {
-    const TrialsFile existing = read_trials_file(file);
-    report.dropped_partial_line = existing.partial_tail;
-    report.dropped_partial_bytes = existing.partial_tail ? fs::file_size(file) - existing.complete_bytes : 0;
-    if (existing.partial_tail) fs::resize_file(file, existing.complete_bytes);
-    report.records = planned_records_in_file(existing.records, by_key, file);
+    PlannedRows existing = planned_rows_in_file(file, by_key);
+    report.dropped_partial_line = existing.extent.partial_tail;
+    report.dropped_partial_bytes = existing.extent.partial_tail ? fs::file_size(file) - existing.extent.complete_bytes : 0;
+    if (existing.extent.partial_tail) fs::resize_file(file, existing.extent.complete_bytes);
+    report.records = std::move(existing.rows);
   } else {
     std::ofstream(file, std::ios::binary | std::ios::trunc);
   }
@@ -120,7 +152,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   std::vector<const TrialJob*> pending;
   {
     std::map<TrialKey, bool> done;
-    for (const TrialRecord& r : report.records) done[r.key] = true;
+    for (const TrialRow& r : report.records) done[r.key()] = true;
     for (const TrialJob& j : plan)
       if (!done.count(j.identity.key)) pending.push_back(&j);
   }
@@ -129,11 +161,11 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   if (!out) throw_output_error(file, "--out", "cannot open for appending");
   const TrialFunction trial = options.trial ? options.trial : TrialFunction(run_trial);
   long successes = 0;
-  for (const TrialRecord& r : report.records) successes += r.result.outcome == Outcome::success ? 1 : 0;
+  for (const TrialRow& r : report.records) successes += r.outcome == Outcome::success ? 1 : 0;
   if (options.progress)
     options.progress->start(spec.name, report.planned, report.resumed, successes);
   // While trials run, records live on disk only, so memory stays flat over any batch size;
-  // they are read back once at the end.
+  // they are read back once at the end, as rows.
   report.records.clear();
   report.records.shrink_to_fit();
   long finished = report.resumed;
@@ -182,8 +214,7 @@ RunReport run_experiment(const ExperimentSpec& spec, const std::vector<const sim
   if (error) std::rethrow_exception(error);
   if (!out) throw_output_error(file, "--out", "write failed");
   out.close();
-  report.records = planned_records_in_file(read_trials_file(file).records, by_key, file);
-  std::sort(report.records.begin(), report.records.end(), record_order);
+  report.records = planned_rows_in_file(file, by_key).rows;
   return report;
 }
 

@@ -13,6 +13,7 @@
 #include "bench/experiment/experiment_record.hpp"
 #include "bench/experiment/experiment_spec.hpp"
 #include "bench/experiment/progress.hpp"
+#include "bench/experiment/trial_rows.hpp"
 #include "bench/trial/trial.hpp"
 
 namespace sidestep::bench {
@@ -50,7 +51,7 @@ struct RunOptions {
 };
 
 struct RunReport {
-  std::vector<TrialRecord> records;  ///< this shard's records (resumed + new), record_order
+  std::vector<TrialRow> records;     ///< this shard's records (resumed + new) as rows, record_order
   long resumed = 0;                  ///< records found in the file and kept
   long ran = 0;                      ///< trials run now
   long planned = 0;                  ///< trials of this shard

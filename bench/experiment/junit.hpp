@@ -2,17 +2,20 @@
 /// JUnit XML for CI dashboards: one <testsuite> per experiment x method x condition, one
 /// <testcase> per trial, a <failure> for a collision or a timeout (type = the outcome).
 #include <filesystem>
+#include <ostream>
 #include <string>
 #include <vector>
 
-#include "bench/experiment/experiment_record.hpp"
+#include "bench/experiment/trial_rows.hpp"
 
 namespace sidestep::bench {
 
-/// The XML document for `records` (any order; written in record_order).
-std::string junit_xml(std::vector<TrialRecord> records);
+/// Writes the XML document for `trials` (any order; written in record_order) to `xml`.
+void write_junit_xml(std::ostream& xml, const std::vector<TrialRow>& trials);
+/// The same document as a string.
+std::string junit_xml(const std::vector<TrialRow>& trials);
 
-/// Writes junit_xml to `path` (parent directories created). Throws InputError if it cannot.
-void write_junit(const std::filesystem::path& path, const std::vector<TrialRecord>& records);
+/// Streams the document to `path` (parent directories created). Throws InputError if it cannot.
+void write_junit(const std::filesystem::path& path, const std::vector<TrialRow>& trials);
 
 }  // namespace sidestep::bench

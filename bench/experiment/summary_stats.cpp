@@ -40,24 +40,24 @@ struct Median {
   }
 };
 
-SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
+SummaryRow aggregate(const std::vector<const TrialRow*>& group) {
   SummaryRow row;
-  const TrialRecord& first = *group.front();
-  row.experiment = first.key.experiment;
-  row.method = first.key.method;
-  row.condition = first.key.condition;
+  const TrialGroup& first = *group.front()->group;
+  row.experiment = first.experiment;
+  row.method = first.method;
+  row.condition = first.condition;
   row.condition_index = first.condition_index;
   row.condition_value = first.condition_value;
   row.axes = first.axes;
   Mean ttg, path, clearance, jerk, angvar, intimate, personal, perception, planning, mota;
   Median mota_median, phantom_median;
-  for (const TrialRecord* r : group) {
-    const TrialResult& t = r->result;
+  for (const TrialRow* r : group) {
+    const TrialRow& t = *r;
     ++row.trials;
     row.successes += t.outcome == Outcome::success;
     row.collisions += t.outcome == Outcome::collision;
-    row.collisions_passive += t.outcome == Outcome::collision && t.collision_kind == "passive";
-    row.collisions_active += t.outcome == Outcome::collision && t.collision_kind != "passive";
+    row.collisions_passive += t.outcome == Outcome::collision && t.passive_collision;
+    row.collisions_active += t.outcome == Outcome::collision && !t.passive_collision;
     row.timeouts += t.outcome == Outcome::timeout;
     if (t.outcome == Outcome::success) ttg.add(t.time_to_goal_s);
     path.add(t.path_length_m);
@@ -68,7 +68,7 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
     personal.add(t.time_personal_s);
     perception.add(t.perception_us_median);
     planning.add(t.planning_us_median);
-    if (t.mot.gt_objects > 0) mota.add(t.mot.mota), mota_median.add(t.mot.mota);
+    if (t.has_ground_truth) mota.add(t.mota), mota_median.add(t.mota);
     phantom_median.add(t.phantom_dynamic_per_scan);
     if (std::isfinite(t.sim_time_s)) row.sim_time_s += t.sim_time_s;
     if (std::isfinite(t.wall_time_s)) row.wall_time_s += t.wall_time_s;
@@ -93,30 +93,34 @@ SummaryRow aggregate(const std::vector<const TrialRecord*>& group) {
 
 }  // namespace
 
-std::vector<SummaryRow> summarize(std::vector<TrialRecord> records) {
-  std::sort(records.begin(), records.end(), record_order);
+std::vector<SummaryRow> summarize(const std::vector<TrialRow>& trials) {
+  std::vector<const TrialRow*> sorted;
+  sorted.reserve(trials.size());
+  for (const TrialRow& t : trials) sorted.push_back(&t);
+  std::sort(sorted.begin(), sorted.end(), [](const TrialRow* a, const TrialRow* b) { return row_order(*a, *b); });
+  const auto same_block = [](const TrialRow* a, const TrialRow* b) {
+    return a->group->experiment == b->group->experiment && a->group->method == b->group->method;
+  };
   std::vector<SummaryRow> rows;
   std::size_t i = 0;
-  while (i < records.size()) {
+  while (i < sorted.size()) {
     // One experiment x method block.
     std::size_t block_end = i;
-    while (block_end < records.size() && records[block_end].key.experiment == records[i].key.experiment &&
-           records[block_end].key.method == records[i].key.method)
-      ++block_end;
-    std::vector<const TrialRecord*> all;
+    while (block_end < sorted.size() && same_block(sorted[block_end], sorted[i])) ++block_end;
+    std::vector<const TrialRow*> all;
     int conditions = 0;
     for (std::size_t j = i; j < block_end;) {
-      std::vector<const TrialRecord*> group;
+      std::vector<const TrialRow*> group;
       std::size_t k = j;
-      for (; k < block_end && records[k].key.condition == records[j].key.condition; ++k) {
-        group.push_back(&records[k]);
-        all.push_back(&records[k]);
+      for (; k < block_end && sorted[k]->group->condition == sorted[j]->group->condition; ++k) {
+        group.push_back(sorted[k]);
+        all.push_back(sorted[k]);
       }
       rows.push_back(aggregate(group));
       ++conditions;
       j = k;
     }
-    if (conditions > 1 && records[i].axes.size() <= 1) {
+    if (conditions > 1 && sorted[i]->group->axes.size() <= 1) {
       SummaryRow overall = aggregate(all);
       overall.condition = "all";
       overall.condition_index = -1;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/experiment/experiment_record.hpp"
+#include "bench/experiment/trial_rows.hpp"
 #include "core/statistics.hpp"
 
 namespace sidestep::bench {
@@ -43,6 +43,6 @@ struct SummaryRow {
 /// method of a one-axis sweep with more than one value an overall row (condition "all")
 /// pooling them (the paper's headline pools its speeds). A grid (two or more axes) has no
 /// overall row: pooling across stress levels is no finding.
-std::vector<SummaryRow> summarize(std::vector<TrialRecord> records);
+std::vector<SummaryRow> summarize(const std::vector<TrialRow>& trials);
 
 }  // namespace sidestep::bench

@@ -217,8 +217,8 @@ void write_summary_md(const std::filesystem::path& path, const std::string& titl
 
 std::vector<SummaryRow> write_summaries(const std::filesystem::path& dir, const std::string& title,
                                         const SummaryHeader& header, const std::vector<ExperimentSpec>& specs,
-                                        const std::vector<TrialRecord>& records) {
-  const std::vector<SummaryRow> rows = summarize(records);
+                                        const std::vector<TrialRow>& trials) {
+  const std::vector<SummaryRow> rows = summarize(trials);
   write_summary_csv(dir / "summary.csv", rows, specs);
   write_summary_md(dir / "summary.md", title, header, specs, rows);
   return rows;

@@ -33,9 +33,9 @@ void write_summary_md(const std::filesystem::path& path, const std::string& titl
                       const SummaryHeader& header, const std::vector<ExperimentSpec>& specs,
                       const std::vector<SummaryRow>& rows);
 
-/// summarize(records), then DIR/summary.csv and DIR/summary.md; returns the rows.
+/// summarize(trials), then DIR/summary.csv and DIR/summary.md; returns the rows.
 std::vector<SummaryRow> write_summaries(const std::filesystem::path& dir, const std::string& title,
                                         const SummaryHeader& header, const std::vector<ExperimentSpec>& specs,
-                                        const std::vector<TrialRecord>& records);
+                                        const std::vector<TrialRow>& trials);
 
 }  // namespace sidestep::bench

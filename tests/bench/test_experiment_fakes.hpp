@@ -2,6 +2,7 @@
 // Helpers shared by the experiment harness tests: a fake trial function whose result is a
 // pure function of the seed (so any scheduling gives the same records), a small spec, and
 // scratch directories under the build tree.
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <string>
@@ -57,6 +58,13 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+/// The records of DIR/trials.jsonl in record_order.
+inline std::vector<bench::TrialRecord> records_in(const std::filesystem::path& dir) {
+  std::vector<bench::TrialRecord> records = bench::read_trials_file(dir / "trials.jsonl").records;
+  std::sort(records.begin(), records.end(), bench::record_order);
+  return records;
 }
 
 /// Runs `spec` with the fake trial, null scenarios, the given options.

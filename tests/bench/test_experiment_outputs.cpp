@@ -44,7 +44,7 @@ TEST_CASE("junit: one testcase per trial, a failure per collision or timeout") {
   const auto dir = scratch_dir("junit");
   const RunReport r = run_fake(fake_spec(5), dir, RunOptions{});  // 20 trials
   long failures = 0;
-  for (const auto& rec : r.records) failures += rec.result.outcome != Outcome::success;
+  for (const auto& row : r.records) failures += row.outcome != Outcome::success;
   const std::string xml = junit_xml(r.records);
   CHECK(count_of(xml, "<testcase ") == 20);
   CHECK(count_of(xml, "<failure ") == failures);
@@ -88,7 +88,7 @@ TEST_CASE("summary: the paper stands beside the overall row, the margin read two
   spec.paper.success_rate = 0.9112;
   spec.paper.margin = 0.405;
   const auto dir = scratch_dir("summary-paper");
-  const auto rows = write_summaries(dir, "t", {}, {spec}, records);
+  const auto rows = write_summaries(dir, "t", {}, {spec}, rows_of(records));
   REQUIRE(rows.size() == 6);
   const std::string md = read_text(dir / "summary.md");
   CHECK_THAT(md, Contains("| proposed | **all** | 20 | 18 | 90.0 % ["));

@@ -12,6 +12,7 @@
 
 using namespace sidestep::bench;
 using sidestep::testing::fake_spec;
+using sidestep::testing::records_in;
 using sidestep::testing::run_fake;
 using sidestep::testing::scratch_dir;
 
@@ -21,6 +22,18 @@ void require_same_records(std::vector<TrialRecord> a, std::vector<TrialRecord> b
   std::sort(b.begin(), b.end(), record_order);
   REQUIRE(a.size() == b.size());
   for (std::size_t i = 0; i < a.size(); ++i) CHECK(same_deterministic_fields(a[i], b[i]));
+}
+
+/// The runner's rows are the file's records, in record_order, with their summary fields.
+void require_rows_of(const std::vector<TrialRow>& rows, const std::vector<TrialRecord>& records) {
+  REQUIRE(rows.size() == records.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    CHECK(rows[i].key() == records[i].key);
+    CHECK(rows[i].seed == records[i].seed);
+    CHECK(rows[i].outcome == records[i].result.outcome);
+    CHECK(rows[i].sim_time_s == records[i].result.sim_time_s);
+    CHECK(rows[i].wall_time_s == records[i].result.wall_time_s);
+  }
 }
 }  // namespace
 
@@ -36,20 +49,19 @@ TEST_CASE("experiment_runner: 6 trials with jobs 1 and jobs 2 give identical rec
   const RunReport r2 = run_fake(spec, dir2, two);
   CHECK(r1.ran == 6);
   CHECK(r2.ran == 6);
-  require_same_records(r1.records, r2.records);
-  // And what the files hold, re-read, equals what the runs returned.
-  require_same_records(read_trials_file(dir1 / "trials.jsonl").records, r1.records);
-  require_same_records(read_trials_file(dir2 / "trials.jsonl").records, r2.records);
+  require_same_records(records_in(dir1), records_in(dir2));
+  // And what the runs returned are the files' records.
+  require_rows_of(r1.records, records_in(dir1));
+  require_rows_of(r2.records, records_in(dir2));
   // Seeds are the documented derivation, shared by both methods (paired trials).
-  for (const auto& rec : r1.records)
-    CHECK(rec.seed == derive_trial_seed(7, "fake", "speed=0.4", static_cast<std::uint64_t>(rec.key.trial)));
+  for (const auto& row : r1.records)
+    CHECK(row.seed == derive_trial_seed(7, "fake", "speed=0.4", static_cast<std::uint64_t>(row.trial)));
 }
 
 TEST_CASE("experiment_runner: records round-trip through JSON, NaN as null") {
   const auto dir = scratch_dir("runner-json");
-  const RunReport r = run_fake(fake_spec(4), dir, RunOptions{});
-  REQUIRE(r.records.size() == 16);
-  for (const auto& rec : r.records) {
+  REQUIRE(run_fake(fake_spec(4), dir, RunOptions{}).records.size() == 16);
+  for (const auto& rec : records_in(dir)) {
     const auto back = record_from_json(nlohmann::json::parse(record_line(rec)), "mem", 1);
     CHECK(same_deterministic_fields(rec, back));
     CHECK(back.result.wall_time_s == rec.result.wall_time_s);
@@ -64,7 +76,7 @@ TEST_CASE("experiment_runner: summary counts match the records") {
   REQUIRE(rows.size() == 6);
   for (const auto& row : rows) {
     long s = 0, c = 0, t = 0, n = 0;
-    for (const auto& rec : r.records) {
+    for (const auto& rec : records_in(dir)) {
       if (rec.key.method != row.method || (!row.is_overall() && rec.key.condition != row.condition)) continue;
       ++n;
       s += rec.result.outcome == Outcome::success;
@@ -113,13 +125,15 @@ TEST_CASE("experiment_runner: 6 real trials with jobs 1 and jobs 2 give identica
   args.trials = 3;
   args.speeds = "0.4,0.8";
   const std::vector<std::string> known{"baseline", "direct", "proposed"};
+  const auto dir1 = scratch_dir("runner-real-1"), dir2 = scratch_dir("runner-real-2");
   args.jobs = 1;
-  args.out = scratch_dir("runner-real-1");
+  args.out = dir1;
   const auto one = run_prepared_experiment(prepare_experiment(args, known), args, "test");
   args.jobs = 2;
-  args.out = scratch_dir("runner-real-2");
+  args.out = dir2;
   const auto two = run_prepared_experiment(prepare_experiment(args, known), args, "test");
   REQUIRE(one.report.records.size() == 6);
-  require_same_records(one.report.records, two.report.records);
-  for (const auto& r : one.report.records) CHECK(r.result.sim_time_s > 0.0);
+  CHECK(two.report.records.size() == 6);
+  require_same_records(records_in(dir1), records_in(dir2));
+  for (const auto& r : one.report.records) CHECK(r.sim_time_s > 0.0);
 }

@@ -107,10 +107,12 @@ TEST_CASE("merge: shards 1/3..3/3 of a grid merged equal the unsharded grid, spe
   }
   CHECK(sharded == 48);  // 16 each, round robin
   const MergeResult merged = merge_outputs(shards);
+  const auto unsharded = sidestep::testing::records_in(whole);
   REQUIRE(merged.records.size() == all.records.size());
+  REQUIRE(merged.records.size() == unsharded.size());
   for (std::size_t i = 0; i < merged.records.size(); ++i) {
-    CHECK(same_deterministic_fields(merged.records[i], all.records[i]));
-    CHECK(merged.records[i].axes == all.records[i].axes);
+    CHECK(same_deterministic_fields(merged.records[i], unsharded[i]));
+    CHECK(merged.records[i].axes == unsharded[i].axes);
   }
   // The spec's three axes survive experiment.json.
   REQUIRE(merged.specs.size() == 1);

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <fstream>
+#include <functional>
 #include <set>
 
 #include "core/input_error.hpp"
@@ -41,10 +42,10 @@ void stop_resume_and_compare(const ExperimentSpec& spec, const std::string& name
   CHECK(second.resumed == stop_after);
   CHECK(second.ran == planned - stop_after);
   require_complete_and_unique(dir / "trials.jsonl", spec);
-  const RunReport whole = run_fake(spec, reference, RunOptions{});
-  REQUIRE(whole.records.size() == second.records.size());
-  for (std::size_t i = 0; i < whole.records.size(); ++i)
-    CHECK(same_deterministic_fields(whole.records[i], second.records[i]));
+  CHECK(run_fake(spec, reference, RunOptions{}).records.size() == second.records.size());
+  const auto whole = sidestep::testing::records_in(reference), resumed = sidestep::testing::records_in(dir);
+  REQUIRE(whole.size() == resumed.size());
+  for (std::size_t i = 0; i < whole.size(); ++i) CHECK(same_deterministic_fields(whole[i], resumed[i]));
 }
 }  // namespace
 
@@ -104,4 +105,43 @@ TEST_CASE("resume: a malformed complete line is an error naming the line") {
 
 TEST_CASE("resume: a grid run stopped after K trials completes with the uninterrupted run's bits") {
   stop_resume_and_compare(sidestep::testing::fake_grid_spec(2), "resume-grid", 13);  // 8 x 2 x 2 = 32: 13, then 19
+}
+
+namespace {
+/// Appends line `n` (1-based) of `file` to it again, with `edit` applied.
+void append_copy_of_line(const std::filesystem::path& file, int n, const std::function<void(TrialRecord&)>& edit) {
+  TrialRecord copy = read_trials_file(file).records.at(static_cast<std::size_t>(n - 1));
+  edit(copy);
+  std::ofstream(file, std::ios::binary | std::ios::app) << record_line(copy);
+}
+}  // namespace
+
+TEST_CASE("resume: an identical duplicate record counts once, in the summaries' rows too") {
+  const ExperimentSpec spec = fake_spec(2);  // 8 trials
+  const auto dir = scratch_dir("resume-duplicate");
+  run_fake(spec, dir, RunOptions{});
+  // Only the wall-clock field differs: the same trial, measured again.
+  append_copy_of_line(dir / "trials.jsonl", 3, [](TrialRecord& r) { r.result.wall_time_s += 1.0; });
+  append_copy_of_line(dir / "trials.jsonl", 1, [](TrialRecord&) {});
+  RunOptions o;
+  o.resume = true;
+  const RunReport r = run_fake(spec, dir, o);
+  CHECK(r.resumed == 8);
+  CHECK(r.ran == 0);
+  REQUIRE(r.records.size() == 8);
+  for (std::size_t i = 1; i < r.records.size(); ++i) CHECK(r.records[i - 1].key() < r.records[i].key());
+  // The first of the duplicates in the file is kept: line 3's wall time, not the copy's.
+  const auto original = read_trials_file(dir / "trials.jsonl").records.at(2);
+  for (const TrialRow& row : r.records)
+    if (row.key() == original.key) CHECK(row.wall_time_s == original.result.wall_time_s);
+}
+
+TEST_CASE("resume: two records of one trial that differ in a deterministic field are refused") {
+  const ExperimentSpec spec = fake_spec(2);
+  const auto dir = scratch_dir("resume-conflict");
+  run_fake(spec, dir, RunOptions{});
+  append_copy_of_line(dir / "trials.jsonl", 2, [](TrialRecord& r) { r.result.path_length_m += 1.0; });
+  RunOptions o;
+  o.resume = true;
+  CHECK_THROWS_WITH(run_fake(spec, dir, o), Catch::Matchers::Contains("conflicting duplicate records for trial"));
 }

@@ -139,7 +139,7 @@ TEST_CASE("trial_realism collision kinds: driving into a wall is active, being r
   records[2].result = passive;
   const auto back = bench::record_from_json(nlohmann::json::parse(bench::record_line(records[1])), "mem", 1);
   CHECK(back.result.collision_kind == "passive");
-  const auto rows = bench::summarize(records);
+  const auto rows = bench::summarize(bench::rows_of(records));
   REQUIRE_FALSE(rows.empty());
   CHECK(rows[0].collisions == 3);
   CHECK(rows[0].collisions_active == 1);
