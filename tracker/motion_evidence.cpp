@@ -29,12 +29,44 @@ Vec2 unit_vector(double a, const BeamTable& beams) {
   return Vec2(std::cos(a), std::sin(a));
 }
 
+/// A beam inside seen_free's window (nearest +- beam_window, beam_window >= 1), found from
+/// approx_atan2's bearing without std::atan2, or -1. Its bearing is within kError of the exact
+/// one, so away from the wrap at 0 = 2 pi and with beams wider than 4 kError its nearest beam is
+/// within one of the exact nearest. Outside the guards (tiny or huge distance, |theta| +
+/// |angle_min| >= 1000 rad where the subtractions round by more, finer beams): -1.
+long beam_in_window(double dx, double dy, double distance, const FreeSpaceScan& scan) {
+  constexpr double kError = 1e-4;  // [rad] > approx_atan2's error + the roundings here (< 1e-12)
+  constexpr double kTurn = 2.0 * std::numbers::pi;
+  const double inc = scan.angle_increment;
+  if (!(distance > 1e-20 && distance < 1e20) || !(inc > 4.0 * kError) ||
+      !(std::abs(scan.sensor_pose.theta) + std::abs(scan.angle_min) < 1e3))
+    return -1;
+  const double a = approx_atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min;
+  const double bearing = a - kTurn * std::floor(a / kTurn);  // in [0, 2 pi] up to rounding
+  if (!(bearing >= 2.0 * kError && bearing <= kTurn - 2.0 * kError)) return -1;
+  const long beam = round_to_long(bearing / inc);
+  return beam >= 0 && beam < static_cast<long>(scan.ranges.size()) ? beam : -1;
+}
+
 }  // namespace
+
+double approx_atan2(double y, double x) {
+  // atan on [0, 1] by an odd polynomial of degree 9 (least-squares minimax fit, ours).
+  const double ax = std::abs(x), ay = std::abs(y);
+  const double t = std::min(ax, ay) / std::max(ax, ay), t2 = t * t;
+  double a = t * (0.99986683 + t2 * (-0.33031307 + t2 * (0.18019445 + t2 * (-0.085209878 + t2 * 0.020871696))));
+  if (ay > ax) a = 0.5 * std::numbers::pi - a;
+  if (x < 0.0) a = std::numbers::pi - a;
+  return y < 0.0 ? -a : a;
+}
 
 bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance) {
   const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
   const double distance = std::hypot(dx, dy);
   if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
+  // Most points are not free: one beam of the window that ends before p decides without atan2.
+  const long probe = beam_in_window(dx, dy, distance, scan);
+  if (probe >= 0 && !(reach(scan, probe) > distance + margin)) return false;
   const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
   const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
   const long nearest = round_to_long(beam);
@@ -71,20 +103,41 @@ SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan
     const double r = unfiltered_ranges[static_cast<std::size_t>(beam)];
     return r > 0.0 && std::abs(r - q.range) <= max_median_change ? r : 0.0;  // else the median made it up
   };
+  // The first pass counts the measured points and keeps the place and range of the first
+  // kKept; the samples are then read from there (or found by a second pass past kKept).
+  constexpr std::size_t kKept = 128;
+  std::array<std::size_t, kKept> place;
+  std::array<double, kKept> range;
   std::size_t n = 0;
-  for (const ScanPoint& q : points) n += measured_range(q) > 0.0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double r = measured_range(points[i]);
+    if (!(r > 0.0)) continue;
+    if (n < kKept) {
+      place[n] = i;
+      range[n] = r;
+    }
+    ++n;
+  }
   SurfacePoints s;
   const std::size_t take = std::min<std::size_t>(n, SurfacePoints::kCapacity);
   const double c = std::cos(scan.sensor_pose.theta), sn = std::sin(scan.sensor_pose.theta);
-  std::size_t k = 0, index = 0;  // sample k is measured point k (n-1) / (take-1): evenly spread, both ends
-  for (const ScanPoint& q : points) {
-    if (k == take) break;
-    const double r = measured_range(q);
-    if (!(r > 0.0)) continue;
-    if (index++ != (take == 1 ? 0 : k * (n - 1) / (take - 1))) continue;
+  const auto to_world = [&](const ScanPoint& q, double r) {
     const Vec2 u = unit_vector(q.angle, beams);
     const Vec2 local(r * u.x(), r * u.y());
-    s.p[k++] = Vec2(c * local.x() - sn * local.y() + scan.sensor_pose.x, sn * local.x() + c * local.y() + scan.sensor_pose.y);
+    return Vec2(c * local.x() - sn * local.y() + scan.sensor_pose.x, sn * local.x() + c * local.y() + scan.sensor_pose.y);
+  };
+  // Sample k is measured point k (n-1) / (take-1): evenly spread, both ends.
+  const auto measured_index = [&](std::size_t k) { return take == 1 ? 0 : k * (n - 1) / (take - 1); };
+  if (n <= kKept) {
+    for (std::size_t k = 0; k < take; ++k) s.p[k] = to_world(points[place[measured_index(k)]], range[measured_index(k)]);
+  } else {
+    std::size_t k = 0, index = 0;
+    for (const ScanPoint& q : points) {
+      if (k == take) break;
+      const double r = measured_range(q);
+      if (!(r > 0.0)) continue;
+      if (index++ == measured_index(k)) s.p[k++] = to_world(q, r);
+    }
   }
   s.n = static_cast<int>(take);
   return s;

@@ -105,7 +105,7 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   const auto started = std::chrono::steady_clock::now();
   std::vector<ExperimentSpec> specs;
   std::optional<PreparedExperiment> headon;  // for Figs. 7-8
-  std::vector<TrialRecord> records;
+  std::vector<TrialRow> records;
   long planned = 0;
   std::vector<std::string> studies = reproduce_studies();
   if (args.extended)
@@ -117,6 +117,9 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
     ea.resume = args.resume;
     ea.out = out / study;
     PreparedExperiment prepared = prepare_experiment(ea, known_methods);
+    std::vector<std::string>& methods = prepared.spec.methods;
+    if (args.extended && std::find(methods.begin(), methods.end(), "baseline") == methods.end())
+      methods.push_back("baseline");  // every study compares the stacks (the trials are paired by seed)
     if (args.quick) {
       prepared.spec.trials = quick_trials(prepared.spec.trials);
       ea.trials = prepared.spec.trials;
@@ -132,8 +135,8 @@ std::vector<SummaryRow> run_reproduce(const ReproduceArgs& args, const std::stri
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   double sim_total = 0.0, trial_wall = 0.0;
   for (const auto& r : records) {
-    if (std::isfinite(r.result.sim_time_s)) sim_total += r.result.sim_time_s;
-    if (std::isfinite(r.result.wall_time_s)) trial_wall += r.result.wall_time_s;
+    if (std::isfinite(r.sim_time_s)) sim_total += r.sim_time_s;
+    if (std::isfinite(r.wall_time_s)) trial_wall += r.wall_time_s;
   }
   char rtf[96];
   std::snprintf(rtf, sizeof rtf, "%.0f s simulated in %.0f s of trial wall time (real-time factor %.1f per core)",
