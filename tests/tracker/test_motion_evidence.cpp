@@ -193,7 +193,8 @@ TEST_CASE("motion_evidence static_shape surface_hull samples each detection's su
   const tracker::TrackerOutput circle = tracker::Tracker(p).process(s);
   REQUIRE(circle.circles.size() == 1);
   CHECK(circle.circles[0].surface.n == 0);
-=======
+}
+
 TEST_CASE("motion_evidence sample_surface: measured returns evenly spread with both ends, on short and long blocks") {
   // Beams every 0.01 rad from -1 at range 2 + i / 1000; every third point compensated (not a
   // measured return). n measured points give samples k (n - 1) / 5, k = 0..5: the ends and
