@@ -43,7 +43,7 @@ inline constexpr std::size_t kMaxYamlNodes = 100000;
 inline constexpr std::size_t kMaxNestingDepth = 64;
 /// [bytes] largest scenario, meta.json or experiment.json a reader loads whole.
 inline constexpr std::size_t kMaxDocumentBytes = 16u << 20;
-/// [bytes] largest trials.jsonl the resume and merge readers load whole.
+/// [bytes] largest trials.jsonl the resume and merge readers accept (read line by line).
 inline constexpr std::size_t kMaxRecordFileBytes = 1u << 30;
 /// [chars] longest bad value an error message repeats (longer ones end in "…").
 inline constexpr std::size_t kMaxShownValueChars = 120;
