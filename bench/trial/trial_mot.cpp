@@ -43,6 +43,29 @@ bool seen_by_scan(const Scan& scan, const sim::AgentTruth& a) {
   return false;
 }
 
+/// True when the scan observed the disc's place: some beam across its bearing reached it (a
+/// return no nearer than its near side, or no return with it inside range_max). A hypothesis
+/// out of view, beyond range or behind an occluder can be neither confirmed nor refuted.
+bool observed_by_scan(const Scan& scan, const Vec2& center, double radius) {
+  const Vec2 sensor(scan.sensor_pose.x, scan.sensor_pose.y);
+  const Vec2 d = center - sensor;
+  const double distance = d.norm();
+  const double near_side = distance - radius - kOnSurfaceTolerance;
+  if (scan.size() == 0 || !(scan.angle_increment > 0.0) || near_side > scan.range_max) return false;
+  if (distance <= radius) return true;  // the sensor is inside it
+  const double half_width = std::asin(radius / distance);
+  const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - scan.sensor_pose.theta);
+  const long n = static_cast<long>(scan.size());
+  const long lo = std::max(0L, static_cast<long>(std::floor((bearing - half_width - scan.angle_min) / scan.angle_increment)));
+  const long hi = std::min(n - 1, static_cast<long>(std::ceil((bearing + half_width - scan.angle_min) / scan.angle_increment)));
+  for (long i = lo; i <= hi; ++i) {
+    const double r = scan.ranges[static_cast<std::size_t>(i)];
+    if (std::isnan(r)) continue;
+    if (!std::isfinite(r) || r >= near_side) return true;  // +inf: no return within range_max
+  }
+  return false;
+}
+
 }  // namespace
 
 void TrialMotScorer::add_frame(const Scan& scan, const std::vector<sim::AgentTruth>& agents,
@@ -70,6 +93,7 @@ void TrialMotScorer::add_frame(const Scan& scan, const std::vector<sim::AgentTru
     const bool near_unseen = near_any(c.center, unseen_movers_);
     if (!near_seen && !near_unseen) ++phantom_tracks_;
     if (near_unseen && !near_seen) continue;  // follows a mover the lidar cannot see now: not scored
+    if (!near_seen && !observed_by_scan(scan, c.center, c.true_radius)) continue;  // unobservable: not scored
     hyp_.push_back({c.id, c.center.x(), c.center.y(), c.velocity.x(), c.velocity.y(), true});
   }
   mot_.add_frame(gt_, hyp_);

@@ -7,7 +7,9 @@
 /// than that is still one, as a tracker cannot tell a pause from a stop any sooner.
 /// Hypotheses: the perceived circles flagged dynamic with a track id, except those within the
 /// gate of a mover the scan did not see and of no seen one: a track coasting through an
-/// occlusion is neither a match nor a false positive (a "don't care" region, as in KITTI).
+/// occlusion is neither a match nor a false positive (a "don't care" region, as in KITTI), nor
+/// is one where the scan observed nothing (out of view, beyond range_max or behind an occluder:
+/// a track coasting past a mover that stopped out of range). Phantoms count all of them.
 #include <cstdint>
 #include <map>
 #include <vector>
