@@ -1,6 +1,6 @@
-# Generalization suite (issue 12): head-on with 0.2 s between a command and the wheels, with
-# and without latency compensation (delays.compensation: predict, ours). The
-# scene of headon.yaml.
+# Generalization suite (issue 12): head-on with 0.2 s between a command and the wheels, told
+# to the stack (delays.compensation: predict, ours) or not (none: the experiments preset's
+# stacks estimate it online, planner.delay_estimate). The scene of headon.yaml.
 experiment:
   name: headon_delay
   scenario: headon.yaml

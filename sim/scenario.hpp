@@ -262,7 +262,8 @@ struct DelaySpec {
                                ///< wall time; > 0 makes the trial non-deterministic (ours, issue 11)
   /// `compensation` (ours, issue 12): with `predict` the stack is told the nominal
   /// perception_s and actuation_s and plans from the state its command will meet
-  /// (bench/trial/latency_compensation.hpp); `none` (default) leaves the stack unaware.
+  /// (bench/trial/latency_compensation.hpp); `none` (default) tells it nothing (a stack with
+  /// planner.delay_estimate.enabled, as in the experiments preset, then measures the actuation delay).
   LatencyCompensation compensation = LatencyCompensation::none;
 
   template <class A>
