@@ -61,9 +61,9 @@ constexpr EnumNames<CircleRule, 2> enum_names(CircleRule) {
 /// How a detection that no dynamic track explains reaches the planner (TrackerOutput users).
 enum class StaticShape {
   circle,        ///< the paper: every obstacle is its circle (radius with the safety margin)
-  surface_hull,  ///< ours: where the circle misfits its surface sample (Circle::surface; a point
-                 ///< farther than circle_fit_tolerance from it), the sample's convex hull: the
-                 ///< returns the lidar saw, so a box's fitted circle no longer closes the gap beside it
+  surface_hull,  ///< ours: the convex hull of its surface sample (Circle::surface), the returns the
+                 ///< lidar saw, where the circle misfits the sample by more than circle_fit_tolerance
+                 ///< (0: always); a box's fitted circle no longer closes the gap beside it
 };
 constexpr EnumNames<StaticShape, 2> enum_names(StaticShape) {
   return {{{StaticShape::circle, "circle"}, {StaticShape::surface_hull, "surface_hull"}}};
@@ -157,9 +157,9 @@ struct TrackerParams {
     double circle_merge_distance = 0.0;
     /// how a static detection reaches the planner; surface_hull samples Circle::surface
     StaticShape static_shape = StaticShape::circle;
-    /// [m] ours (surface_hull): a circle fits its detection when every sampled return lies within
-    /// this of it (5 x the 0.01 m range noise of the simulated Hokuyo); 0 = always the hull
-    double circle_fit_tolerance = 0.05;
+    /// [m] ours (surface_hull): a circle fits its detection, and stays, when every sampled return
+    /// lies within this of it; 0 = always the hull (docs/robustness.md measures 0 and 0.05)
+    double circle_fit_tolerance = 0.0;
     template <class A>
     void serialize(A& a) {
       a.field("t_n", t_n, "points", "[1, inf)", "Algorithm 1 T_N");
