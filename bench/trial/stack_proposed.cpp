@@ -54,7 +54,7 @@ planner::ObstacleSet to_obstacle_set(const tracker::TrackerOutput& out,
   for (const auto& d : out.circles) {
     if (explained_by_dynamic_track(d, out.tracks)) continue;
     if (shape.static_shape == tracker::StaticShape::surface_hull && d.surface.n > 0 &&
-        circle_misfits(d, shape.circle_fit_tolerance)) {
+        (shape.circle_fit_tolerance <= 0.0 || circle_misfits(d, shape.circle_fit_tolerance))) {
       set.polygons.push_back(surface_hull(d.surface));
       continue;
     }

@@ -22,19 +22,28 @@ bool on_agent(const sim::AgentTruth& a, const Vec2& q) {
   return (q - a.position).norm() <= a.radius + kOnSurfaceTolerance;
 }
 
+/// The beams [first, last] whose bearing can meet a disc the sensor is outside of; empty
+/// (first > last) when none of the scan's beams points at it.
+struct BeamSpan {
+  long first = 0, last = -1;
+};
+BeamSpan beams_toward_disc(const Scan& scan, const Vec2& center, double radius) {
+  const Vec2 d = center - Vec2(scan.sensor_pose.x, scan.sensor_pose.y);
+  const double distance = d.norm();
+  const double half_width = distance > radius ? std::asin(radius / distance) : std::numbers::pi;
+  const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - scan.sensor_pose.theta);
+  const long n = static_cast<long>(scan.size());
+  return {std::max(0L, static_cast<long>(std::floor((bearing - half_width - scan.angle_min) / scan.angle_increment))),
+          std::min(n - 1, static_cast<long>(std::ceil((bearing + half_width - scan.angle_min) / scan.angle_increment)))};
+}
+
 /// True when some return of the scan lies on the agent: seen, not occluded, in range and view.
 bool seen_by_scan(const Scan& scan, const sim::AgentTruth& a) {
   const Vec2 sensor(scan.sensor_pose.x, scan.sensor_pose.y);
-  const Vec2 d = a.position - sensor;
-  const double distance = d.norm();
-  if (scan.size() == 0 || !(scan.angle_increment > 0.0) || distance - a.radius > scan.range_max) return false;
-  // Beams whose bearing can meet the agent's bounding disc.
-  const double half_width = distance > a.radius ? std::asin(a.radius / distance) : std::numbers::pi;
-  const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - scan.sensor_pose.theta);
-  const long n = static_cast<long>(scan.size());
-  const long lo = std::max(0L, static_cast<long>(std::floor((bearing - half_width - scan.angle_min) / scan.angle_increment)));
-  const long hi = std::min(n - 1, static_cast<long>(std::ceil((bearing + half_width - scan.angle_min) / scan.angle_increment)));
-  for (long i = lo; i <= hi; ++i) {
+  if (scan.size() == 0 || !(scan.angle_increment > 0.0) || (a.position - sensor).norm() - a.radius > scan.range_max)
+    return false;
+  const BeamSpan span = beams_toward_disc(scan, a.position, a.radius);
+  for (long i = span.first; i <= span.last; ++i) {
     const double r = scan.ranges[static_cast<std::size_t>(i)];
     if (!std::isfinite(r)) continue;
     const double angle = scan.sensor_pose.theta + scan.angle(static_cast<std::size_t>(i));
@@ -47,18 +56,12 @@ bool seen_by_scan(const Scan& scan, const sim::AgentTruth& a) {
 /// return no nearer than its near side, or no return with it inside range_max). A hypothesis
 /// out of view, beyond range or behind an occluder can be neither confirmed nor refuted.
 bool observed_by_scan(const Scan& scan, const Vec2& center, double radius) {
-  const Vec2 sensor(scan.sensor_pose.x, scan.sensor_pose.y);
-  const Vec2 d = center - sensor;
-  const double distance = d.norm();
+  const double distance = (center - Vec2(scan.sensor_pose.x, scan.sensor_pose.y)).norm();
   const double near_side = distance - radius - kOnSurfaceTolerance;
   if (scan.size() == 0 || !(scan.angle_increment > 0.0) || near_side > scan.range_max) return false;
   if (distance <= radius) return true;  // the sensor is inside it
-  const double half_width = std::asin(radius / distance);
-  const double bearing = wrap_angle(std::atan2(d.y(), d.x()) - scan.sensor_pose.theta);
-  const long n = static_cast<long>(scan.size());
-  const long lo = std::max(0L, static_cast<long>(std::floor((bearing - half_width - scan.angle_min) / scan.angle_increment)));
-  const long hi = std::min(n - 1, static_cast<long>(std::ceil((bearing + half_width - scan.angle_min) / scan.angle_increment)));
-  for (long i = lo; i <= hi; ++i) {
+  const BeamSpan span = beams_toward_disc(scan, center, radius);
+  for (long i = span.first; i <= span.last; ++i) {
     const double r = scan.ranges[static_cast<std::size_t>(i)];
     if (std::isnan(r)) continue;
     if (!std::isfinite(r) || r >= near_side) return true;  // +inf: no return within range_max
