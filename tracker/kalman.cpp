@@ -91,6 +91,32 @@ void kalman_add_maneuver_noise(KalmanState& k, double s, const TrackerParams::Ka
 }
 
 void kalman_update(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p) {
+  // H picks x, y and r (eq. (11)): P H^T, H P H^T and K H P are computed as the selections
+  // they are. A dense entry is the one nonzero term plus exact zeros, among them +0 from P's
+  // positive diagonal (so a zero entry comes out +0: the `+ 0.0`); K H P's dense sums add its
+  // three nonzero terms in this order. A non-finite P or gain (0 * inf is NaN in the dense
+  // sums) or a diagonal entry <= 0 takes the dense form.
+  if (!k.P.allFinite() || !(k.P.diagonal().array() > 0.0).all()) return kalman_update_dense(k, m, p);
+  constexpr int kPicked[3] = {0, 2, 4};
+  Matrix6& P = k.P;
+  Eigen::Matrix<double, 6, 3> pht;  // P H^T: P's columns 0, 2, 4
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 6; ++i) pht(i, j) = P(i, kPicked[j]) + 0.0;
+  Eigen::Matrix3d s;  // H P H^T: P H^T's rows 0, 2, 4
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i) s(i, j) = pht(kPicked[i], j);
+  s += measurement_noise(p);
+  const Eigen::Matrix<double, 6, 3> gain = pht * s.inverse();  // eq. (16)
+  if (!gain.allFinite()) return kalman_update_dense(k, m, p);
+  k.x += gain * (m - measurement_matrix() * k.x);  // eq. (14), as the dense form (18 products)
+  Matrix6 khp;  // K H P: K's columns against P's rows 0, 2, 4
+  for (int j = 0; j < 6; ++j)
+    for (int i = 0; i < 6; ++i) khp(i, j) = (gain(i, 0) * P(0, j) + gain(i, 1) * P(2, j)) + gain(i, 2) * P(4, j);
+  P -= khp;                       // eq. (19)
+  P = 0.5 * (P + P.transpose());  // keep it symmetric against round-off
+}
+
+void kalman_update_dense(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p) {
   const Eigen::Matrix<double, 3, 6> h = measurement_matrix();
   const Eigen::Matrix<double, 6, 3> pht = k.P * h.transpose();
   const Eigen::Matrix3d s = h * pht + measurement_noise(p);

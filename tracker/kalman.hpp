@@ -35,6 +35,9 @@ void kalman_add_maneuver_noise(KalmanState& k, double s, const TrackerParams::Ka
 
 /// Eq. (14), (16), (19) with measurement m = (x, y, r):
 /// K = P H^T (H P H^T + R)^-1, A <- A + K (m - H A), P <- P - K H P.
+/// H's products are computed as the selections they are, with the dense form's bits (tested).
 void kalman_update(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p);
+/// kalman_update with the dense products of eq. (14), (16), (19) as written (the reference).
+void kalman_update_dense(KalmanState& k, const Eigen::Vector3d& m, const TrackerParams::Kalman& p);
 
 }  // namespace sidestep::tracker

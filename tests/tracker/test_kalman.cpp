@@ -2,6 +2,9 @@
 
 #include "tracker/kalman.hpp"
 
+#include <cstring>
+#include <random>
+
 using namespace sidestep::tracker;
 
 TEST_CASE("kalman: F, G, H of eq. (8), (9), (11)") {
@@ -124,5 +127,38 @@ TEST_CASE("kalman: the block-wise predict equals the dense eq. (15) and (18) bit
     kalman_predict(blockwise, s, p);
     CHECK(blockwise.x == x_dense);
     CHECK(blockwise.P == p_dense);
+  }
+}
+
+TEST_CASE("kalman: the selective update equals the dense eq. (14), (16), (19) bit for bit") {
+  // Seeded random states: full covariances (A A^T + I / 10) and block-diagonal ones with exact
+  // zero cross terms (the tracker's P), random means and measurements. Compared as bits, so that
+  // even the sign of a zero must agree.
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  TrackerParams::Kalman p;
+  p.position_std = 0.08;
+  p.radius_std = 0.03;
+  const auto same_bits = [](const auto& a, const auto& b) {
+    return std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  };
+  for (int trial = 0; trial < 2000; ++trial) {
+    Matrix6 a;
+    for (int i = 0; i < 36; ++i) a.data()[i] = u(rng);
+    KalmanState k;
+    k.P = a * a.transpose() + 0.1 * Matrix6::Identity();
+    if (trial % 2 == 1)  // block-diagonal: the x, y, r blocks only
+      for (int i = 0; i < 6; ++i)
+        for (int j = 0; j < 6; ++j)
+          if (i / 2 != j / 2) k.P(i, j) = 0.0;
+    for (int i = 0; i < 6; ++i) k.x(i) = u(rng);
+    if (trial % 4 < 2) k.x(1) = k.x(3) = 0.0;  // a new track's zero rates
+    const Eigen::Vector3d m(u(rng), u(rng), 0.1 + 0.05 * u(rng));
+    KalmanState dense = k;
+    kalman_update_dense(dense, m, p);
+    kalman_update(k, m, p);
+    INFO("trial " << trial);
+    CHECK(same_bits(k.x, dense.x));
+    CHECK(same_bits(k.P, dense.P));
   }
 }
