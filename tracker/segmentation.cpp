@@ -96,8 +96,11 @@ void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& bea
   out.points.resize(n);  // at most one point per beam; cut to the points used at the end
   out.runs.clear();
   const double cos_da = std::cos(angle_increment);
-  const double* r = ranges.data();
-  ScanPoint* points = out.points.data();
+  const double* __restrict r = ranges.data();
+  const double* __restrict cos_a = beams.cos.data();
+  const double* __restrict sin_a = beams.sin.data();
+  const double* __restrict angle = beams.angle.data();
+  ScanPoint* __restrict points = out.points.data();
   std::size_t used = 0;
   // A run starts at a beam that is not <= 0 and goes on to the next beam while that one is
   // > 0 and eq. (3) stays within k W, exactly as segment(): the ends are found a chunk of beams
@@ -111,16 +114,17 @@ void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& bea
     find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
     for (std::size_t k = 0; k < m; ++k) {
       const std::size_t i = base + k;
+      const double ri = r[i];
       if (!in_run) {
-        if (r[i] <= 0.0) continue;
+        if (ri <= 0.0) continue;
         in_run = true;
         run_begin = used;
         run_first_beam = i;
       }
       ScanPoint& q = points[used++];
-      q.p = Vec2(r[i] * beams.cos[i], r[i] * beams.sin[i]);
-      q.range = r[i];
-      q.angle = beams.angle[i];
+      q.p = Vec2(ri * cos_a[i], ri * sin_a[i]);
+      q.range = ri;
+      q.angle = angle[i];
       q.compensated = false;
       if (ends[k] != 0.0) {
         out.runs.push_back(PointRun{run_begin, used, run_first_beam, i});
