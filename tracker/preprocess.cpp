@@ -18,12 +18,14 @@ void range_filter(const Scan& scan, std::vector<double>& out) {
   out.resize(n);
   const double* in = scan.ranges.data();
   double* __restrict o = out.data();
-  const double lo = scan.range_min, hi = scan.range_max;
-  constexpr double inf = std::numeric_limits<double>::infinity();
+  // 0 < r < inf (rejecting NaN, +-inf, 0 and negatives) and lo <= r <= hi, as two bounds: for
+  // a number r, r > 0 is r >= the least positive double, r < inf is r <= the greatest, and
+  // std::max / std::min return a NaN limit unchanged, which no r passes, as before.
+  const double lo = std::max(scan.range_min, std::numeric_limits<double>::denorm_min());
+  const double hi = std::min(scan.range_max, std::numeric_limits<double>::max());
   for (std::size_t i = 0; i < n; ++i) {
-    // 0 < r < inf rejects NaN, +-inf, 0 and negatives. Non-short-circuit & keeps it branch-free.
     const double r = in[i];
-    const bool valid = (r > 0.0) & (r < inf) & (r >= lo) & (r <= hi);
+    const bool valid = (r >= lo) & (r <= hi);  // non-short-circuit & keeps it branch-free
     o[i] = valid ? r : 0.0;
   }
 }
