@@ -62,10 +62,15 @@ double approx_atan2(double y, double x) {
 
 bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double lateral_clearance) {
   const double dx = p.x() - scan.sensor_pose.x, dy = p.y() - scan.sensor_pose.y;
-  const double distance = std::hypot(dx, dy);
   if (scan.ranges.empty() || !(scan.angle_increment > 0.0)) return false;
-  // Most points are not free: one beam of the window that ends before p decides without atan2.
-  const long probe = beam_in_window(dx, dy, distance, scan);
+  // Most points are not free: one beam of the window that ends before p decides without atan2,
+  // and mostly without hypot. `rough` is within 4 ulps of hypot(dx, dy) where
+  // beam_in_window's guards hold (no overflow or underflow in the squares), so a reach below
+  // (rough + margin)(1 - 1e-12), margin >= 0, is not beyond hypot + margin however it rounds.
+  const double rough = std::sqrt(dx * dx + dy * dy);
+  const long probe = beam_in_window(dx, dy, rough, scan);
+  if (probe >= 0 && margin >= 0.0 && reach(scan, probe) < (rough + margin) * (1.0 - 1e-12)) return false;
+  const double distance = std::hypot(dx, dy);
   if (probe >= 0 && !(reach(scan, probe) > distance + margin)) return false;
   const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
   const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
