@@ -29,23 +29,34 @@ Vec2 unit_vector(double a, const BeamTable& beams) {
   return Vec2(std::cos(a), std::sin(a));
 }
 
+constexpr double kBearingError = 1e-4;  // [rad] > approx_atan2's error + the roundings below (< 1e-12)
+
 /// A beam inside seen_free's window (nearest +- beam_window, beam_window >= 1), found from
-/// approx_atan2's bearing without std::atan2, or -1. Its bearing is within kError of the exact
-/// one, so away from the wrap at 0 = 2 pi and with beams wider than 4 kError its nearest beam is
-/// within one of the exact nearest. Outside the guards (tiny or huge distance, |theta| +
-/// |angle_min| >= 1000 rad where the subtractions round by more, finer beams): -1.
-long beam_in_window(double dx, double dy, double distance, const FreeSpaceScan& scan) {
-  constexpr double kError = 1e-4;  // [rad] > approx_atan2's error + the roundings here (< 1e-12)
+/// approx_atan2's bearing without std::atan2, or -1. Its bearing is within kBearingError of the
+/// exact one, so away from the wrap at 0 = 2 pi and with beams wider than 4 kBearingError its
+/// nearest beam is within one of the exact nearest, and is the exact nearest when `position`
+/// (the bearing over the beam spacing, set with a beam) is farther than kBearingError / inc
+/// from a half beam. Outside the guards (tiny or huge distance, |theta| + |angle_min| >= 1000 rad
+/// where the subtractions round by more, finer beams): -1.
+long beam_in_window(double dx, double dy, double distance, const FreeSpaceScan& scan, double& position) {
   constexpr double kTurn = 2.0 * std::numbers::pi;
   const double inc = scan.angle_increment;
-  if (!(distance > 1e-20 && distance < 1e20) || !(inc > 4.0 * kError) ||
+  if (!(distance > 1e-20 && distance < 1e20) || !(inc > 4.0 * kBearingError) ||
       !(std::abs(scan.sensor_pose.theta) + std::abs(scan.angle_min) < 1e3))
     return -1;
   const double a = approx_atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min;
   const double bearing = a - kTurn * std::floor(a / kTurn);  // in [0, 2 pi] up to rounding
-  if (!(bearing >= 2.0 * kError && bearing <= kTurn - 2.0 * kError)) return -1;
-  const long beam = round_to_long(bearing / inc);
+  if (!(bearing >= 2.0 * kBearingError && bearing <= kTurn - 2.0 * kBearingError)) return -1;
+  position = bearing / inc;
+  const long beam = round_to_long(position);
   return beam >= 0 && beam < static_cast<long>(scan.ranges.size()) ? beam : -1;
+}
+
+/// True when the beam nearest to `position` (beam_in_window's) is the exact nearest: position
+/// lies farther than the bearing error, plus a margin for the roundings, from a half beam.
+bool nearest_is_exact(double position, double inc) {
+  const double from_half = std::abs(position - std::floor(position) - 0.5);
+  return from_half > kBearingError / inc + 1e-6;
 }
 
 }  // namespace
@@ -68,13 +79,16 @@ bool seen_free(const Vec2& p, const FreeSpaceScan& scan, double margin, double l
   // beam_in_window's guards hold (no overflow or underflow in the squares), so a reach below
   // (rough + margin)(1 - 1e-12), margin >= 0, is not beyond hypot + margin however it rounds.
   const double rough = std::sqrt(dx * dx + dy * dy);
-  const long probe = beam_in_window(dx, dy, rough, scan);
+  double position = 0.0;
+  const long probe = beam_in_window(dx, dy, rough, scan, position);
   if (probe >= 0 && margin >= 0.0 && reach(scan, probe) < (rough + margin) * (1.0 - 1e-12)) return false;
   const double distance = std::hypot(dx, dy);
   if (probe >= 0 && !(reach(scan, probe) > distance + margin)) return false;
-  const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
-  const double beam = (bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment;
-  const long nearest = round_to_long(beam);
+  long nearest = probe;  // the exact nearest beam, from atan2 unless the probe is sure to be it
+  if (probe < 0 || !nearest_is_exact(position, scan.angle_increment)) {
+    const double bearing = wrap_angle(std::atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min);
+    nearest = round_to_long((bearing < 0.0 ? bearing + 2.0 * std::numbers::pi : bearing) / scan.angle_increment);
+  }
   const long n = static_cast<long>(scan.ranges.size());
   // Beams whose rays pass within lateral_clearance of p: at least the nearest one's neighbours.
   const long beam_window = std::max(1L, round_to_long(std::ceil(lateral_clearance / (distance * scan.angle_increment))));
