@@ -75,9 +75,23 @@ double gated_distance(const OldGate& o, const GateInput& c, const TrackerParams:
   return std::hypot(d_pos, d_r);
 }
 
+/// [m] how far in x a new obstacle may lie from old one `o` and pass the gates: position_threshold,
+/// and with the Mahalanobis gate sqrt(innovation_gate sxx) (1 + 1e-6) when S is well enough
+/// conditioned (det >= sxx syy / 2, sxx and syy within 1e+-100): e^T S^-1 e >= ex^2 / sxx, and
+/// there the computed form is within 30 ulps of it, so a new one farther in x fails the gate
+/// (a square that overflows gives inf or NaN, which fail it too).
+double x_reach(const OldGate& o, const TrackerParams::Association& p) {
+  if (p.gate != GateVariant::mahalanobis) return p.position_threshold;
+  const Innovation& s = o.s;
+  const auto moderate = [](double v) { return v > 1e-100 && v < 1e100; };
+  if (!moderate(s.sxx) || !moderate(s.syy) || !(s.det >= 0.5 * s.sxx * s.syy) || !(p.innovation_gate >= 0.0))
+    return p.position_threshold;
+  return std::min(p.position_threshold, std::sqrt(p.innovation_gate * s.sxx) * (1.0 + 1e-6));
+}
+
 /// Every pair that passes the gates. Only news whose x lies within a slightly widened
-/// position_threshold of the old one's are tested (news sorted by x); the gates themselves
-/// decide, so the result is that of testing every pair.
+/// x_reach of the old one's are tested (news sorted by x); the gates themselves decide, so
+/// the result is that of testing every pair.
 Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>& news, double stamp,
                        const TrackerParams& params) {
   const TrackerParams::Association& p = params.association;
@@ -88,7 +102,6 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
   const bool by_range = news.size() >= kSortFrom &&
                         std::all_of(news.begin(), news.end(), [](const Circle& c) { return std::isfinite(c.center.x()); });
   if (by_range) std::sort(by_x.begin(), by_x.end(), [](const GateInput& a, const GateInput& b) { return a.x < b.x; });
-  const double reach = p.position_threshold * (1.0 + 1e-9) + 1e-9;  // covers the rounding of c.x - x
   Candidates out;
   out.offset.reserve(olds.size() + 1);
   out.offset.push_back(0);
@@ -97,15 +110,16 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
   std::vector<std::pair<int, double>> found;
   found.reserve(news.size());
   for (const Track& t : olds) {
-    auto first = by_x.cbegin(), last = by_x.cend();
     const double x = t.kf.x(0);
-    if (by_range && std::isfinite(x)) {
-      first = std::lower_bound(by_x.cbegin(), by_x.cend(), x - reach, [](const GateInput& c, double v) { return c.x < v; });
-      last = std::upper_bound(first, by_x.cend(), x + reach, [](double v, const GateInput& c) { return v < c.x; });
-    }
     const double since_hit = std::max(0.0, stamp - t.last_hit_stamp);
     const OldGate o{x, t.kf.x(2), t.kf.x(4), p.max_speed * since_hit + p.gate_slack,
                     innovation_covariance(t, params.kalman)};
+    auto first = by_x.cbegin(), last = by_x.cend();
+    if (by_range && std::isfinite(x)) {
+      const double reach = x_reach(o, p) * (1.0 + 1e-9) + 1e-9;  // covers the rounding of c.x - x
+      first = std::lower_bound(by_x.cbegin(), by_x.cend(), x - reach, [](const GateInput& c, double v) { return c.x < v; });
+      last = std::upper_bound(first, by_x.cend(), x + reach, [](double v, const GateInput& c) { return v < c.x; });
+    }
     const TrackerParams::Association gates = p;  // a local copy: found's stores cannot alias it
     found.clear();
     for (auto it = first; it != last; ++it) {

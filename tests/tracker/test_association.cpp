@@ -124,22 +124,32 @@ TEST_CASE("coarse_association: the Mahalanobis gate follows the predicted covari
 }
 
 TEST_CASE("coarse_association: pairs found by x-sorted news are those of testing every pair") {
-  // The rule of association.hpp written over every pair (paper and motion gates), against
-  // coarse_association, which tests only news within position_threshold in x when there are
-  // 16 or more. Crowds of 16 to 60 in a 30 m x 24 m hall; radii 0.05 .. 3.5 m so the radius
-  // gate and T_max cut too.
+  // The rule of association.hpp written over every pair (paper, motion and Mahalanobis gates),
+  // against coarse_association, which tests only news within position_threshold in x (with the
+  // Mahalanobis gate, within its x bound) when there are 16 or more. Crowds of 16 to 60 in a
+  // 30 m x 24 m hall; radii 0.05 .. 3.5 m so the radius gate and T_max cut too; with the
+  // Mahalanobis gate, position variances 1e-3 .. 10 m^2 and correlations up to +-0.95 (the
+  // strongest ones keep the whole position_threshold window).
   std::mt19937_64 rng(14);
   std::uniform_real_distribution<double> ux(0.0, 30.0), uy(-12.0, 12.0), ur(0.05, 3.5), since(0.0, 2.0);
+  std::uniform_real_distribution<double> log_var(-3.0, 1.0), rho(-0.95, 0.95);
   std::uniform_int_distribution<int> count(16, 60);
   constexpr double inf = std::numeric_limits<double>::infinity();
   long pairs = 0;
-  for (int scene = 0; scene < 200; ++scene) {
+  for (int scene = 0; scene < 300; ++scene) {
     TrackerParams params;
-    params.association.gate = scene % 2 == 0 ? GateVariant::paper : GateVariant::motion_gate;
+    const GateVariant gates[] = {GateVariant::paper, GateVariant::motion_gate, GateVariant::mahalanobis};
+    params.association.gate = gates[scene % 3];
     const auto& p = params.association;
     std::vector<Track> olds;
     std::vector<Circle> news;
-    for (int i = count(rng); i > 0; --i) olds.push_back(track_at(ux(rng), uy(rng), ur(rng), -since(rng)));
+    for (int i = count(rng); i > 0; --i) {
+      olds.push_back(track_at(ux(rng), uy(rng), ur(rng), -since(rng)));
+      Eigen::Matrix<double, 6, 6>& P = olds.back().kf.P;
+      P(0, 0) = std::pow(10.0, log_var(rng));
+      P(2, 2) = std::pow(10.0, log_var(rng));
+      P(0, 2) = P(2, 0) = rho(rng) * std::sqrt(P(0, 0) * P(2, 2));
+    }
     for (int j = count(rng); j > 0; --j) news.push_back(circle_at(ux(rng), uy(rng), ur(rng)));
     const int n_old = static_cast<int>(olds.size()), n_new = static_cast<int>(news.size());
     std::vector<double> cost(static_cast<std::size_t>(n_old * n_new), inf);
@@ -150,7 +160,10 @@ TEST_CASE("coarse_association: pairs found by x-sorted news are those of testing
         const double d_r = std::abs(c.true_radius - x(4));
         const double d_pos = std::hypot(c.center.x() - x(0), c.center.y() - x(2));
         const double motion = p.max_speed * (0.0 - olds[static_cast<std::size_t>(i)].last_hit_stamp) + p.gate_slack;
-        if (d_r < p.radius_threshold && d_pos < p.position_threshold && (p.gate != GateVariant::motion_gate || d_pos <= motion))
+        const bool mahalanobis = p.gate != GateVariant::mahalanobis ||
+                                 squared_mahalanobis(olds[static_cast<std::size_t>(i)], c.center, params.kalman) <= p.innovation_gate;
+        if (d_r < p.radius_threshold && d_pos < p.position_threshold && (p.gate != GateVariant::motion_gate || d_pos <= motion) &&
+            mahalanobis)
           cost[static_cast<std::size_t>(i * n_new + j)] = std::hypot(d_pos, d_r);
       }
     std::vector<int> old_to_new(static_cast<std::size_t>(n_old), -1), new_to_old(static_cast<std::size_t>(n_new), -1);
