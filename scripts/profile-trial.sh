@@ -18,7 +18,7 @@ python3 - "$tmp" "${runs[@]}" > results/profile.md <<'PY'
 import re, sys
 tmp, runs = sys.argv[1], sys.argv[2:]
 stages = [  # (stage, symbols whose inclusive counts add up to it)
-    ("physics (Box2D, people)", ["sidestep::sim::World::step_control_period("]),
+    ("physics (Box2D, people)", ["sidestep::sim::World::step_physics_tick("]),
     ("lidar (ray casts)", ["sidestep::sim::World::scan_into("]),
     ("tracker", ["sidestep::tracker::Tracker::process("]),
     ("costmap + converter (baseline perception)", ["sidestep::bench::CostmapConverterPerception::perceive("]),
