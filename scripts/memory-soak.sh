@@ -56,11 +56,10 @@ print(f"peak resident set of the whole run (getrusage ru_maxrss): {peak} kB")
 print(f"change 500 -> {trials}: {100.0 * (last - at_500) / at_500:+.1f} %, peak {100.0 * (peak - at_500) / at_500:+.1f} % (goal: within 5 %)")
 print(f"trials_written vmrss_kB (the first sample of every 1000 trials, then the last; {len(rows)} samples every 0.25 s)")
 shown = set()
-for t, r in rows:
-    if t // 1000 not in shown:
+for i, (t, r) in enumerate(rows):
+    if t // 1000 not in shown or i == len(rows) - 1:
         shown.add(t // 1000)
         print(t, r)
-print(*rows[-1])
 PY
 cp "$out/report.txt" results/memory_soak.txt
 cat results/memory_soak.txt
