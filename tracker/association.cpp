@@ -38,18 +38,8 @@ double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::K
 
 namespace {
 
-/// The gated pairs of one old obstacle: new indices ascending, with their distances.
-struct Candidates {
-  std::vector<int> offset;  ///< old i's pairs are [offset[i], offset[i + 1])
-  std::vector<int> new_index;
-  std::vector<double> distance;
-};
-
-/// What the gates read of one new obstacle, copied out so that the window scans an array.
-struct GateInput {
-  double x, y, true_radius;
-  int index;  ///< in news
-};
+using Candidates = AssociationWorkspace::Candidates;
+using GateInput = AssociationWorkspace::GateInput;
 
 /// What the gates read of one old obstacle, in locals for the scan over its window.
 struct OldGate {
@@ -92,22 +82,26 @@ double x_reach(const OldGate& o, const TrackerParams::Association& p) {
 /// Every pair that passes the gates. Only news whose x lies within a slightly widened
 /// x_reach of the old one's are tested (news sorted by x); the gates themselves decide, so
 /// the result is that of testing every pair.
-Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>& news, double stamp,
-                       const TrackerParams& params) {
+void gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>& news, double stamp,
+                 const TrackerParams& params, AssociationWorkspace& ws) {
   const TrackerParams::Association& p = params.association;
-  std::vector<GateInput> by_x(news.size());
+  std::vector<GateInput>& by_x = ws.by_x;
+  by_x.resize(news.size());  // every entry written
   for (std::size_t j = 0; j < news.size(); ++j)
     by_x[j] = GateInput{news[j].center.x(), news[j].center.y(), news[j].true_radius, static_cast<int>(j)};
   constexpr std::size_t kSortFrom = 16;  // [news] ours: below, testing every pair is cheaper than sorting
   const bool by_range = news.size() >= kSortFrom &&
                         std::all_of(news.begin(), news.end(), [](const Circle& c) { return std::isfinite(c.center.x()); });
   if (by_range) std::sort(by_x.begin(), by_x.end(), [](const GateInput& a, const GateInput& b) { return a.x < b.x; });
-  Candidates out;
+  Candidates& out = ws.pairs;
+  out.offset.clear();
+  out.new_index.clear();
+  out.distance.clear();
   out.offset.reserve(olds.size() + 1);
   out.offset.push_back(0);
   out.new_index.reserve(olds.size() + news.size());  // a guess that usually holds: about one pair each
   out.distance.reserve(olds.size() + news.size());
-  std::vector<std::pair<int, double>> found;
+  std::vector<std::pair<int, double>>& found = ws.found;
   found.reserve(news.size());
   for (const Track& t : olds) {
     const double x = t.kf.x(0);
@@ -133,26 +127,35 @@ Candidates gated_pairs(const std::vector<Track>& olds, const std::vector<Circle>
     }
     out.offset.push_back(static_cast<int>(out.new_index.size()));
   }
-  return out;
 }
 
 }  // namespace
 
 CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles,
                                      double stamp, const TrackerParams& params) {
+  CoarseAssociation out;
+  AssociationWorkspace ws;
+  coarse_association(old_obstacles, new_obstacles, stamp, params, out, ws);
+  return out;
+}
+
+void coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles, double stamp,
+                        const TrackerParams& params, CoarseAssociation& out, AssociationWorkspace& ws) {
   const double t_max = params.association.t_max;
   const int n_old = static_cast<int>(old_obstacles.size());
   const int n_new = static_cast<int>(new_obstacles.size());
   constexpr double inf = std::numeric_limits<double>::infinity();
-  const Candidates pairs = gated_pairs(old_obstacles, new_obstacles, stamp, params);
+  gated_pairs(old_obstacles, new_obstacles, stamp, params, ws);
+  const Candidates& pairs = ws.pairs;
   const auto pairs_of = [&](int i) {
     return std::pair<int, int>(pairs.offset[static_cast<std::size_t>(i)], pairs.offset[static_cast<std::size_t>(i) + 1]);
   };
   // Nearest both ways, scanning in ascending index so ties go to the lower one.
-  CoarseAssociation out;
   out.new_to_old.assign(static_cast<std::size_t>(n_new), -1);
   out.old_to_new.assign(static_cast<std::size_t>(n_old), -1);
-  std::vector<double> best_of_new(static_cast<std::size_t>(n_new), inf);
+  std::vector<double>& best_of_new = ws.best_of_new;
+  best_of_new.assign(static_cast<std::size_t>(n_new), inf);
+  out.m_r.clear();
   out.m_r.reserve(static_cast<std::size_t>(n_old + n_new));  // each pair is some old's or some new's nearest
   for (int i = 0; i < n_old; ++i) {
     double best = inf;
@@ -179,7 +182,6 @@ CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, co
         out.m_r.push_back(Correspondence{i, j, pairs.distance[static_cast<std::size_t>(k)]});
     }
   }
-  return out;
 }
 
 namespace {
@@ -194,26 +196,46 @@ bool closer(const Correspondence& a, const Correspondence& b) {
 
 FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int n_new) {
   FineAssociation out;
+  AssociationWorkspace ws;
+  fine_association(coarse, n_old, n_new, out, ws);
+  return out;
+}
+
+void fine_association(const CoarseAssociation& coarse, int n_old, int n_new, FineAssociation& out,
+                      AssociationWorkspace& ws) {
+  out.one_to_one.clear();
+  out.fusions.clear();
+  out.fissions.clear();
+  out.unmatched_new.clear();
+  out.unmatched_old.clear();
   out.one_to_one.reserve(static_cast<std::size_t>(n_new));  // at most one pair per new, none per left-out old
   out.unmatched_old.reserve(static_cast<std::size_t>(n_old));
   out.unmatched_new.reserve(static_cast<std::size_t>(n_new));
   // Union-find over olds [0, n_old) and news [n_old, n_old + n_new); a root is its
   // component's smallest old index.
-  Components components(n_old + n_new);
+  Components& components = ws.components;
+  components.reset(n_old + n_new);
   for (const Correspondence& c : coarse.m_r) components.join(c.old_index, n_old + c.new_index);
   // The edges of each component in M_r's order, components by ascending root.
-  std::vector<std::pair<int, int>> by_root;  // (root, edge index)
+  std::vector<std::pair<int, int>>& by_root = ws.by_root;  // (root, edge index)
+  by_root.clear();
   by_root.reserve(coarse.m_r.size());
   for (std::size_t e = 0; e < coarse.m_r.size(); ++e)
     by_root.emplace_back(components.root(coarse.m_r[e].old_index), static_cast<int>(e));
   std::sort(by_root.begin(), by_root.end());
 
-  std::vector<bool> old_seen(static_cast<std::size_t>(n_old), false), new_seen(static_cast<std::size_t>(n_new), false);
-  std::vector<Correspondence> edges;
-  std::vector<int> olds, news;
-  std::vector<int> partner_of_new;       // several of both: the old each new is paired with
-  std::vector<Correspondence> taken;     // several of both: the pairs kept, in the order taken
-  std::vector<bool> old_used;
+  std::vector<bool>& old_seen = ws.old_seen;
+  std::vector<bool>& new_seen = ws.new_seen;
+  old_seen.assign(static_cast<std::size_t>(n_old), false);
+  new_seen.assign(static_cast<std::size_t>(n_new), false);
+  std::vector<Correspondence>& edges = ws.edges;
+  std::vector<int>& olds = ws.olds;
+  std::vector<int>& news = ws.news;
+  std::vector<int>& partner_of_new = ws.partner_of_new;  // several of both: the old each new is paired with
+  std::vector<Correspondence>& taken = ws.taken;         // several of both: the pairs kept, in the order taken
+  std::vector<bool>& old_used = ws.old_used;
+  partner_of_new.clear();  // sized (all -1) when a component with several of both needs them
+  old_used.clear();
   for (std::size_t first = 0; first < by_root.size();) {
     std::size_t last = first;
     edges.clear();
@@ -277,7 +299,6 @@ FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int
   for (int j = 0; j < n_new; ++j)
     if (!new_seen[static_cast<std::size_t>(j)]) out.unmatched_new.push_back(j);
   std::sort(out.unmatched_old.begin(), out.unmatched_old.end());
-  return out;
 }
 
 }  // namespace sidestep::tracker

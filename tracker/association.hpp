@@ -1,8 +1,10 @@
 #pragma once
 /// Section III-B-1: hierarchical data association between old obstacles (tracks predicted
 /// to the current stamp) and new obstacles (this scan's circles).
+#include <utility>
 #include <vector>
 
+#include "tracker/components.hpp"
 #include "tracker/params.hpp"
 #include "tracker/types.hpp"
 
@@ -35,6 +37,34 @@ struct CoarseAssociation {
 CoarseAssociation coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles,
                                      double stamp, const TrackerParams& params);
 
+/// coarse_association's and fine_association's intermediate results, kept between scans so
+/// that their storage is reused (the Tracker's path).
+struct AssociationWorkspace {
+  /// What the gates read of one new obstacle, copied out so that the window scans an array.
+  struct GateInput {
+    double x, y, true_radius;
+    int index;  ///< in news
+  };
+  /// The gated pairs of each old obstacle: new indices ascending, with their distances.
+  struct Candidates {
+    std::vector<int> offset;  ///< old i's pairs are [offset[i], offset[i + 1])
+    std::vector<int> new_index;
+    std::vector<double> distance;
+  };
+  std::vector<GateInput> by_x;
+  Candidates pairs;
+  std::vector<std::pair<int, double>> found;
+  std::vector<double> best_of_new;
+  Components components{0};
+  std::vector<std::pair<int, int>> by_root;
+  std::vector<bool> old_seen, new_seen, old_used;
+  std::vector<Correspondence> edges, taken;
+  std::vector<int> olds, news, partner_of_new;
+};
+/// coarse_association into `out`, with `ws` as scratch (both reused).
+void coarse_association(const std::vector<Track>& old_obstacles, const std::vector<Circle>& new_obstacles, double stamp,
+                        const TrackerParams& params, CoarseAssociation& out, AssociationWorkspace& ws);
+
 /// e^T S^-1 e for the position innovation e = (c - predicted centre) of track t, with
 /// S = P_xy + position_std^2 I [-]. Infinite when S is not positive definite.
 double squared_mahalanobis(const Track& t, const Vec2& c, const TrackerParams::Kalman& p);
@@ -64,5 +94,8 @@ struct FineAssociation {
 /// is paired greedily by ascending distance; each new left over joins the fission of its
 /// nearest old in M_r, and olds left over coast.
 FineAssociation fine_association(const CoarseAssociation& coarse, int n_old, int n_new);
+/// fine_association into `out`, with `ws` as scratch (both reused).
+void fine_association(const CoarseAssociation& coarse, int n_old, int n_new, FineAssociation& out,
+                      AssociationWorkspace& ws);
 
 }  // namespace sidestep::tracker

@@ -9,7 +9,12 @@ namespace sidestep::tracker {
 /// Disjoint sets over [0, n); each set's root is its smallest member.
 class Components {
  public:
-  explicit Components(int n) : parent_(static_cast<std::size_t>(n)) { std::iota(parent_.begin(), parent_.end(), 0); }
+  explicit Components(int n) { reset(n); }
+  /// Every member of [0, n) its own set again (the storage reused).
+  void reset(int n) {
+    parent_.resize(static_cast<std::size_t>(n));
+    std::iota(parent_.begin(), parent_.end(), 0);
+  }
   int root(int a) {
     while (parent_[static_cast<std::size_t>(a)] != a) {  // path halving
       parent_[static_cast<std::size_t>(a)] = parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(a)])];

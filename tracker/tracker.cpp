@@ -181,19 +181,28 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
 
 void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
                    const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space) {
+  TrackingWorkspace ws;
+  update_tracks(tracks, detections, stamp, p, next_id, free_space, ws);
+}
+
+void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
+                   const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space,
+                   TrackingWorkspace& ws) {
   for (Track& t : tracks) {
     t.period = stamp - t.stamp;
     kalman_predict(t.kf, t.period, p.kalman);
     t.stamp = stamp;
     t.age += 1;
   }
-  std::vector<Circle> news;
+  std::vector<Circle>& news = ws.news;
+  news.clear();
   news.reserve(detections.size());
   for (const Circle& c : detections)
     if (!c.background) news.push_back(c);
 
-  const CoarseAssociation coarse = coarse_association(tracks, news, stamp, p);
-  FineAssociation fine = fine_association(coarse, static_cast<int>(tracks.size()), static_cast<int>(news.size()));
+  coarse_association(tracks, news, stamp, p, ws.coarse, ws.association);
+  FineAssociation& fine = ws.fine;
+  fine_association(ws.coarse, static_cast<int>(tracks.size()), static_cast<int>(news.size()), fine, ws.association);
 
   recover_maneuvers(tracks, news, stamp, p, fine);
 
@@ -202,8 +211,10 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
   const FreeSpaceScans* history = scans ? &*scans : nullptr;
   // Tracks matched one to one and coasting ones are updated in place; the rest (fused, split,
   // started) are built in `added` from the olds as they were, and their olds leave.
-  std::vector<bool> keep(tracks.size(), true);
-  std::vector<Track> added;
+  std::vector<bool>& keep = ws.keep;
+  keep.assign(tracks.size(), true);
+  std::vector<Track>& added = ws.added;
+  added.clear();
   std::size_t n_added = fine.fusions.size() + fine.unmatched_new.size();  // one allocation, no regrowth
   for (const Fission& f : fine.fissions) n_added += f.news.size();
   added.reserve(n_added);
@@ -326,7 +337,7 @@ TrackerOutput Tracker::process(const Scan& scan) {
   Detections d = detect_obstacles(filtered, geometry, beams_, params_, background_ ? &*background_ : nullptr,
                                   &target->ranges, detection_);
   const bool free_space = params_.motion_evidence.variant == MotionEvidenceVariant::free_space;
-  update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_, free_space ? &free_space_ : nullptr);
+  update_tracks(tracks_, d.circles, geometry.stamp, params_, next_id_, free_space ? &free_space_ : nullptr, tracking_);
 
   out.status = ScanStatus::processed;
   out.stamp = geometry.stamp;

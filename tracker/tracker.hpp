@@ -9,6 +9,7 @@
 #include <optional>
 #include <vector>
 
+#include "tracker/association.hpp"
 #include "tracker/classify.hpp"
 #include "tracker/motion_evidence.hpp"
 #include "tracker/params.hpp"
@@ -51,6 +52,20 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
 void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
                    const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space = nullptr);
 
+/// update_tracks' intermediate results, kept between scans so that their storage is reused.
+struct TrackingWorkspace {
+  AssociationWorkspace association;
+  CoarseAssociation coarse;
+  FineAssociation fine;
+  std::vector<Circle> news;  ///< the detections that are not background
+  std::vector<bool> keep;
+  std::vector<Track> added;
+};
+/// update_tracks with its intermediate results in `ws` (the Tracker's path).
+void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detections, double stamp,
+                   const TrackerParams& p, std::int64_t& next_id, const FreeSpaceHistory* free_space,
+                   TrackingWorkspace& ws);
+
 class Tracker {
  public:
   explicit Tracker(TrackerParams params = {}, std::optional<OccupancyGrid> background = std::nullopt);
@@ -76,6 +91,7 @@ class Tracker {
   std::vector<double> filtered_;     ///< the median's output (storage reused between scans)
   std::vector<double> median_columns_;
   DetectionWorkspace detection_;
+  TrackingWorkspace tracking_;
   FreeSpaceHistory free_space_;      ///< raw scans for the free-space test (free_space variant only)
   BeamTable beams_;
   std::vector<Track> tracks_;
