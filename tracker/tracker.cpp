@@ -194,11 +194,14 @@ void update_tracks(std::vector<Track>& tracks, const std::vector<Circle>& detect
     t.stamp = stamp;
     t.age += 1;
   }
-  std::vector<Circle>& news = ws.news;
-  news.clear();
-  news.reserve(detections.size());
-  for (const Circle& c : detections)
-    if (!c.background) news.push_back(c);
+  // The detections that are not background (all of them, uncopied, when none is).
+  const bool any_background = std::any_of(detections.begin(), detections.end(), [](const Circle& c) { return c.background; });
+  if (any_background) {
+    ws.news.clear();
+    for (const Circle& c : detections)
+      if (!c.background) ws.news.push_back(c);
+  }
+  const std::vector<Circle>& news = any_background ? ws.news : detections;
 
   coarse_association(tracks, news, stamp, p, ws.coarse, ws.association);
   FineAssociation& fine = ws.fine;

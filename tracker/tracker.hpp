@@ -57,7 +57,7 @@ struct TrackingWorkspace {
   AssociationWorkspace association;
   CoarseAssociation coarse;
   FineAssociation fine;
-  std::vector<Circle> news;  ///< the detections that are not background
+  std::vector<Circle> news;  ///< the detections that are not background, when some are
   std::vector<bool> keep;
   std::vector<Track> added;
 };
