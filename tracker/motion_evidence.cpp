@@ -45,7 +45,11 @@ long beam_in_window(double dx, double dy, double distance, const FreeSpaceScan& 
       !(std::abs(scan.sensor_pose.theta) + std::abs(scan.angle_min) < 1e3))
     return -1;
   const double a = approx_atan2(dy, dx) - scan.sensor_pose.theta - scan.angle_min;
-  const double bearing = a - kTurn * std::floor(a / kTurn);  // in [0, 2 pi] up to rounding
+  // a - 2 pi floor(a / 2 pi), in [0, 2 pi] up to rounding; inside the guard's range below,
+  // floor(a / 2 pi) is 0 for a in [0, 2 pi) and -1 for a in [-2 pi, 0), found without floor
+  // (where a / 2 pi rounds to an integer instead, both bearings fail the guard).
+  const double turns = a >= 0.0 && a < kTurn ? 0.0 : a < 0.0 && a >= -kTurn ? -1.0 : std::floor(a / kTurn);
+  const double bearing = a - kTurn * turns;
   if (!(bearing >= 2.0 * kBearingError && bearing <= kTurn - 2.0 * kBearingError)) return -1;
   position = bearing / inc;
   const long beam = round_to_long(position);
@@ -55,7 +59,8 @@ long beam_in_window(double dx, double dy, double distance, const FreeSpaceScan& 
 /// True when the beam nearest to `position` (beam_in_window's) is the exact nearest: position
 /// lies farther than the bearing error, plus a margin for the roundings, from a half beam.
 bool nearest_is_exact(double position, double inc) {
-  const double from_half = std::abs(position - std::floor(position) - 0.5);
+  // position >= 0 (a bearing in [0, 2 pi] over inc > 4e-4), so truncation is floor.
+  const double from_half = std::abs(position - static_cast<double>(static_cast<long>(position)) - 0.5);
   return from_half > kBearingError / inc + 1e-6;
 }
 
