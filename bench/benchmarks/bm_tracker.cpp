@@ -94,6 +94,10 @@ struct StageInputs {
   tracker::Classification classes;
   std::vector<tracker::Circle> circles;
   std::vector<tracker::Track> tracks;
+  tracker::AssociationWorkspace association;  // the pipeline's reused storage
+  tracker::CoarseAssociation coarse;
+  tracker::FineAssociation fine;
+  tracker::TrackingWorkspace tracking;
 
   StageInputs() {
     r0 = tracker::range_filter(scans[10]);
@@ -173,9 +177,11 @@ const std::vector<StageCase>& stage_cases() {
       {"detect_obstacles", [](StageInputs& in) {
          benchmark::DoNotOptimize(tracker::detect_obstacles(in.filtered, in.scans[11], in.beams, in.params, nullptr));
        }},
-      {"coarse_fine_association", [](StageInputs& in) {
-         const auto c = tracker::coarse_association(in.tracks, in.circles, 1.2, in.params);
-         benchmark::DoNotOptimize(tracker::fine_association(c, static_cast<int>(in.tracks.size()), static_cast<int>(in.circles.size())));
+      {"coarse_fine_association", [](StageInputs& in) {  // as update_tracks runs them, storage reused
+         tracker::coarse_association(in.tracks, in.circles, 1.2, in.params, in.coarse, in.association);
+         tracker::fine_association(in.coarse, static_cast<int>(in.tracks.size()), static_cast<int>(in.circles.size()),
+                                   in.fine, in.association);
+         benchmark::DoNotOptimize(in.fine);
        }},
       {"kalman_predict_update_all_tracks", [](StageInputs& in) {
          std::vector<tracker::Track> t = in.tracks;
@@ -188,7 +194,7 @@ const std::vector<StageCase>& stage_cases() {
       {"update_tracks", [](StageInputs& in) {
          std::vector<tracker::Track> t = in.tracks;
          std::int64_t next_id = 1000;
-         tracker::update_tracks(t, in.circles, 1.2, in.params, next_id);
+         tracker::update_tracks(t, in.circles, 1.2, in.params, next_id, nullptr, in.tracking);
          benchmark::DoNotOptimize(t);
        }},
   };
