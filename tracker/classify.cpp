@@ -151,10 +151,16 @@ Circle circle_least_squares(std::span<const ScanPoint> points, const TrackerPara
 
 std::vector<Circle> merge_close_circles(std::vector<Circle> circles, const TrackerParams::Classification& p) {
   if (!(p.circle_merge_distance > 0.0)) return circles;
+  // A centre offset of at least far_axis on one axis puts the norm (rounded, >= |offset| (1 -
+  // 2 ulps)) at circle_merge_distance or beyond: not close, decided without the sqrt.
+  const double far_axis = p.circle_merge_distance * (1.0 + 1e-12);
   const auto close = [&](std::size_t i, std::size_t j) {
     const Circle& a = circles[i];
     const Circle& b = circles[j];
-    return a.background == b.background && !((a.center - b.center).norm() >= p.circle_merge_distance);
+    if (a.background != b.background) return false;
+    const Vec2 d = a.center - b.center;
+    if (std::abs(d.x()) >= far_axis || std::abs(d.y()) >= far_axis) return false;
+    return !(d.norm() >= p.circle_merge_distance);
   };
   const auto merge = [&](std::size_t i, std::size_t j) {  // i < j: i takes j in, j goes
     Circle& a = circles[i];
