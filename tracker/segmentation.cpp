@@ -83,6 +83,139 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
   return out;
 }
 
+namespace {
+
+/// Calls run(s, e) for each run of beams [s, e] of find_segmented_runs, in beam order. A run
+/// starts at a beam that is not <= 0 and goes on to the next beam while that one is > 0 and
+/// eq. (3) stays within k W, exactly as segment(): the ends are found a chunk of beams at a
+/// time, branch-free.
+template <class Run>
+void for_each_segmented_run(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                            const TrackerParams::Segmentation& p, const Run& run) {
+  const std::size_t n = std::min(ranges.size(), beams.cos.size());
+  const double cos_da = std::cos(angle_increment);
+  const double* r = ranges.data();
+  constexpr std::size_t kChunk = 256;
+  // 1.0: a run stops at that beam (find_run_ends writes [0, m)); ends[m] = 1.0 stops the search.
+  std::array<double, kChunk + 1> ends;
+  bool in_run = false;  // may go on from the previous chunk
+  std::size_t first = 0;
+  for (std::size_t base = 0; base < n; base += kChunk) {
+    const std::size_t m = std::min(kChunk, n - base);
+    find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
+    ends[m] = 1.0;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!in_run) {
+        while (k < m && r[base + k] <= 0.0) ++k;
+        if (k == m) break;
+        in_run = true;
+        first = base + k;
+      }
+      while (ends[k] == 0.0) ++k;
+      if (k == m) break;  // the run goes on into the next chunk
+      run(first, base + k);
+      in_run = false;
+    }
+  }
+}
+
+/// The points of the beams: point(i) is beam i's return (range r[i]) in the sensor frame.
+struct BeamPoints {
+  const double* __restrict r;
+  const double* __restrict cos;
+  const double* __restrict sin;
+  const double* __restrict angle;
+  BeamPoints(const std::vector<double>& ranges, const BeamTable& beams)
+      : r(ranges.data()), cos(beams.cos.data()), sin(beams.sin.data()), angle(beams.angle.data()) {}
+  ScanPoint operator()(std::size_t i) const { return ScanPoint{Vec2(r[i] * cos[i], r[i] * sin[i]), r[i], angle[i], false}; }
+};
+
+/// Eq. (5): appends input runs one at a time to `out`, each merged into the last output run
+/// when the gap between them is below W; finish() then drops the runs that are too small.
+class RunMerger {
+ public:
+  /// `points`: the expected number of input points (storage only).
+  RunMerger(const TrackerParams::Segmentation& p, PointRuns& out, std::size_t points) : p_(p), out_(out) {
+    if (out_.points.size() < points) out_.points.resize(points);
+    out_.runs.clear();
+  }
+
+  /// Appends the run point(0), ..., point(len - 1) of beams first_beam..last_beam.
+  template <class PointAt>
+  void add(std::size_t len, std::size_t first_beam, std::size_t last_beam, const PointAt& point) {
+    if (len == 0) return;
+    const ScanPoint pq = point(0);
+    const double gap = out_.runs.empty() ? 0.0 : (pq.p - out_.points[used_ - 1].p).norm();
+    if (out_.runs.empty() || gap >= p_.robot_width) {
+      copy_points(room(len), len, point);
+      out_.runs.push_back(PointRun{used_, used_ + len, first_beam, last_beam});
+      used_ += len;
+      pending_ = true;
+      return;
+    }
+    PointRun& back = out_.runs.back();  // ends at used_
+    if (pending_) {                     // the spacing of the last output run, which is one input run
+      back_sum_ = 0.0;
+      for (std::size_t i = back.begin + 1; i < back.end; ++i) back_sum_ += (out_.points[i].p - out_.points[i - 1].p).norm();
+      back_count_ = static_cast<int>(back.size()) - 1;
+      pending_ = false;
+    }
+    double next_sum = 0.0;
+    for (std::size_t j = 1; j < len; ++j) next_sum += (point(j).p - point(j - 1).p).norm();
+    const int next_count = static_cast<int>(len) - 1;
+    const ScanPoint pp = out_.points[used_ - 1];
+    const int count = back_count_ + next_count;
+    const double d_aver = count > 0 ? (back_sum_ + next_sum) / count : 0.0;
+    // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
+    // near-zero d_aver).
+    int n = d_aver > 0.0 ? static_cast<int>(round_to_long(gap / d_aver)) : 1;
+    n = std::clamp(n, 1, 1000);
+    ScanPoint* dst = room(static_cast<std::size_t>(n - 1) + len);
+    for (int i = 1; i < n; ++i) {
+      const double f = static_cast<double>(i) / n;
+      const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
+      const double a = pp.angle + f * (pq.angle - pp.angle);
+      *dst++ = ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true};
+    }
+    copy_points(dst, len, point);
+    used_ += static_cast<std::size_t>(n - 1) + len;
+    back.end = used_;
+    back.last_beam = last_beam;
+    back_sum_ += next_sum + gap;
+    back_count_ += next_count + n;
+  }
+
+  /// Drops the runs that are too small. The points past the last run are unused storage, kept
+  /// for the next use of `out` (growing a vector of points constructs every new one).
+  void finish() {
+    const auto too_small = [&](const PointRun& r) { return static_cast<int>(r.size()) < p_.min_block_points; };
+    out_.runs.erase(std::remove_if(out_.runs.begin(), out_.runs.end(), too_small), out_.runs.end());
+  }
+
+ private:
+  /// Where the next `count` points go (storage grown when short).
+  ScanPoint* room(std::size_t count) {
+    if (used_ + count > out_.points.size()) out_.points.resize(used_ + count + 128);
+    return out_.points.data() + used_;
+  }
+  template <class PointAt>
+  static void copy_points(ScanPoint* __restrict dst, std::size_t len, const PointAt& point) {
+    for (std::size_t j = 0; j < len; ++j) dst[j] = point(j);
+  }
+
+  const TrackerParams::Segmentation& p_;
+  PointRuns& out_;
+  std::size_t used_ = 0;
+  // Sum and count of adjacent-point spacings of the last output run, so a long wall made of
+  // many merges stays O(points) (compensated spacings count as the gap L over N of them).
+  // Computed only when a merge needs it: until then the run is one input run (`pending_`).
+  double back_sum_ = 0.0;
+  int back_count_ = 0;
+  bool pending_ = false;
+};
+
+}  // namespace
+
 PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                               const TrackerParams::Segmentation& p) {
   PointRuns out;
@@ -92,60 +225,18 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
 
 void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                          const TrackerParams::Segmentation& p, PointRuns& out) {
-  const std::size_t n = std::min(ranges.size(), beams.cos.size());
-  out.points.resize(n);  // at most one point per beam; cut to the points used at the end
+  out.points.resize(std::min(ranges.size(), beams.cos.size()));  // at most one point per beam
   out.runs.clear();
-  const double cos_da = std::cos(angle_increment);
-  const double* __restrict r = ranges.data();
-  const double* __restrict cos_a = beams.cos.data();
-  const double* __restrict sin_a = beams.sin.data();
-  const double* __restrict angle = beams.angle.data();
   ScanPoint* __restrict points = out.points.data();
   std::size_t used = 0;
-  // A run starts at a beam that is not <= 0 and goes on to the next beam while that one is
-  // > 0 and eq. (3) stays within k W, exactly as segment(): the ends are found a chunk of beams
-  // at a time, branch-free.
-  constexpr std::size_t kChunk = 256;
-  std::array<double, kChunk> ends;  // 1.0: a run stops at that beam (find_run_ends writes [0, m))
-  bool in_run = false;              // may go on from the previous chunk
-  std::size_t run_begin = 0, run_first_beam = 0;
-  for (std::size_t base = 0; base < n; base += kChunk) {
-    const std::size_t m = std::min(kChunk, n - base);
-    find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::size_t i = base + k;
-      const double ri = r[i];
-      if (!in_run) {
-        if (ri <= 0.0) continue;
-        in_run = true;
-        run_begin = used;
-        run_first_beam = i;
-      }
-      ScanPoint& q = points[used++];
-      q.p = Vec2(ri * cos_a[i], ri * sin_a[i]);
-      q.range = ri;
-      q.angle = angle[i];
-      q.compensated = false;
-      if (ends[k] != 0.0) {
-        out.runs.push_back(PointRun{run_begin, used, run_first_beam, i});
-        in_run = false;
-      }
-    }
-  }
+  const BeamPoints point(ranges, beams);
+  for_each_segmented_run(ranges, beams, angle_increment, p, [&](std::size_t s, std::size_t e) {
+    const std::size_t begin = used;
+    for (std::size_t i = s; i <= e; ++i) points[used++] = point(i);
+    out.runs.push_back(PointRun{begin, used, s, e});
+  });
   out.points.resize(used);
 }
-
-namespace {
-
-/// Sum of adjacent-point distances of points [begin, end) and their count.
-void add_spacing(const std::vector<ScanPoint>& pts, std::size_t begin, std::size_t end, double& sum, int& count) {
-  for (std::size_t i = begin + 1; i < end; ++i) {
-    sum += (pts[i].p - pts[i - 1].p).norm();
-    ++count;
-  }
-}
-
-}  // namespace
 
 PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) {
   PointRuns out;
@@ -154,62 +245,20 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p) 
 }
 
 void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, PointRuns& out) {
-  out.points.clear();
-  out.runs.clear();
-  out.points.reserve(in.points.size() + 128);
-  out.runs.reserve(in.runs.size());
-  const auto append = [&](const PointRun& r) {
-    out.points.insert(out.points.end(), in.points.begin() + static_cast<std::ptrdiff_t>(r.begin),
-                      in.points.begin() + static_cast<std::ptrdiff_t>(r.end));
-  };
-  // Sum and count of adjacent-point spacings of the last output run, so a long wall made of
-  // many merges stays O(points) (compensated spacings count as the gap L over N of them).
-  // Computed only when a merge needs it: until then the run is one input run, `pending`.
-  double back_sum = 0.0;
-  int back_count = 0;
-  const PointRun* pending = nullptr;
-  for (const PointRun& next : in.runs) {
-    if (next.size() == 0) continue;
-    const double gap = out.runs.empty()
-                           ? 0.0
-                           : (in.points[next.begin].p - out.points[out.runs.back().end - 1].p).norm();
-    if (out.runs.empty() || gap >= p.robot_width) {
-      out.runs.push_back(PointRun{out.points.size(), out.points.size() + next.size(), next.first_beam, next.last_beam});
-      append(next);
-      pending = &next;
-      continue;
-    }
-    if (pending != nullptr) {
-      back_sum = 0.0;
-      back_count = 0;
-      add_spacing(in.points, pending->begin, pending->end, back_sum, back_count);
-      pending = nullptr;
-    }
-    double next_sum = 0.0;
-    int next_count = 0;
-    add_spacing(in.points, next.begin, next.end, next_sum, next_count);
-    const ScanPoint pp = out.points[out.runs.back().end - 1];
-    const ScanPoint& pq = in.points[next.begin];
-    const int count = back_count + next_count;
-    const double d_aver = count > 0 ? (back_sum + next_sum) / count : 0.0;
-    // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
-    // near-zero d_aver).
-    int n = d_aver > 0.0 ? static_cast<int>(round_to_long(gap / d_aver)) : 1;
-    n = std::clamp(n, 1, 1000);
-    for (int i = 1; i < n; ++i) {
-      const double f = static_cast<double>(i) / n;
-      const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
-      const double a = pp.angle + f * (pq.angle - pp.angle);
-      out.points.push_back(ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true});
-    }
-    append(next);
-    out.runs.back().end = out.points.size();
-    out.runs.back().last_beam = next.last_beam;
-    back_sum += next_sum + gap;
-    back_count += next_count + n;
-  }
-  const auto too_small = [&](const PointRun& r) { return static_cast<int>(r.size()) < p.min_block_points; };
-  out.runs.erase(std::remove_if(out.runs.begin(), out.runs.end(), too_small), out.runs.end());
+  RunMerger merger(p, out, in.points.size());
+  for (const PointRun& r : in.runs)
+    merger.add(r.size(), r.first_beam, r.last_beam, [&](std::size_t j) { return in.points[r.begin + j]; });
+  merger.finish();
+}
+
+void segment_and_merge(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                       const TrackerParams::Segmentation& p, PointRuns& out) {
+  RunMerger merger(p, out, std::min(ranges.size(), beams.cos.size()));
+  const BeamPoints point(ranges, beams);
+  for_each_segmented_run(ranges, beams, angle_increment, p, [&](std::size_t s, std::size_t e) {
+    merger.add(e - s + 1, s, e, [point, s](std::size_t j) { return point(s + j); });
+  });
+  merger.finish();
 }
 
 std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerParams::Segmentation& p) {

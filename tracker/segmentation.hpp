@@ -45,5 +45,10 @@ std::vector<Block> merge_blocks(const std::vector<Block>& blocks, const TrackerP
 PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p);
 /// merge_runs into `out` (its storage reused; `out` must not be `in`).
 void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, PointRuns& out);
+/// find_segmented_runs and merge_runs in one pass into `out` (its storage reused), without the
+/// segmented copy of every point: the same runs and bits as merge_runs of find_segmented_runs
+/// (tested). The pipeline's path.
+void segment_and_merge(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
+                       const TrackerParams::Segmentation& p, PointRuns& out);
 
 }  // namespace sidestep::tracker

@@ -148,8 +148,7 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
 Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Scan& scan, const BeamTable& beams,
                             const TrackerParams& p, const OccupancyGrid* background,
                             const std::vector<double>* unfiltered_ranges, DetectionWorkspace& ws) {
-  find_segmented_runs(filtered_ranges, beams, scan.angle_increment, p.segmentation, ws.segmented);
-  merge_runs(ws.segmented, p.segmentation, ws.merged);
+  segment_and_merge(filtered_ranges, beams, scan.angle_increment, p.segmentation, ws.merged);
   classify_runs(ws.merged, p.classification, ws.classes);
   const PointRuns& merged = ws.merged;
   const RunClassification& classes = ws.classes;

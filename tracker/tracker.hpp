@@ -35,7 +35,6 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
 
 /// detect_obstacles' intermediate results, kept between scans so that their storage is reused.
 struct DetectionWorkspace {
-  PointRuns segmented;
   PointRuns merged;
   RunClassification classes;
   std::vector<Vec2> world_points;

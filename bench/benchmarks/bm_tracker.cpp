@@ -91,6 +91,7 @@ struct StageInputs {
   std::vector<double> r0, r1, r2, filtered;
   tracker::BeamTable beams;
   tracker::PointRuns segmented, merged;  // the pipeline's compact blocks
+  tracker::PointRuns fused;              // segment_and_merge's reused output
   tracker::Classification classes;
   std::vector<tracker::Circle> circles;
   std::vector<tracker::Track> tracks;
@@ -165,6 +166,10 @@ const std::vector<StageCase>& stage_cases() {
              tracker::find_segmented_runs(in.filtered, in.beams, in.scans[11].angle_increment, in.params.segmentation));
        }},
       {"merge_runs_eq5", [](StageInputs& in) { benchmark::DoNotOptimize(tracker::merge_runs(in.segmented, in.params.segmentation)); }},
+      {"segment_and_merge_eq3_5", [](StageInputs& in) {  // the two above in one pass, as detect_obstacles runs it
+         tracker::segment_and_merge(in.filtered, in.beams, in.scans[11].angle_increment, in.params.segmentation, in.fused);
+         benchmark::DoNotOptimize(in.fused);
+       }},
       {"classify_runs_alg1", [](StageInputs& in) {
          benchmark::DoNotOptimize(tracker::classify_runs(in.merged, in.params.classification));
        }},

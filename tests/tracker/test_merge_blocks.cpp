@@ -72,3 +72,48 @@ TEST_CASE("merge_blocks: round_to_long (eq. (5)'s N, the beam index) rounds as s
     REQUIRE(round_to_long(half) == std::lround(half));
   }
 }
+
+TEST_CASE("merge_blocks: segment_and_merge equals merge_runs of find_segmented_runs, bit for bit") {
+  // Random walls at 1-12 m (both sides of T_d) with range jumps and gaps of 1-3 invalid beams,
+  // so that runs split, merge across gaps with compensated points (eq. 5) and are dropped as too
+  // small. One output reused for every scan (its storage carries over).
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const std::size_t n = 900;
+  const double increment = 2.0 * M_PI / static_cast<double>(n);
+  const BeamTable beams = make_beam_table(-M_PI, increment, n);
+  PointRuns fused;
+  int compensated = 0;
+  for (int scan = 0; scan < 20; ++scan) {
+    std::vector<double> r(n);
+    double wall = 1.0 + 11.0 * unit(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = unit(rng);
+      if (u < 0.02) wall = 1.0 + 11.0 * unit(rng);  // a jump: a new block
+      r[i] = u > 0.97 ? 0.0 : wall + 0.01 * unit(rng);
+    }
+    for (auto variant : {SegmentationVariant::printed, SegmentationVariant::growing}) {
+      TrackerParams::Segmentation p;
+      p.variant = variant;
+      const PointRuns two_pass = merge_runs(find_segmented_runs(r, beams, increment, p), p);
+      segment_and_merge(r, beams, increment, p, fused);
+      REQUIRE(fused.runs.size() == two_pass.runs.size());
+      for (std::size_t k = 0; k < fused.runs.size(); ++k) {
+        const PointRun& f = fused.runs[k];
+        const PointRun& t = two_pass.runs[k];
+        REQUIRE(f.begin == t.begin);
+        REQUIRE(f.end == t.end);
+        CHECK(f.first_beam == t.first_beam);
+        CHECK(f.last_beam == t.last_beam);
+        for (std::size_t i = f.begin; i < f.end; ++i) {  // the points past every run are unused storage
+          CHECK(fused.points[i].p == two_pass.points[i].p);
+          CHECK(fused.points[i].range == two_pass.points[i].range);
+          CHECK(fused.points[i].angle == two_pass.points[i].angle);
+          CHECK(fused.points[i].compensated == two_pass.points[i].compensated);
+          compensated += two_pass.points[i].compensated ? 1 : 0;
+        }
+      }
+    }
+  }
+  CHECK(compensated > 100);  // merges with compensated points were compared
+}
