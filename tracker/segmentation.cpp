@@ -171,13 +171,8 @@ class RunMerger {
     int n = d_aver > 0.0 ? static_cast<int>(round_to_long(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
     ScanPoint* dst = room(static_cast<std::size_t>(n - 1) + len);
-    for (int i = 1; i < n; ++i) {
-      const double f = static_cast<double>(i) / n;
-      const double r = pp.range + f * (pq.range - pp.range);  // eq. (5)
-      const double a = pp.angle + f * (pq.angle - pp.angle);
-      *dst++ = ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true};
-    }
-    copy_points(dst, len, point);
+    compensate(pp, pq, n, dst);
+    copy_points(dst + (n - 1), len, point);
     used_ += static_cast<std::size_t>(n - 1) + len;
     back.end = used_;
     back.last_beam = last_beam;
@@ -197,6 +192,15 @@ class RunMerger {
   ScanPoint* room(std::size_t count) {
     if (used_ + count > out_.points.size()) out_.points.resize(used_ + count + 128);
     return out_.points.data() + used_;
+  }
+  /// Eq. (5): the n - 1 points between p and q into dst.
+  static void compensate(const ScanPoint pp, const ScanPoint pq, int n, ScanPoint* __restrict dst) {
+    for (int i = 1; i < n; ++i) {
+      const double f = static_cast<double>(i) / n;
+      const double r = pp.range + f * (pq.range - pp.range);
+      const double a = pp.angle + f * (pq.angle - pp.angle);
+      dst[i - 1] = ScanPoint{Vec2(r * std::cos(a), r * std::sin(a)), r, a, true};
+    }
   }
   template <class PointAt>
   static void copy_points(ScanPoint* __restrict dst, std::size_t len, const PointAt& point) {
