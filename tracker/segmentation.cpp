@@ -106,15 +106,14 @@ void for_each_segmented_run(const std::vector<double>& ranges, const BeamTable& 
     ends[m] = 1.0;
     for (std::size_t k = 0; k < m; ++k) {
       if (!in_run) {
-        while (k < m && r[base + k] <= 0.0) ++k;
-        if (k == m) break;
+        if (r[base + k] <= 0.0) continue;
         in_run = true;
         first = base + k;
       }
-      while (ends[k] == 0.0) ++k;
-      if (k == m) break;  // the run goes on into the next chunk
-      run(first, base + k);
-      in_run = false;
+      if (ends[k] != 0.0) {
+        run(first, base + k);
+        in_run = false;
+      }
     }
   }
 }
@@ -144,10 +143,11 @@ class RunMerger {
   template <class PointAt>
   void add(std::size_t len, std::size_t first_beam, std::size_t last_beam, const PointAt& point) {
     if (len == 0) return;
-    const ScanPoint pq = point(0);
-    const double gap = out_.runs.empty() ? 0.0 : (pq.p - out_.points[used_ - 1].p).norm();
+    // Written where a new output run would start; moved up when compensated points go first.
+    ScanPoint* next = room(len);
+    copy_points(next, len, point);
+    const double gap = out_.runs.empty() ? 0.0 : (next[0].p - out_.points[used_ - 1].p).norm();
     if (out_.runs.empty() || gap >= p_.robot_width) {
-      copy_points(room(len), len, point);
       out_.runs.push_back(PointRun{used_, used_ + len, first_beam, last_beam});
       used_ += len;
       pending_ = true;
@@ -161,18 +161,21 @@ class RunMerger {
       pending_ = false;
     }
     double next_sum = 0.0;
-    for (std::size_t j = 1; j < len; ++j) next_sum += (point(j).p - point(j - 1).p).norm();
+    for (std::size_t j = 1; j < len; ++j) next_sum += (next[j].p - next[j - 1].p).norm();
     const int next_count = static_cast<int>(len) - 1;
-    const ScanPoint pp = out_.points[used_ - 1];
     const int count = back_count_ + next_count;
     const double d_aver = count > 0 ? (back_sum_ + next_sum) / count : 0.0;
     // N = L / d_aver rounded, at least 1 (nothing compensated), at most 1000 (guards a
     // near-zero d_aver).
     int n = d_aver > 0.0 ? static_cast<int>(round_to_long(gap / d_aver)) : 1;
     n = std::clamp(n, 1, 1000);
-    ScanPoint* dst = room(static_cast<std::size_t>(n - 1) + len);
-    compensate(pp, pq, n, dst);
-    copy_points(dst + (n - 1), len, point);
+    if (n > 1) {
+      const ScanPoint pp = out_.points[used_ - 1];
+      const ScanPoint pq = next[0];
+      ScanPoint* dst = room(static_cast<std::size_t>(n - 1) + len);
+      std::copy_backward(dst, dst + len, dst + len + (n - 1));
+      compensate(pp, pq, n, dst);
+    }
     used_ += static_cast<std::size_t>(n - 1) + len;
     back.end = used_;
     back.last_beam = last_beam;
