@@ -96,14 +96,12 @@ void for_each_segmented_run(const std::vector<double>& ranges, const BeamTable& 
   const double cos_da = std::cos(angle_increment);
   const double* r = ranges.data();
   constexpr std::size_t kChunk = 256;
-  // 1.0: a run stops at that beam (find_run_ends writes [0, m)); ends[m] = 1.0 stops the search.
-  std::array<double, kChunk + 1> ends;
+  std::array<double, kChunk> ends;  // 1.0: a run stops at that beam (find_run_ends writes [0, m))
   bool in_run = false;  // may go on from the previous chunk
   std::size_t first = 0;
   for (std::size_t base = 0; base < n; base += kChunk) {
     const std::size_t m = std::min(kChunk, n - base);
     find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
-    ends[m] = 1.0;
     for (std::size_t k = 0; k < m; ++k) {
       if (!in_run) {
         if (r[base + k] <= 0.0) continue;
