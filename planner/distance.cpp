@@ -23,11 +23,11 @@ PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radiu
   return from_offset(p - center, radius);
 }
 
-PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
+ObstacleOffset polygon_offset(const Vec2& p, const std::vector<Vec2>& v) {
   const std::size_t n = v.size();
-  if (n == 0) return {std::numeric_limits<double>::infinity(), Vec2::Zero()};
-  if (n == 1) return from_offset(p - v[0], 0.0);
-  if (n == 2) return distance_to_segment(p, v[0], v[1]);
+  if (n == 0) return {{Vec2::Zero(), std::numeric_limits<double>::infinity(), 0.0}, false};
+  if (n == 1) return {offset_distance(p - v[0], 0.0), false};
+  if (n == 2) return {offset_distance(p - closest_point_on_segment(p, v[0], v[1]), 0.0), false};
   // The nearest edge's offset; its gradient is built once, for the winner.
   OffsetDistance nearest{Vec2::Zero(), std::numeric_limits<double>::infinity(), 0.0};
   bool inside = true;
@@ -40,17 +40,18 @@ PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
     const OffsetDistance d = offset_distance(p - closest_point_on_segment(p, a, b), 0.0);
     if (d.distance() < nearest.distance()) nearest = d;
   }
-  PointDistance best{nearest.distance(), nearest.gradient()};
-  if (inside) {
-    best.distance = -best.distance;
-    best.gradient = -best.gradient;  // points outward from the nearest edge
-  }
-  return best;
+  return {nearest, inside};  // inside: the gradient points outward from the nearest edge
+}
+
+PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
+  const ObstacleOffset o = polygon_offset(p, v);
+  return {o.distance(), o.gradient()};
 }
 
 double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obstacles, double t,
                      bool predict_dynamic) {
-  // The distances of distance_to_circle / distance_to_segment, without their gradients.
+  // The distances of distance_to_circle / distance_to_segment / distance_to_polygon, without
+  // their gradients.
   double best = std::numeric_limits<double>::infinity();
   for (const CircleObstacle& c : obstacles.circles) {
     const Vec2 center = (predict_dynamic && c.dynamic) ? Vec2(c.center + c.velocity * t) : c.center;
@@ -59,7 +60,7 @@ double min_clearance(const Vec2& p, double robot_radius, const ObstacleSet& obst
   for (const SegmentObstacle& s : obstacles.segments)
     best = std::min(best, offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0).distance());
   for (const PolygonObstacle& poly : obstacles.polygons)
-    best = std::min(best, distance_to_polygon(p, poly.vertices).distance);
+    best = std::min(best, polygon_offset(p, poly.vertices).distance());
   return best - robot_radius;
 }
 

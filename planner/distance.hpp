@@ -22,6 +22,15 @@ struct OffsetDistance {
 };
 inline OffsetDistance offset_distance(const Vec2& offset, double shift) { return {offset, offset.norm(), shift}; }
 
+/// An OffsetDistance whose distance and gradient are negated when the point is inside (a
+/// polygon's signed depth, see distance_to_polygon); the gradient is built on demand.
+struct ObstacleOffset {
+  OffsetDistance nearest;
+  bool inside = false;
+  double distance() const { return inside ? -nearest.distance() : nearest.distance(); }
+  Vec2 gradient() const { return inside ? Vec2(-nearest.gradient()) : nearest.gradient(); }
+};
+
 /// Distance from p to the segment [a, b].
 PointDistance distance_to_segment(const Vec2& p, const Vec2& a, const Vec2& b);
 /// Distance from p to a circle's rim (negative inside).
@@ -29,6 +38,8 @@ PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radiu
 /// Distance from p to a convex polygon (1 vertex: point, 2: segment); negative inside.
 /// (Upstream TEB reports 0 inside a polygon; a signed depth keeps a gradient there.)
 PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& vertices);
+/// distance_to_polygon as an ObstacleOffset (the same bits, the gradient only when asked).
+ObstacleOffset polygon_offset(const Vec2& p, const std::vector<Vec2>& vertices);
 
 /// Per cell of `map` (row-major), the distance [m] from its centre to the nearest occupied
 /// cell's centre, capped at `cap` (0 on occupied cells): a disc of exact distances stamped

@@ -62,7 +62,7 @@ ObstacleSet within_reach(const RobotState& state, const ObstacleSet& obstacles, 
   for (const SegmentObstacle& g : obstacles.segments)
     if ((p - closest_point_on_segment(p, g.first_point, g.last_point)).norm() <= reach) near.segments.push_back(g);
   for (const PolygonObstacle& poly : obstacles.polygons)
-    if (distance_to_polygon(p, poly.vertices).distance <= reach) near.polygons.push_back(poly);
+    if (polygon_offset(p, poly.vertices).distance() <= reach) near.polygons.push_back(poly);
   return near;
 }
 

@@ -255,25 +255,9 @@ PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic
   return {c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth)};
 }
 
-PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
-                                     double growth, double max_growth) {
-  const int nc = static_cast<int>(o.circles.size());
-  const int ns = static_cast<int>(o.segments.size());
-  if (idx < nc) {
-    const PredictedCircle c =
-        predicted_circle(o.circles[static_cast<std::size_t>(idx)], t, dynamic, growth, max_growth);
-    return distance_to_circle(p, c.center, c.radius);
-  }
-  if (idx < nc + ns) {
-    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(idx - nc)];
-    return distance_to_segment(p, s.first_point, s.last_point);
-  }
-  return distance_to_polygon(p, o.polygons[static_cast<std::size_t>(idx - nc - ns)].vertices);
-}
-
 namespace {
 /// The rows of one link whose obstacle lies `distance` from the pose; gradient() gives
-/// d(distance)/d(pose), asked for only when a row's Jacobian is wanted.
+/// d(distance)/d(pose), asked for only when a row's Jacobian is wanted (once for both rows).
 template <class Gradient>
 void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double distance, Gradient gradient,
                    double multiplier, TebRows& rows) {
@@ -284,18 +268,23 @@ void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double dis
   const double infl = l.dynamic ? teb.dynamic_obstacle_inflation_dist : teb.inflation_dist;
   const int idx[2] = {c.pose_var(l.pose, 0), c.pose_var(l.pose, 1)};
   const double eps = teb.penalty_epsilon;
+  Vec2 g;
+  bool have_g = false;
+  auto g_once = [&]() -> const Vec2& {
+    if (!have_g) g = gradient();
+    have_g = true;
+    return g;
+  };
   if (d < l.min_dist + eps) {
     const double sw = std::sqrt(w_min);
     rows.row(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, [&] {
-      const Vec2 g = gradient();
-      return std::array<double, 2>{-sw * g.x(), -sw * g.y()};
+      return std::array<double, 2>{-sw * g_once().x(), -sw * g_once().y()};
     });
   }
   if (d < infl) {
     const double sw = std::sqrt(w_infl);
     rows.row(TebTermCategory::obstacle, sw * (infl - d), idx, [&] {
-      const Vec2 g = gradient();
-      return std::array<double, 2>{-sw * g.x(), -sw * g.y()};
+      return std::array<double, 2>{-sw * g_once().x(), -sw * g_once().y()};
     });
   }
 }
@@ -320,10 +309,9 @@ void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, co
                              l, multiplier, rows);
     return;
   }
-  const PointDistance pd = flat_obstacle_distance(obstacles, l.obstacle,
-                                                  c.band->poses[static_cast<std::size_t>(l.pose)].position(), l.t,
-                                                  l.dynamic);
-  obstacle_rows(c, l, pd.distance, [&] { return pd.gradient; }, multiplier, rows);
+  const ObstacleOffset o =
+      static_obstacle_offset(obstacles, l.obstacle, c.band->poses[static_cast<std::size_t>(l.pose)].position());
+  obstacle_rows(c, l, o.distance(), [&] { return o.gradient(); }, multiplier, rows);
 }
 
 void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows) {

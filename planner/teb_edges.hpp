@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "planner/distance.hpp"
 #include "planner/params.hpp"
 #include "planner/teb_band.hpp"
@@ -163,9 +164,18 @@ void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, Te
 
 /// Number of obstacles in the flat index (circles, segments, polygons).
 int flat_obstacle_count(const ObstacleSet& o);
-/// Distance from p to flat obstacle idx at time t (dynamic circles moved by velocity t and
-/// grown by min(growth t, max_growth)).
-PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
-                                     double growth = 0.0, double max_growth = 0.0);
-
+/// Distance from p to flat obstacle k as it stands (a circle not predicted), the gradient on
+/// demand: distance_to_circle, distance_to_segment or distance_to_polygon.
+inline ObstacleOffset static_obstacle_offset(const ObstacleSet& o, int k, const Vec2& p) {
+  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
+  if (k < nc) {
+    const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
+    return {offset_distance(p - c.center, c.radius), false};
+  }
+  if (k < nc + ns) {
+    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
+    return {offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0), false};
+  }
+  return polygon_offset(p, o.polygons[static_cast<std::size_t>(k - nc - ns)].vertices);
+}
 }  // namespace sidestep::planner

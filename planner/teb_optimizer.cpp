@@ -40,19 +40,10 @@ struct Box {
 
 Box box_of(const Vec2& p) { return Box{p, p}; }
 
-/// flat_obstacle_distance(o, k, p, 0, false), with the gradient of a circle or segment left
-/// zero when distance - radius >= cutoff (build_links drops those, by the same test).
+/// The static distance from p to flat obstacle k, with the gradient left zero when
+/// distance - radius >= cutoff (build_links drops those, by the same test).
 PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p, double radius, double cutoff) {
-  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
-  if (k >= nc + ns) return flat_obstacle_distance(o, k, p, 0.0, false);
-  OffsetDistance od;
-  if (k < nc) {
-    const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
-    od = offset_distance(p - c.center, c.radius);
-  } else {
-    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
-    od = offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0);
-  }
+  const ObstacleOffset od = static_obstacle_offset(o, k, p);
   const double d = od.distance();
   return {d, d - radius >= cutoff ? Vec2(Vec2::Zero()) : od.gradient()};
 }

@@ -111,7 +111,7 @@ bool band_crosses_obstacle(const Band& band, const ObstacleSet& obstacles, std::
   }
   for (const PolygonObstacle& poly : obstacles.polygons) {
     // A polygon holding the robot (a costmap hull over free space) may be left: not a crossing.
-    if (poly.vertices.size() >= 3 && distance_to_polygon(start, poly.vertices).distance < 0.0) continue;
+    if (poly.vertices.size() >= 3 && polygon_offset(start, poly.vertices).distance() < 0.0) continue;
     for (std::size_t k = 0; k < last; ++k)
       if (edge_crosses_polygon(band.poses[k].position(), band.poses[k + 1].position(), poly)) return true;
   }
