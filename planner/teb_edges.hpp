@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "core/geometry.hpp"
@@ -47,6 +48,10 @@ struct TebRows {
   TebCost* split = nullptr;
   std::vector<double>* r_out = nullptr;
   std::vector<std::vector<double>>* j_out = nullptr;
+  /// A cost-only pass (nothing else set) may stop once cost >= cost_limit: a sum of squares
+  /// never decreases, so the full cost would not be below the limit either.
+  double cost_limit = std::numeric_limits<double>::infinity();
+  bool stopped() const { return hessian == nullptr && split == nullptr && r_out == nullptr && cost >= cost_limit; }
 
   /// Most Jacobian entries of one row (EdgeAcceleration: three poses and two dT).
   static constexpr int kMaxRowEntries = 11;

@@ -194,16 +194,21 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
   c.prepare(band);
   const int n = c.n();
   for (int j = 0; j + 1 < n; ++j) {
+    if (rows.stopped()) return;
     add_time_optimal_edge(c, j, rows);
     add_velocity_edge(c, j, rows);
     add_kinematics_edge(c, j, rows);
   }
-  for (int j = 0; j + 2 < n; ++j) add_acceleration_edge(c, j, rows);
+  for (int j = 0; j + 2 < n; ++j) {
+    if (rows.stopped()) return;
+    add_acceleration_edge(c, j, rows);
+  }
   add_acceleration_end_edge(c, 0, problem.start_v, problem.start_omega, 1.0, rows);
   add_acceleration_end_edge(c, n - 2, 0.0, 0.0, -1.0, rows);
   if (problem.obstacles) {
     const int circles = static_cast<int>(problem.obstacles->circles.size());
     for (std::size_t k = 0; k < links_.size(); ++k) {
+      if (rows.stopped()) return;
       const TebObstacleLink& l = links_[k];
       if (l.obstacle < circles)
         add_circle_obstacle_edge(c, link_circles_[k], l, multiplier, rows);
@@ -359,6 +364,7 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
         apply_step(trial, step);
         TebRows ev;
         ev.n_vars = n_vars;
+        ev.cost_limit = cost;  // a trial costing as much is rejected: its full cost is not needed
         add_terms(trial, problem, multiplier, ev);
         new_cost = ev.cost;
         double predicted = 0.0;  // step . (lambda step - g)

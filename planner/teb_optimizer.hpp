@@ -53,7 +53,8 @@ class TebOptimizer {
   /// Indices of the obstacles that can take part in build_links for this band: the others
   /// are provably beyond every association distance from every pose (exact pruning).
   void near_obstacles(const Band& band, const ObstacleSet& o);
-  /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp.
+  /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp; a cost-only pass
+  /// returns early once rows.stopped().
   void add_terms(const Band& band, const TebProblem& problem, double multiplier, TebRows& rows) const;
 
   TebParams teb_;
