@@ -256,6 +256,11 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
 }  // namespace
 
 bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
+  std::vector<unsigned char> row_ends;
+  return banded_cholesky_solve(H, n, x, row_ends);
+}
+
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends) {
   // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
   // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
   // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
@@ -263,6 +268,7 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
   // updates in the order of i and its division last, and the two dependency chains overlap.
   double* a = H.data();
   double* y = x.data();
+  row_ends.resize(static_cast<std::size_t>(std::max(n, 0)));
   for (int i = 0; i < n; ++i) {
     double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     if (!(row[0] > 0.0)) return false;
@@ -270,6 +276,7 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     const int w = std::min(kBandwidth, n - 1 - i);
     int e = w;
     while (e > 0 && row[e] == 0.0) --e;
+    row_ends[static_cast<std::size_t>(i)] = static_cast<unsigned char>(e);
     switch (e) {
       case kBandwidth: eliminate_row<kBandwidth>(a, i, e); break;
       case kBandwidth - 1: eliminate_row<kBandwidth - 1>(a, i, e); break;
@@ -278,19 +285,32 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
       default: eliminate_row<0>(a, i, e);
     }
     y[i] /= row[0];
-    for (int k = 1; k <= w; ++k) y[i + k] -= row[k] * y[i];
+    const double yi = y[i];  // y[i + k] -= R(i, i+k) y[i], k = 1 .. w, two at a time
+    const Pair yi2 = {yi, yi};
+    int k = 1;
+    for (; k < w; k += 2) {
+      Pair t, r;
+      std::memcpy(&t, y + i + k, sizeof t);
+      std::memcpy(&r, row + k, sizeof r);
+      t -= r * yi2;
+      std::memcpy(y + i + k, &t, sizeof t);
+    }
+    if (k == w) y[i + k] -= row[k] * yi;
   }
   // R x = y. A product with a zero entry of R is +-0 while every y is finite, and
   // subtracting +-0 leaves a nonzero sum as it is: those terms are applied only to a zero
   // sum (whose sign they may flip) or after a non-finite y, so x keeps every bit of the
-  // full loop.
+  // full loop. Row i's entries after row_ends[i] were zeros before its scaling, which left
+  // them as they were: the search for its last nonzero entry starts there.
   bool finite = std::all_of(y, y + n, [](double v) { return std::isfinite(v); });
   for (int i = n - 1; i >= 0; --i) {
     const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     const int w = std::min(kBandwidth, n - 1 - i);
     int e = w;
-    if (finite)
+    if (finite) {
+      e = row_ends[static_cast<std::size_t>(i)];
       while (e > 0 && row[e] == 0.0) --e;
+    }
     double sum = y[i];
     for (int k = 1; k <= e; ++k) sum -= row[k] * y[i + k];
     if (sum == 0.0)
@@ -355,7 +375,7 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
         step.assign(gradient_.begin(), gradient_.end());
         for (double& s : step) s = -s;
         ++stats.solves;
-        if (!banded_cholesky_solve(H, n_vars, step)) {
+        if (!banded_cholesky_solve(H, n_vars, step, row_ends_)) {
           lambda *= nu;
           nu *= 2.0;
           continue;

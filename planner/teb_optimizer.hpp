@@ -68,11 +68,14 @@ class TebOptimizer {
   std::vector<double> gradient_;
   mutable TebEdgeContext context_;  ///< per-call scratch (no allocation per call)
   std::vector<double> damped_;   ///< scratch: hessian_ + lambda I, factorised in place
+  std::vector<unsigned char> row_ends_;  ///< scratch of banded_cholesky_solve
 };
 
 /// In-place banded Cholesky H = R^T R of the n x n matrix in upper band storage (row i holds
 /// H(i, i .. i + kTebBandwidth)), then solves H x = rhs in place of x. False when H is not
 /// positive definite.
 bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x);
+/// The same with the caller's scratch for each row's last nonzero entry (no allocation).
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends);
 
 }  // namespace sidestep::planner
