@@ -253,6 +253,41 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   }
 }
 
+/// y[i + k] -= R(i, i+k) y[i] for k = 1 .. w (element-wise, the same operations one at a
+/// time or two at a time); W > 0: w known at compile time. The pairs start at even indices,
+/// so each row reloads exactly the pairs the row before stored (store-to-load forwarding).
+template <int W>
+inline void forward_update(const double* row, double* y, int i, int w_runtime) {
+  const int w = W > 0 ? W : w_runtime;
+  const double yi = y[i];
+  const Pair yi2 = {yi, yi};
+  int k = 1;
+  if (((i + 1) & 1) != 0 && w >= 1) {
+    y[i + 1] -= row[1] * yi;
+    k = 2;
+  }
+#pragma GCC unroll 5
+  for (; k < w; k += 2) {
+    Pair t, r;
+    std::memcpy(&t, y + i + k, sizeof t);
+    std::memcpy(&r, row + k, sizeof r);
+    t -= r * yi2;
+    std::memcpy(y + i + k, &t, sizeof t);
+  }
+  if (k == w) y[i + k] -= row[k] * yi;
+}
+
+/// y[i] - sum of R(i, i+k) y[i+k] for k = 1 .. e >= 1, subtracted in that order, with
+/// y[i+1] = y_next from a register (it was stored just before); E > 0: e known at compile time.
+template <int E>
+inline double back_sum(const double* row, const double* y, int i, double y_next, int e_runtime) {
+  const int e = E > 0 ? E : e_runtime;
+  double sum = y[i] - row[1] * y_next;
+#pragma GCC unroll 10
+  for (int k = 2; k <= e; ++k) sum -= row[k] * y[i + k];
+  return sum;
+}
+
 }  // namespace
 
 bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
@@ -285,17 +320,10 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
       default: eliminate_row<0>(a, i, e);
     }
     y[i] /= row[0];
-    const double yi = y[i];  // y[i + k] -= R(i, i+k) y[i], k = 1 .. w, two at a time
-    const Pair yi2 = {yi, yi};
-    int k = 1;
-    for (; k < w; k += 2) {
-      Pair t, r;
-      std::memcpy(&t, y + i + k, sizeof t);
-      std::memcpy(&r, row + k, sizeof r);
-      t -= r * yi2;
-      std::memcpy(y + i + k, &t, sizeof t);
-    }
-    if (k == w) y[i + k] -= row[k] * yi;
+    if (w == kBandwidth)
+      forward_update<kBandwidth>(row, y, i, w);
+    else
+      forward_update<0>(row, y, i, w);
   }
   // R x = y. A product with a zero entry of R is +-0 while every y is finite, and
   // subtracting +-0 leaves a nonzero sum as it is: those terms are applied only to a zero
@@ -303,6 +331,7 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
   // full loop. Row i's entries after row_ends[i] were zeros before its scaling, which left
   // them as they were: the search for its last nonzero entry starts there.
   bool finite = std::all_of(y, y + n, [](double v) { return std::isfinite(v); });
+  double y_next = 0.0;  // y[i + 1], the row before's result
   for (int i = n - 1; i >= 0; --i) {
     const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     const int w = std::min(kBandwidth, n - 1 - i);
@@ -312,11 +341,19 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
       while (e > 0 && row[e] == 0.0) --e;
     }
     double sum = y[i];
-    for (int k = 1; k <= e; ++k) sum -= row[k] * y[i + k];
+    switch (e) {
+      case 0: break;
+      case kBandwidth: sum = back_sum<kBandwidth>(row, y, i, y_next, e); break;
+      case kBandwidth - 1: sum = back_sum<kBandwidth - 1>(row, y, i, y_next, e); break;
+      case kBandwidth - 2: sum = back_sum<kBandwidth - 2>(row, y, i, y_next, e); break;
+      case kBandwidth - 3: sum = back_sum<kBandwidth - 3>(row, y, i, y_next, e); break;
+      default: sum = back_sum<0>(row, y, i, y_next, e);
+    }
     if (sum == 0.0)
       for (int k = e + 1; k <= w; ++k) sum -= row[k] * y[i + k];
-    y[i] = sum / row[0];
-    finite = finite && std::isfinite(y[i]);
+    y_next = sum / row[0];
+    y[i] = y_next;
+    finite = finite && std::isfinite(y_next);
   }
   return true;
 }
