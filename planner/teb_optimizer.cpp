@@ -253,6 +253,53 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   }
 }
 
+typedef long long PairMask __attribute__((vector_size(16)));
+
+/// eliminate_row<W> (W >= 2) with row i's scaled entries held in registers as the pairs
+/// (2m, 2m+1) in which the rows above stored them (so no load spans two stores); the pairs
+/// (l, l+1) for odd l are shuffled from two of them. The same operations on every entry.
+template <int W>
+inline void eliminate_row_in_registers(double* a, int i) {
+  static_assert(W >= 2 && W <= kBandwidth);
+  constexpr int M = W / 2 + 1;  // P[m] = R(i, i+2m .. i+2m+1); P[0] holds R(i, i+1) in lane 1
+  double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
+  const double d = row[0];
+  const Pair d2 = {d, d};
+  Pair P[M];
+  P[0] = Pair{d, row[1] / d};
+  row[1] = P[0][1];
+#pragma GCC unroll 5
+  for (int m = 1; m < M; ++m) {
+    if (2 * m + 1 <= W) {
+      std::memcpy(&P[m], row + 2 * m, sizeof(Pair));
+      P[m] /= d2;
+      std::memcpy(row + 2 * m, &P[m], sizeof(Pair));
+    } else {  // W even: R(i, i+W) alone
+      P[m] = Pair{row[W] / d, 0.0};
+      row[W] = P[m][0];
+    }
+  }
+  auto entry = [&](int l) { return P[l / 2][l % 2]; };
+  auto pair_at = [&](int l) {  // (R(i, i+l), R(i, i+l+1)), l + 1 <= W
+    return (l % 2 == 0) ? P[l / 2] : __builtin_shuffle(P[l / 2], P[l / 2 + 1], PairMask{1, 2});
+  };
+#pragma GCC unroll 10
+  for (int k = 1; k <= W; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
+    double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
+    const double rk = entry(k);
+    const Pair rk2 = {rk, rk};
+    int l = k;
+#pragma GCC unroll 10
+    for (; l < W; l += 2) {
+      Pair t;
+      std::memcpy(&t, target + l, sizeof t);
+      t -= rk2 * pair_at(l);
+      std::memcpy(target + l, &t, sizeof t);
+    }
+    if (l == W) target[l] -= rk * entry(l);
+  }
+}
+
 /// y[i + k] -= R(i, i+k) y[i] for k = 1 .. w (element-wise, the same operations one at a
 /// time or two at a time); W > 0: w known at compile time. The pairs start at even indices,
 /// so each row reloads exactly the pairs the row before stored (store-to-load forwarding).
@@ -313,10 +360,10 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     while (e > 0 && row[e] == 0.0) --e;
     row_ends[static_cast<std::size_t>(i)] = static_cast<unsigned char>(e);
     switch (e) {
-      case kBandwidth: eliminate_row<kBandwidth>(a, i, e); break;
-      case kBandwidth - 1: eliminate_row<kBandwidth - 1>(a, i, e); break;
-      case kBandwidth - 2: eliminate_row<kBandwidth - 2>(a, i, e); break;
-      case kBandwidth - 3: eliminate_row<kBandwidth - 3>(a, i, e); break;
+      case kBandwidth: eliminate_row_in_registers<kBandwidth>(a, i); break;
+      case kBandwidth - 1: eliminate_row_in_registers<kBandwidth - 1>(a, i); break;
+      case kBandwidth - 2: eliminate_row_in_registers<kBandwidth - 2>(a, i); break;
+      case kBandwidth - 3: eliminate_row_in_registers<kBandwidth - 3>(a, i); break;
       default: eliminate_row<0>(a, i, e);
     }
     y[i] /= row[0];
