@@ -226,22 +226,16 @@ namespace {
 typedef double Pair __attribute__((vector_size(16)));
 
 /// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below, two
-/// entries at a time. W > 0: the width known at compile time; the same operations on every
-/// entry as the scalar loop.
-template <int W>
-inline void eliminate_row(double* a, int i, int w_runtime) {
-  const int w = W > 0 ? W : w_runtime;
+/// entries at a time; the same operations on every entry as the scalar loop.
+inline void eliminate_row(double* a, int i, int w) {
   double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
   const double d = row[0];
-#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) row[k] /= d;
-#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
     double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
     const double rk = row[k];
     const Pair rk2 = {rk, rk};
     int l = k;
-#pragma GCC unroll 10
     for (; l < w; l += 2) {
       Pair t, r;
       std::memcpy(&t, target + l, sizeof t);
@@ -255,9 +249,10 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
 
 typedef long long PairMask __attribute__((vector_size(16)));
 
-/// eliminate_row<W> (W >= 2) with row i's scaled entries held in registers as the pairs
-/// (2m, 2m+1) in which the rows above stored them (so no load spans two stores); the pairs
-/// (l, l+1) for odd l are shuffled from two of them. The same operations on every entry.
+/// eliminate_row for w = W >= 2 known at compile time, with row i's scaled entries held in
+/// registers as the pairs (2m, 2m+1) in which the rows above stored them (so no load spans
+/// two stores); the pairs (l, l+1) for odd l are shuffled from two of them. The same
+/// operations on every entry.
 template <int W>
 inline void eliminate_row_in_registers(double* a, int i) {
   static_assert(W >= 2 && W <= kBandwidth);
@@ -335,22 +330,13 @@ inline double back_sum(const double* row, const double* y, int i, double y_next,
   return sum;
 }
 
-}  // namespace
-
-bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
-  std::vector<unsigned char> row_ends;
-  return banded_cholesky_solve(H, n, x, row_ends);
-}
-
-bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends) {
+/// H = R^T R in place and R^T y = rhs in place of y; row_ends[i]: row i's last nonzero entry.
+bool factor_and_forward(double* a, int n, double* y, unsigned char* row_ends) {
   // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
   // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
   // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
   // R^T y = rhs runs in the same loop, row i as soon as it is final: y[j] still gets its
   // updates in the order of i and its division last, and the two dependency chains overlap.
-  double* a = H.data();
-  double* y = x.data();
-  row_ends.resize(static_cast<std::size_t>(std::max(n, 0)));
   for (int i = 0; i < n; ++i) {
     double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     if (!(row[0] > 0.0)) return false;
@@ -358,13 +344,13 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     const int w = std::min(kBandwidth, n - 1 - i);
     int e = w;
     while (e > 0 && row[e] == 0.0) --e;
-    row_ends[static_cast<std::size_t>(i)] = static_cast<unsigned char>(e);
+    row_ends[i] = static_cast<unsigned char>(e);
     switch (e) {
       case kBandwidth: eliminate_row_in_registers<kBandwidth>(a, i); break;
       case kBandwidth - 1: eliminate_row_in_registers<kBandwidth - 1>(a, i); break;
       case kBandwidth - 2: eliminate_row_in_registers<kBandwidth - 2>(a, i); break;
       case kBandwidth - 3: eliminate_row_in_registers<kBandwidth - 3>(a, i); break;
-      default: eliminate_row<0>(a, i, e);
+      default: eliminate_row(a, i, e);
     }
     y[i] /= row[0];
     if (w == kBandwidth)
@@ -372,11 +358,16 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     else
       forward_update<0>(row, y, i, w);
   }
-  // R x = y. A product with a zero entry of R is +-0 while every y is finite, and
-  // subtracting +-0 leaves a nonzero sum as it is: those terms are applied only to a zero
-  // sum (whose sign they may flip) or after a non-finite y, so x keeps every bit of the
-  // full loop. Row i's entries after row_ends[i] were zeros before its scaling, which left
-  // them as they were: the search for its last nonzero entry starts there.
+  return true;
+}
+
+/// R x = y in place of y.
+void back_substitute(const double* a, int n, double* y, const unsigned char* row_ends) {
+  // A product with a zero entry of R is +-0 while every y is finite, and subtracting +-0
+  // leaves a nonzero sum as it is: those terms are applied only to a zero sum (whose sign
+  // they may flip) or after a non-finite y, so x keeps every bit of the full loop. Row i's
+  // entries after row_ends[i] were zeros before its scaling, which left them as they were:
+  // the search for its last nonzero entry starts there.
   bool finite = std::all_of(y, y + n, [](double v) { return std::isfinite(v); });
   double y_next = 0.0;  // y[i + 1], the row before's result
   for (int i = n - 1; i >= 0; --i) {
@@ -384,7 +375,7 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     const int w = std::min(kBandwidth, n - 1 - i);
     int e = w;
     if (finite) {
-      e = row_ends[static_cast<std::size_t>(i)];
+      e = row_ends[i];
       while (e > 0 && row[e] == 0.0) --e;
     }
     double sum = y[i];
@@ -402,7 +393,20 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     y[i] = y_next;
     finite = finite && std::isfinite(y_next);
   }
+}
+
+}  // namespace
+
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends) {
+  row_ends.resize(static_cast<std::size_t>(std::max(n, 0)));
+  if (!factor_and_forward(H.data(), n, x.data(), row_ends.data())) return false;
+  back_substitute(H.data(), n, x.data(), row_ends.data());
   return true;
+}
+
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
+  std::vector<unsigned char> row_ends;
+  return banded_cholesky_solve(H, n, x, row_ends);
 }
 
 namespace {

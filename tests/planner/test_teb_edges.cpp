@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <random>
@@ -196,4 +197,68 @@ TEST_CASE("banded_cholesky_solve subtracts the zero entries of R as the full bac
   REQUIRE(banded_cholesky_solve(H, 2, x));
   CHECK(std::isinf(x[1]));
   CHECK(std::isnan(x[0]));
+}
+
+namespace {
+/// The banded Cholesky solve as written in its definition, one entry at a time over the full
+/// band: R(i, i+k) = H(i, i+k) / R(i, i), H(i+k, i+l) -= R(i, i+k) R(i, i+l) in the order of
+/// i, then R^T y = rhs and R x = y with every product.
+bool plain_banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
+  const int s = kTebBandwidth + 1;
+  for (int i = 0; i < n; ++i) {
+    double* row = H.data() + static_cast<std::ptrdiff_t>(i) * s;
+    if (!(row[0] > 0.0)) return false;
+    row[0] = std::sqrt(row[0]);
+    const int w = std::min(kTebBandwidth, n - 1 - i);
+    for (int k = 1; k <= w; ++k) row[k] /= row[0];
+    for (int k = 1; k <= w; ++k)
+      for (int l = k; l <= w; ++l) H[static_cast<std::size_t>((i + k) * s + (l - k))] -= row[k] * row[l];
+    x[static_cast<std::size_t>(i)] /= row[0];
+    for (int k = 1; k <= w; ++k) x[static_cast<std::size_t>(i + k)] -= row[k] * x[static_cast<std::size_t>(i)];
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const double* row = H.data() + static_cast<std::ptrdiff_t>(i) * s;
+    const int w = std::min(kTebBandwidth, n - 1 - i);
+    double sum = x[static_cast<std::size_t>(i)];
+    for (int k = 1; k <= w; ++k) sum -= row[k] * x[static_cast<std::size_t>(i + k)];
+    x[static_cast<std::size_t>(i)] = sum / row[0];
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("banded_cholesky_solve gives the bits of the plain loops for every row length") {
+  // The solver skips the zero tail of each row, unrolls rows ending at 7 .. 10 and works on
+  // pairs; none of that may change a bit. Systems B^T B + d I with B banded (1 .. 6 entries a
+  // row, so rows of H end anywhere in 0 .. 10), a tenth of B's entries exactly zero, and
+  // right-hand sides with exact zeros of both signs: x and R agree bit for bit. (The plain
+  // loops subtract products with zero entries of R; starting from +0 those leave H as it is,
+  // and the solver applies them in R x = y where a sign could change.)
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int solved = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const int n = 1 + static_cast<int>(rng() % 40);
+    const int bw = 1 + static_cast<int>(rng() % 6);
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = i; j < std::min(n, i + bw); ++j) B(i, j) = rng() % 10 == 0 ? 0.0 : u(rng);
+    const Eigen::MatrixXd A = B.transpose() * B + std::ldexp(1.0, -static_cast<int>(rng() % 30)) *
+                                                      Eigen::MatrixXd::Identity(n, n);
+    std::vector<double> H(static_cast<std::size_t>(n) * (kTebBandwidth + 1), 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int k = 0; k <= kTebBandwidth && i + k < n; ++k)
+        H[static_cast<std::size_t>(i) * (kTebBandwidth + 1) + k] = A(i, i + k) + 0.0;  // no -0 in H
+    std::vector<double> x(static_cast<std::size_t>(n));
+    for (double& v : x) v = rng() % 8 == 0 ? (rng() % 2 ? 0.0 : -0.0) : u(rng);
+    std::vector<double> H_plain = H, x_plain = x;
+    const bool ok = banded_cholesky_solve(H, n, x);
+    REQUIRE(ok == plain_banded_cholesky_solve(H_plain, n, x_plain));
+    if (!ok) continue;
+    ++solved;
+    for (std::size_t k = 0; k < x.size(); ++k) REQUIRE(std::signbit(x[k]) == std::signbit(x_plain[k]));
+    REQUIRE(std::memcmp(x.data(), x_plain.data(), x.size() * sizeof(double)) == 0);
+    REQUIRE(std::memcmp(H.data(), H_plain.data(), H.size() * sizeof(double)) == 0);
+  }
+  CHECK(solved > 1900);  // d >= 2^-29 keeps nearly every system positive definite in doubles
 }
