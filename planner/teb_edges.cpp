@@ -256,6 +256,16 @@ PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic
 }
 
 namespace {
+double link_inflation_dist(const TebParams& teb, const TebObstacleLink& l) {
+  return l.dynamic ? teb.dynamic_obstacle_inflation_dist : teb.inflation_dist;
+}
+}  // namespace
+
+double obstacle_row_reach(const TebParams& teb, const TebObstacleLink& l) {
+  return std::max(l.min_dist + teb.penalty_epsilon, link_inflation_dist(teb, l));
+}
+
+namespace {
 /// The rows of one link whose obstacle lies `distance` from the pose; gradient() gives
 /// d(distance)/d(pose), asked for only when a row's Jacobian is wanted (once for both rows).
 template <class Gradient>
@@ -265,7 +275,7 @@ void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double dis
   const double d = distance - c.robot->radius;
   const double w_min = (l.dynamic ? teb.weight_dynamic_obstacle : teb.weight_obstacle) * multiplier;
   const double w_infl = l.dynamic ? teb.weight_dynamic_obstacle_inflation : teb.weight_inflation;
-  const double infl = l.dynamic ? teb.dynamic_obstacle_inflation_dist : teb.inflation_dist;
+  const double infl = link_inflation_dist(teb, l);
   const int idx[2] = {c.pose_var(l.pose, 0), c.pose_var(l.pose, 1)};
   const double eps = teb.penalty_epsilon;
   Vec2 g;

@@ -149,6 +149,10 @@ struct TebObstacleLink {
   double min_dist;  ///< [m] clearance asked for (min_obstacle_dist or the passage's)
 };
 
+/// [m] The clearance at and beyond which a link adds no row: max(min_dist + penalty_epsilon,
+/// inflation distance), as add_obstacle_edge tests them.
+double obstacle_row_reach(const TebParams& teb, const TebObstacleLink& link);
+
 /// A circle obstacle at a link's time: centre and radius (dynamic ones moved and grown).
 struct PredictedCircle {
   Vec2 center;

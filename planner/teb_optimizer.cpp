@@ -173,6 +173,7 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
                                                      teb_.dynamic_obstacle_uncertainty_max)
                                   : PredictedCircle{});
   }
+  link_margins(band, problem);
   // Via-points: each to the closest pose at or after the previous one's (teb AddEdgesViaPoints).
   int from = 1;
   for (const Vec2& via : problem.via_points) {
@@ -185,6 +186,31 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
     if (best < 0) break;
     vias_.push_back({best, via});
     from = best;
+  }
+}
+
+void TebOptimizer::link_margins(const Band& band, const TebProblem& problem) {
+  // A circle's or segment's distance is 1-Lipschitz in the pose: a pose that moved by m from
+  // where its link's clearance was d0 is at least d0 - m away, and adds no row while
+  // d0 - m >= obstacle_row_reach (kPruneSlack covers the rounding of d0, d and m). Polygons
+  // are always evaluated: their signed distance is 1-Lipschitz only when they are convex.
+  link_margins_.clear();
+  link_poses_.clear();
+  any_margin_ = false;
+  if (!problem.obstacles || (problem.obstacles->circles.empty() && problem.obstacles->segments.empty())) return;
+  for (const BandPose& p : band.poses) link_poses_.push_back(p.position());
+  const ObstacleSet& o = *problem.obstacles;
+  const int first_polygon = static_cast<int>(o.circles.size() + o.segments.size());
+  for (std::size_t k = 0; k < links_.size(); ++k) {
+    const TebObstacleLink& l = links_[k];
+    const Vec2& p = link_poses_[static_cast<std::size_t>(l.pose)];
+    double d0 = -std::numeric_limits<double>::infinity();
+    if (l.obstacle < static_cast<int>(o.circles.size()))  // as add_circle_obstacle_edge computes it
+      d0 = offset_distance(p - link_circles_[k].center, link_circles_[k].radius).distance() - robot_.radius;
+    else if (l.obstacle < first_polygon)  // as add_obstacle_edge computes it
+      d0 = static_obstacle_offset(o, l.obstacle, p).distance() - robot_.radius;
+    link_margins_.push_back(d0 - obstacle_row_reach(teb_, l) - kPruneSlack);
+    any_margin_ = any_margin_ || link_margins_.back() >= 0.0;
   }
 }
 
@@ -207,9 +233,15 @@ void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double
   add_acceleration_end_edge(c, n - 2, 0.0, 0.0, -1.0, rows);
   if (problem.obstacles) {
     const int circles = static_cast<int>(problem.obstacles->circles.size());
+    const bool skips = any_margin_;
+    moves_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; skips && i < n; ++i)
+      moves_[static_cast<std::size_t>(i)] =
+          (band.poses[static_cast<std::size_t>(i)].position() - link_poses_[static_cast<std::size_t>(i)]).norm();
     for (std::size_t k = 0; k < links_.size(); ++k) {
       if (rows.stopped()) return;
       const TebObstacleLink& l = links_[k];
+      if (skips && moves_[static_cast<std::size_t>(l.pose)] <= link_margins_[k]) continue;  // provably no row
       if (l.obstacle < circles)
         add_circle_obstacle_edge(c, link_circles_[k], l, multiplier, rows);
       else

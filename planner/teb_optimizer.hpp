@@ -53,6 +53,8 @@ class TebOptimizer {
   /// Indices of the obstacles that can take part in build_links for this band: the others
   /// are provably beyond every association distance from every pose (exact pruning).
   void near_obstacles(const Band& band, const ObstacleSet& o);
+  /// link_poses_ and link_margins_ for the links just built on `band`.
+  void link_margins(const Band& band, const TebProblem& problem);
   /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp; a cost-only pass
   /// returns early once rows.stopped().
   void add_terms(const Band& band, const TebProblem& problem, double multiplier, TebRows& rows) const;
@@ -61,6 +63,12 @@ class TebOptimizer {
   RobotLimits robot_;
   std::vector<TebObstacleLink> links_;
   std::vector<PredictedCircle> link_circles_;  ///< per link: its circle at the link's time (circle links only)
+  /// Per link: how far its pose may move from where it was at the association before the
+  /// link can add a row (-inf: polygons, always evaluated); see add_terms.
+  std::vector<double> link_margins_;
+  std::vector<Vec2> link_poses_;        ///< the band's pose positions at the association
+  bool any_margin_ = false;             ///< some link can be skipped (a margin >= 0)
+  mutable std::vector<double> moves_;   ///< scratch of add_terms: each pose's move since then
   std::vector<ViaLink> vias_;
   std::vector<int> near_;        ///< scratch of build_links: flat obstacle indices, ascending
   std::vector<double> times_;    ///< scratch of build_links: pose times
