@@ -43,6 +43,28 @@ ObstacleOffset polygon_offset(const Vec2& p, const std::vector<Vec2>& v) {
   return {nearest, inside};  // inside: the gradient points outward from the nearest edge
 }
 
+bool polygon_distance_is_lipschitz(const std::vector<Vec2>& v, double min_width) {
+  const std::size_t n = v.size();
+  if (n <= 2) return true;
+  bool any_edge = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = v[i];
+    const Vec2 ab = v[(i + 1) % n] - a;
+    const double length = ab.norm();
+    if (length == 0.0) continue;
+    any_edge = true;
+    double widest = 0.0;
+    for (const Vec2& q : v) {
+      const Vec2 aq = q - a;
+      const double cross = ab.x() * aq.y() - ab.y() * aq.x();  // polygon_offset's side test
+      if (cross < 0.0) return false;
+      widest = std::max(widest, cross);
+    }
+    if (!(widest >= min_width * length)) return false;
+  }
+  return any_edge;
+}
+
 PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& v) {
   const ObstacleOffset o = polygon_offset(p, v);
   return {o.distance(), o.gradient()};

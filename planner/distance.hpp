@@ -40,6 +40,10 @@ PointDistance distance_to_circle(const Vec2& p, const Vec2& center, double radiu
 PointDistance distance_to_polygon(const Vec2& p, const std::vector<Vec2>& vertices);
 /// distance_to_polygon as an ObstacleOffset (the same bits, the gradient only when asked).
 ObstacleOffset polygon_offset(const Vec2& p, const std::vector<Vec2>& vertices);
+/// True when polygon_offset's distance is 1-Lipschitz in the point up to rounding: at most two
+/// vertices (a point or a segment), or a convex CCW polygon (every vertex left of or on every
+/// edge) at least min_width [m] wide across each edge, so "inside" is the polygon itself.
+bool polygon_distance_is_lipschitz(const std::vector<Vec2>& vertices, double min_width);
 
 /// Per cell of `map` (row-major), the distance [m] from its centre to the nearest occupied
 /// cell's centre, capped at `cap` (0 on occupied cells): a disc of exact distances stamped

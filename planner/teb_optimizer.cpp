@@ -16,8 +16,8 @@ namespace {
 constexpr int kBandwidth = kTebBandwidth;
 constexpr int kStride = kBandwidth + 1;
 constexpr double kLambdaTau = 1e-3;  // g2o uses 1e-5; 1e-3 halves the rejected first steps here
-/// [m] slack of the pruning bound in near_obstacles: far above the rounding of any
-/// distance computed here, far below any association distance.
+/// [m] slack of the pruning bounds (near_obstacles, link_margins): far above the rounding of
+/// any distance computed here, far below any association distance.
 constexpr double kPruneSlack = 1e-6;
 
 bool is_dynamic_circle(const ObstacleSet& o, int idx, bool include_dynamic) {
@@ -190,25 +190,37 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
 }
 
 void TebOptimizer::link_margins(const Band& band, const TebProblem& problem) {
-  // A circle's or segment's distance is 1-Lipschitz in the pose: a pose that moved by m from
-  // where its link's clearance was d0 is at least d0 - m away, and adds no row while
-  // d0 - m >= obstacle_row_reach (kPruneSlack covers the rounding of d0, d and m). Polygons
-  // are always evaluated: their signed distance is 1-Lipschitz only when they are convex.
+  // A circle's, segment's or convex polygon's distance is 1-Lipschitz in the pose: a pose that
+  // moved by m from where its link's clearance was d0 is at least d0 - m away, and adds no
+  // row while d0 - m >= obstacle_row_reach (kPruneSlack covers the rounding of d0, d and m).
+  // Other polygons are always evaluated (their "inside" test may jump).
   link_margins_.clear();
   link_poses_.clear();
   any_margin_ = false;
-  if (!problem.obstacles || (problem.obstacles->circles.empty() && problem.obstacles->segments.empty())) return;
+  if (!problem.obstacles || links_.empty()) return;
   for (const BandPose& p : band.poses) link_poses_.push_back(p.position());
   const ObstacleSet& o = *problem.obstacles;
   const int first_polygon = static_cast<int>(o.circles.size() + o.segments.size());
+  polygon_lipschitz_.assign(o.polygons.size(), -1);  // -1: not checked yet
   for (std::size_t k = 0; k < links_.size(); ++k) {
     const TebObstacleLink& l = links_[k];
     const Vec2& p = link_poses_[static_cast<std::size_t>(l.pose)];
     double d0 = -std::numeric_limits<double>::infinity();
-    if (l.obstacle < static_cast<int>(o.circles.size()))  // as add_circle_obstacle_edge computes it
+    if (l.obstacle < static_cast<int>(o.circles.size())) {  // as add_circle_obstacle_edge computes it
       d0 = offset_distance(p - link_circles_[k].center, link_circles_[k].radius).distance() - robot_.radius;
-    else if (l.obstacle < first_polygon)  // as add_obstacle_edge computes it
-      d0 = static_obstacle_offset(o, l.obstacle, p).distance() - robot_.radius;
+    } else {  // as add_obstacle_edge computes it
+      signed char lipschitz = 1;
+      if (l.obstacle >= first_polygon) {
+        signed char& known = polygon_lipschitz_[static_cast<std::size_t>(l.obstacle - first_polygon)];
+        if (known < 0)
+          known = polygon_distance_is_lipschitz(o.polygons[static_cast<std::size_t>(l.obstacle - first_polygon)].vertices,
+                                                kPruneSlack)
+                      ? 1
+                      : 0;
+        lipschitz = known;
+      }
+      if (lipschitz) d0 = static_obstacle_offset(o, l.obstacle, p).distance() - robot_.radius;
+    }
     link_margins_.push_back(d0 - obstacle_row_reach(teb_, l) - kPruneSlack);
     any_margin_ = any_margin_ || link_margins_.back() >= 0.0;
   }

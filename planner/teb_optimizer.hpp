@@ -64,10 +64,11 @@ class TebOptimizer {
   std::vector<TebObstacleLink> links_;
   std::vector<PredictedCircle> link_circles_;  ///< per link: its circle at the link's time (circle links only)
   /// Per link: how far its pose may move from where it was at the association before the
-  /// link can add a row (-inf: polygons, always evaluated); see add_terms.
+  /// link can add a row (-inf: always evaluated); see link_margins.
   std::vector<double> link_margins_;
   std::vector<Vec2> link_poses_;        ///< the band's pose positions at the association
   bool any_margin_ = false;             ///< some link can be skipped (a margin >= 0)
+  std::vector<signed char> polygon_lipschitz_;  ///< scratch of link_margins, per polygon
   mutable std::vector<double> moves_;   ///< scratch of add_terms: each pose's move since then
   std::vector<ViaLink> vias_;
   std::vector<int> near_;        ///< scratch of build_links: flat obstacle indices, ascending
