@@ -250,11 +250,6 @@ int flat_obstacle_count(const ObstacleSet& o) {
   return static_cast<int>(o.circles.size() + o.segments.size() + o.polygons.size());
 }
 
-PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth, double max_growth) {
-  if (!dynamic) return {c.center, c.radius};
-  return {c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth)};
-}
-
 namespace {
 double link_inflation_dist(const TebParams& teb, const TebObstacleLink& l) {
   return l.dynamic ? teb.dynamic_obstacle_inflation_dist : teb.inflation_dist;

@@ -4,6 +4,7 @@
 /// order (the order fixes the floating-point sums, so it is part of the contract).
 /// Variables: dT_j at 4 j, pose i (1..n-2) x, y, theta at 4 i - 3 .. 4 i - 1; the fixed
 /// first and last poses have index -1.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -159,7 +160,11 @@ struct PredictedCircle {
   double radius;
 };
 /// Dynamic: centre + velocity t, radius + min(growth t, max_growth); static: as it is.
-PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth, double max_growth);
+inline PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth,
+                                        double max_growth) {
+  if (!dynamic) return {c.center, c.radius};
+  return {c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth)};
+}
 
 /// EdgeInflatedObstacle / EdgeDynamicObstacle: min distance (+eps) with the weight times
 /// `multiplier`, inflation with the base weight.
