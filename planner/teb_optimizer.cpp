@@ -40,6 +40,45 @@ struct Box {
 
 Box box_of(const Vec2& p) { return Box{p, p}; }
 
+constexpr int kChunkPoses = 8;  ///< poses per chunk of build_links' candidate lists
+
+/// False when flat obstacle k is provably beyond every association distance of build_links
+/// from the poses in box `poses` at times in [t_lo, t_hi].
+bool may_link(const TebParams& teb, double robot_radius, const ObstacleSet& o, int k, const Box& poses, double t_lo,
+              double t_hi) {
+  // build_links keeps a static obstacle only at clearance d < cutoff and a dynamic one at
+  // d < max(cutoff, dynamic inflation) + 1; d >= (distance between boxes) - radius - robot.
+  const double cutoff = teb.obstacle_association_cutoff_factor * teb.min_obstacle_dist;
+  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
+  double bound;  // a lower bound of (centre distance - obstacle radius) over the poses
+  if (k < nc) {
+    const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
+    if (is_dynamic_circle(o, k, teb.include_dynamic_obstacles)) {
+      // Where it is predicted at t in [t_lo, t_hi] (rounding is monotone in t), grown by at most
+      // the maximum growth.
+      const double dynamic_reach = std::max(cutoff, teb.dynamic_obstacle_inflation_dist) + 1.0;
+      const double growth = std::max(0.0, teb.dynamic_obstacle_uncertainty_max);
+      Box swept = box_of(c.center + c.velocity * std::max(t_lo, 0.0));
+      swept.include(c.center + c.velocity * std::max(t_hi, 0.0));
+      bound = poses.gap(swept) - (c.radius + growth);
+      return !(bound - robot_radius >= dynamic_reach + kPruneSlack);
+    }
+    bound = poses.gap(box_of(c.center)) - c.radius;
+  } else if (k < nc + ns) {
+    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
+    Box b = box_of(s.first_point);
+    b.include(s.last_point);
+    bound = poses.gap(b);
+  } else {
+    const std::vector<Vec2>& v = o.polygons[static_cast<std::size_t>(k - nc - ns)].vertices;
+    if (v.empty()) return true;  // distance_to_polygon: +inf, build_links drops it itself
+    Box b = box_of(v.front());
+    for (const Vec2& q : v) b.include(q);
+    bound = poses.gap(b);
+  }
+  return !(bound - robot_radius >= cutoff + kPruneSlack);
+}
+
 /// The static distance from p to flat obstacle k, with the gradient left zero when
 /// distance - radius >= cutoff (build_links drops those, by the same test).
 PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p, double radius, double cutoff) {
@@ -53,47 +92,23 @@ PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p,
 void TebOptimizer::near_obstacles(const Band& band, const ObstacleSet& o) {
   near_.clear();
   const int n = static_cast<int>(band.size());
-  const int m = flat_obstacle_count(o);
   if (n < 3) return;
   // Box of the poses build_links looks at (1 .. n-2) and the band's last pose time.
   Box poses = box_of(band.poses[1].position());
   for (int i = 2; i + 1 < n; ++i) poses.include(band.poses[static_cast<std::size_t>(i)].position());
   const double t_max = band.total_time();
-  // build_links keeps a static obstacle only at clearance d < cutoff and a dynamic one at
-  // d < max(cutoff, dynamic inflation) + 1; d >= (distance between boxes) - radius - robot.
-  const double cutoff = teb_.obstacle_association_cutoff_factor * teb_.min_obstacle_dist;
-  const double dynamic_reach = std::max(cutoff, teb_.dynamic_obstacle_inflation_dist) + 1.0;
-  const double growth = std::max(0.0, teb_.dynamic_obstacle_uncertainty_max);
-  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
-  for (int k = 0; k < m; ++k) {
-    double bound;  // a lower bound of (centre distance - obstacle radius) over the band's poses
-    if (k < nc) {
-      const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
-      if (is_dynamic_circle(o, k, teb_.include_dynamic_obstacles)) {
-        Box swept = box_of(c.center);
-        swept.include(c.center + c.velocity * std::max(t_max, 0.0));
-        bound = poses.gap(swept) - (c.radius + growth);
-        if (!(bound - robot_.radius >= dynamic_reach + kPruneSlack)) near_.push_back(k);
-        continue;
-      }
-      bound = poses.gap(box_of(c.center)) - c.radius;
-    } else if (k < nc + ns) {
-      const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
-      Box b = box_of(s.first_point);
-      b.include(s.last_point);
-      bound = poses.gap(b);
-    } else {
-      const std::vector<Vec2>& v = o.polygons[static_cast<std::size_t>(k - nc - ns)].vertices;
-      if (v.empty()) {
-        near_.push_back(k);  // distance_to_polygon: +inf, build_links drops it itself
-        continue;
-      }
-      Box b = box_of(v.front());
-      for (const Vec2& q : v) b.include(q);
-      bound = poses.gap(b);
-    }
-    if (!(bound - robot_.radius >= cutoff + kPruneSlack)) near_.push_back(k);
-  }
+  const int m = flat_obstacle_count(o);
+  for (int k = 0; k < m; ++k)
+    if (may_link(teb_, robot_.radius, o, k, poses, 0.0, t_max)) near_.push_back(k);
+}
+
+void TebOptimizer::near_obstacles_of_chunk(const Band& band, const ObstacleSet& o, int first, int last) {
+  chunk_near_.clear();
+  Box poses = box_of(band.poses[static_cast<std::size_t>(first)].position());
+  for (int i = first + 1; i <= last; ++i) poses.include(band.poses[static_cast<std::size_t>(i)].position());
+  const double t_lo = times_[static_cast<std::size_t>(first)], t_hi = times_[static_cast<std::size_t>(last)];
+  for (const int k : near_)
+    if (may_link(teb_, robot_.radius, o, k, poses, t_lo, t_hi)) chunk_near_.push_back(k);
 }
 
 void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
@@ -110,6 +125,9 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
     const ObstacleSet& o = *problem.obstacles;
     near_obstacles(band, o);
     for (int i = 1; i + 1 < n; ++i) {
+      // The candidates of this pose's chunk of kChunkPoses: the others are provably beyond
+      // every association distance from its poses at their times.
+      if ((i - 1) % kChunkPoses == 0) near_obstacles_of_chunk(band, o, i, std::min(i + kChunkPoses - 1, n - 2));
       const BandPose& pose = band.poses[static_cast<std::size_t>(i)];
       const Vec2 p = pose.position();
       const Vec2 heading(std::cos(pose.theta), std::sin(pose.theta));
@@ -119,7 +137,7 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
       // passage this pose is in), for narrow_passage_min_dist.
       double near_left = left_d, near_right = left_d;
       const std::size_t first_static = links_.size();
-      for (const int k : near_) {
+      for (const int k : chunk_near_) {
         if (is_dynamic_circle(o, k, teb_.include_dynamic_obstacles)) {
           // EdgeDynamicObstacle: every pose against every dynamic obstacle at t_i
           // (skipped only when far beyond any penalty's reach).

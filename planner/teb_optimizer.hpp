@@ -53,6 +53,8 @@ class TebOptimizer {
   /// Indices of the obstacles that can take part in build_links for this band: the others
   /// are provably beyond every association distance from every pose (exact pruning).
   void near_obstacles(const Band& band, const ObstacleSet& o);
+  /// chunk_near_: the near_ obstacles that can take part for poses first .. last (exact pruning).
+  void near_obstacles_of_chunk(const Band& band, const ObstacleSet& o, int first, int last);
   /// link_poses_ and link_margins_ for the links just built on `band`.
   void link_margins(const Band& band, const TebProblem& problem);
   /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp; a cost-only pass
@@ -72,6 +74,7 @@ class TebOptimizer {
   mutable std::vector<double> moves_;   ///< scratch of add_terms: each pose's move since then
   std::vector<ViaLink> vias_;
   std::vector<int> near_;        ///< scratch of build_links: flat obstacle indices, ascending
+  std::vector<int> chunk_near_;  ///< scratch of build_links: near_ for the current chunk of poses
   std::vector<double> times_;    ///< scratch of build_links: pose times
   std::vector<double> hessian_;  ///< band storage, N x (kTebBandwidth + 1)
   std::vector<double> gradient_;
