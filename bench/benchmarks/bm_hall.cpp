@@ -3,7 +3,10 @@
 //  - BM_Hall/<method>/N: one closed-loop trial of 30 s per iteration; counters: the
 //    real-time factor (sim time / wall time; cpu_real_time_factor: / process CPU time, the
 //    per-core figure on a shared machine) and the trial's median perception and
-//    planning wall time per tick.
+//    planning wall time per tick. As in an experiment, the trials share one KnownMapCache
+//    (the known-map planner and goal field are setup, not the loop): an untimed first
+//    trial fills it, and setup_ms is that trial's CPU time minus a timed trial's, so the
+//    factors mean "closed loop per tick".
 //  - BM_HallSim/N: the simulator's stages per 10 Hz tick (physics: step_control_period,
 //    lidar: scan_into) with the robot driving across, as counters in microseconds of thread
 //    CPU time.
@@ -17,6 +20,7 @@
 #include <random>
 #include <string>
 
+#include "bench/trial/global_path.hpp"
 #include "bench/trial/trial.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -51,17 +55,27 @@ sim::Scenario hall_with_walkers(int n) {
   return s;
 }
 
+/// [s] process CPU time of f().
+template <class F>
+double cpu_seconds(F&& f) {
+  const std::clock_t c0 = std::clock();
+  f();
+  return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
+
 void hall_trial(benchmark::State& state, const std::string& method) {
   const sim::Scenario scenario = hall_with_walkers(static_cast<int>(state.range(0)));
   sidestep::bench::TrialRequest request;
   request.scenario = &scenario;
   request.method = method;
   request.seed = 1;
+  sidestep::bench::KnownMapCache known_maps;
+  request.known_maps = &known_maps;
+  const double first_cpu_s = cpu_seconds([&] { sidestep::bench::run_trial(request); });
   double sim_s = 0.0, wall_s = 0.0, cpu_s = 0.0, perception = 0.0, planning = 0.0;
   for (auto _ : state) {
-    const std::clock_t c0 = std::clock();
-    const sidestep::bench::TrialResult r = sidestep::bench::run_trial(request);
-    cpu_s += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    sidestep::bench::TrialResult r;
+    cpu_s += cpu_seconds([&] { r = sidestep::bench::run_trial(request); });
     sim_s += r.sim_time_s;
     wall_s += r.wall_time_s;
     perception += r.perception_us_median;
@@ -72,6 +86,7 @@ void hall_trial(benchmark::State& state, const std::string& method) {
   state.counters["cpu_real_time_factor"] = cpu_s > 0.0 ? sim_s / cpu_s : 0.0;  // per core
   state.counters["perception_us"] = perception / n;
   state.counters["planning_us"] = planning / n;
+  state.counters["setup_ms"] = 1e3 * (first_cpu_s - cpu_s / n);
   state.counters["walkers"] = static_cast<double>(state.range(0));
 }
 
