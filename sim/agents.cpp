@@ -34,7 +34,7 @@ AgentPose evaluate_profiled(const World::Agent& a, double t) {
   AgentPose out;
   const double tau = t > a.start_time ? std::min(t - a.start_time, a.finish_tau) : 0.0;
   const ProfilePoint pp = a.profile->at(tau);
-  const RoutePoint rp = route_point(a.route.points, a.route.at_end, pp.along);
+  const RoutePoint rp = a.route_table.at(pp.along);
   const Vec2 normal(-rp.direction.y(), rp.direction.x());
   out.center = rp.position + pp.lateral * normal;
   const bool moving = t >= a.start_time && tau < a.finish_tau && a.route.points.size() > 1;
@@ -54,7 +54,7 @@ AgentPose evaluate_agent(const World::Agent& a, double t) {
   if (a.profile) return evaluate_profiled(a, t);
   AgentPose out;
   const double walked = t > a.start_time ? a.route.speed * (t - a.start_time) : 0.0;
-  const RoutePoint rp = route_point(a.route.points, a.route.at_end, walked);
+  const RoutePoint rp = a.route_table.at(walked);
   out.center = rp.position;
   out.direction = rp.direction;
   if (a.route.points.size() == 1 && a.person != nullptr)
@@ -66,6 +66,7 @@ AgentPose evaluate_agent(const World::Agent& a, double t) {
 }
 
 void World::prepare_agent_motion(Agent& a) {
+  a.route_table = RouteTable(a.route.points, a.route.at_end);
   const MotionSpec& m = a.route.motion;
   if (m.speed_jitter > 0.0)
     a.route.speed = std::max(0.0, a.route.speed + std::uniform_real_distribution<double>(-m.speed_jitter, m.speed_jitter)(rng_));

@@ -6,37 +6,50 @@
 
 namespace sidestep::sim {
 
-RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s) {
-  RoutePoint out;
-  out.position = points.front();
-  out.walked = s;
-  if (points.size() < 2) return out;
+RouteTable::RouteTable(const std::vector<Vec2>& points, PathEnd at_end)
+    : first_(points.front()), at_end_(at_end), single_(points.size() < 2) {
+  if (single_) return;
   // Segment k runs from point k to point k+1; a loop adds the closing segment back to 0.
   const std::size_t segments = points.size() - 1 + (at_end == PathEnd::loop ? 1 : 0);
-  auto seg_end = [&](std::size_t k) -> const Vec2& { return points[(k + 1) % points.size()]; };
-  double total = 0.0;
-  for (std::size_t k = 0; k < segments; ++k) total += (seg_end(k) - points[k]).norm();
-  if (total <= 0.0) return out;
-  if (at_end == PathEnd::loop) {
-    s = std::fmod(std::max(0.0, s), total);
-  } else if (s >= total) {
+  for (std::size_t k = 0; k < segments; ++k) {
+    Segment seg;
+    seg.start = points[k];
+    seg.delta = points[(k + 1) % points.size()] - points[k];
+    seg.length = seg.delta.norm();
+    if (seg.length > 0.0) seg.direction = seg.delta / seg.length;
+    total_ += seg.length;
+    segments_.push_back(seg);
+  }
+}
+
+RoutePoint RouteTable::at(double s) const {
+  RoutePoint out;
+  out.position = first_;
+  out.walked = s;
+  if (single_ || total_ <= 0.0) return out;
+  if (at_end_ == PathEnd::loop) {
+    s = std::fmod(std::max(0.0, s), total_);
+  } else if (s >= total_) {
     out.finished = true;
-    s = total;
-    out.walked = total;
+    s = total_;
+    out.walked = total_;
   }
   s = std::max(0.0, s);
-  for (std::size_t k = 0; k < segments; ++k) {
-    const Vec2 seg = seg_end(k) - points[k];
-    const double len = seg.norm();
-    if (len <= 0.0) continue;
-    out.direction = seg / len;
-    if (s <= len || k + 1 == segments) {
-      out.position = points[k] + (std::min(s, len) / len) * seg;
+  for (std::size_t k = 0; k < segments_.size(); ++k) {
+    const Segment& seg = segments_[k];
+    if (seg.length <= 0.0) continue;
+    out.direction = seg.direction;
+    if (s <= seg.length || k + 1 == segments_.size()) {
+      out.position = seg.start + (std::min(s, seg.length) / seg.length) * seg.delta;
       return out;
     }
-    s -= len;
+    s -= seg.length;
   }
   return out;
+}
+
+RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s) {
+  return RouteTable(points, at_end).at(s);
 }
 
 LegPositions leg_positions(const Vec2& c, const Vec2& direction, double s, double speed, double step_time,

@@ -18,6 +18,26 @@ struct RoutePoint {
 };
 RoutePoint route_point(const std::vector<Vec2>& points, PathEnd at_end, double s);
 
+/// A route's segments measured once: at(s) equals route_point(points, at_end, s) bit for
+/// bit (the same expressions on the same inputs), without re-measuring every segment.
+class RouteTable {
+ public:
+  RouteTable() = default;
+  RouteTable(const std::vector<Vec2>& points, PathEnd at_end);
+  RoutePoint at(double s) const;
+
+ private:
+  struct Segment {
+    Vec2 start = Vec2::Zero(), delta = Vec2::Zero(), direction = Vec2(1, 0);  ///< point k, to point k+1, unit
+    double length = 0.0;           ///< [m]
+  };
+  Vec2 first_ = Vec2::Zero();
+  PathEnd at_end_ = PathEnd::stop;
+  bool single_ = true;  ///< fewer than two points: always at the first
+  std::vector<Segment> segments_;
+  double total_ = 0.0;
+};
+
 /// The two leg centres of a person at body position c facing `direction` after walking s.
 /// Gait: the step length is L = speed * step_time; each leg alternates between stance
 /// (fixed on the ground, body-frame offset going +L/2 -> -L/2) and swing (-L/2 -> +L/2),

@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "sim/motion.hpp"
 #include "sim/motion_profile.hpp"
 #include "sim/world.hpp"
 
@@ -24,6 +25,7 @@ struct World::Agent {
   AgentKind kind = AgentKind::person;
   std::int64_t id = 0;
   RouteSpec route;                                       ///< after lateral / timing offsets
+  RouteTable route_table;                                ///< route.points measured (prepare_agent_motion)
   const PersonSpec* person = nullptr;                    ///< people only
   const MovingObstacleSpec* obstacle = nullptr;          ///< obstacles only
   std::vector<b2Body*> bodies;                           ///< person legs: 2; otherwise 1
