@@ -59,68 +59,103 @@ bool RollingCostmap::world_to_cell(const Vec2& p, int& ix, int& iy) const {
   return ix >= 0 && iy >= 0 && ix < nx_ && iy < ny_;
 }
 
+namespace {
+/// Moves a window layer to an origin shifted by (sx, sy) cells: cell (ix, iy) takes old
+/// cell (ix + sx, iy + sy), cells the old window did not cover become 0. One run per row.
+void shift_layer(std::vector<std::uint8_t>& layer, std::vector<std::uint8_t>& scratch, int nx, int ny, long sx, long sy) {
+  scratch.assign(layer.size(), 0);
+  const long x0 = std::max(0L, -sx), x1 = std::min(static_cast<long>(nx), nx - sx);
+  for (int iy = 0; iy < ny && x0 < x1; ++iy) {
+    const long oy = iy + sy;
+    if (oy < 0 || oy >= ny) continue;
+    const auto from = layer.begin() + (oy * nx + x0 + sx);
+    std::copy(from, from + (x1 - x0), scratch.begin() + (static_cast<long>(iy) * nx + x0));
+  }
+  layer.swap(scratch);
+}
+}  // namespace
+
 void RollingCostmap::recenter(const Vec2& center) {
   // costmap_2d updateOrigin: snap the new origin to the cell grid, keep the overlap.
   const double res = params_.resolution;
   const long cx = static_cast<long>(std::floor((center.x() - 0.5 * nx_ * res) / res));
   const long cy = static_cast<long>(std::floor((center.y() - 0.5 * ny_ * res) / res));
-  if (!initialised_ || cx != origin_cx_ || cy != origin_cy_) {
-    std::vector<std::uint8_t>& moved = scratch_;
-    moved.assign(obstacle_.size(), 0);
-    if (initialised_) {
-      // Window cell ix of the new origin is cell ix + sx of the old: one run per row.
-      const long sx = cx - origin_cx_, sy = cy - origin_cy_;
-      const long x0 = std::max(0L, -sx), x1 = std::min(static_cast<long>(nx_), nx_ - sx);
-      for (int iy = 0; iy < ny_ && x0 < x1; ++iy) {
-        const long oy = iy + sy;
-        if (oy < 0 || oy >= ny_) continue;
-        const auto from = obstacle_.begin() + (oy * nx_ + x0 + sx);
-        std::copy(from, from + (x1 - x0), moved.begin() + (static_cast<long>(iy) * nx_ + x0));
-      }
+  if (initialised_ && cx == origin_cx_ && cy == origin_cy_) return;
+  const long sx = cx - origin_cx_, sy = cy - origin_cy_;
+  if (initialised_) shift_layer(obstacle_, scratch_, nx_, ny_, sx, sy);
+  else std::fill(obstacle_.begin(), obstacle_.end(), 0);
+  origin_cx_ = cx;
+  origin_cy_ = cy;
+  origin_ = Vec2(cx * res, cy * res);
+  if (static_map_) refresh_static_layer(initialised_, sx, sy);
+  initialised_ = true;
+}
+
+void RollingCostmap::refresh_static_layer(bool shifted, long sx, long sy) {
+  // A cell centre's known-map column depends on its x only and its row on its y only:
+  // each computed once per window column and row (the same expressions as cell_center).
+  const OccupancyGrid& m = *static_map_;
+  map_column_.swap(old_column_);
+  map_row_.swap(old_row_);
+  map_column_.resize(static_cast<std::size_t>(nx_));
+  map_row_.resize(static_cast<std::size_t>(ny_));
+  for (int ix = 0; ix < nx_; ++ix)
+    map_column_[static_cast<std::size_t>(ix)] =
+        static_cast<int>(std::floor((cell_center(ix, 0).x() - m.origin.x()) / m.resolution));
+  for (int iy = 0; iy < ny_; ++iy)
+    map_row_[static_cast<std::size_t>(iy)] =
+        static_cast<int>(std::floor((cell_center(0, iy).y() - m.origin.y()) / m.resolution));
+  // Outside the known map counts as unknown (not lethal), as in a static layer.
+  for (int& mx : map_column_) if (mx < 0 || mx >= m.width) mx = -1;
+  for (int& my : map_row_) if (my < 0 || my >= m.height) my = -1;
+  // A cell's static value is a function of its column's and row's known-map cells alone:
+  // where the window's overlap keeps every column and row on the same map cells, the
+  // overlap's values move with the window and only the uncovered cells are computed.
+  auto same_cells = [](const std::vector<int>& now, const std::vector<int>& before, long shift) {
+    if (before.size() != now.size()) return false;
+    for (long i = 0; i < static_cast<long>(now.size()); ++i) {
+      const long o = i + shift;
+      if (o >= 0 && o < static_cast<long>(now.size()) && now[static_cast<std::size_t>(i)] != before[static_cast<std::size_t>(o)])
+        return false;
     }
-    obstacle_.swap(moved);
-    origin_cx_ = cx;
-    origin_cy_ = cy;
-    origin_ = Vec2(cx * res, cy * res);
-    std::fill(static_.begin(), static_.end(), 0);
-    if (static_map_) {
-      // A cell centre's known-map column depends on its x only and its row on its y only:
-      // each computed once per window column and row (the same expressions as cell_center).
-      const OccupancyGrid& m = *static_map_;
-      map_column_.resize(static_cast<std::size_t>(nx_));
-      map_row_.resize(static_cast<std::size_t>(ny_));
-      for (int ix = 0; ix < nx_; ++ix)
-        map_column_[static_cast<std::size_t>(ix)] =
-            static_cast<int>(std::floor((cell_center(ix, 0).x() - m.origin.x()) / m.resolution));
-      for (int iy = 0; iy < ny_; ++iy)
-        map_row_[static_cast<std::size_t>(iy)] =
-            static_cast<int>(std::floor((cell_center(0, iy).y() - m.origin.y()) / m.resolution));
-      // Outside the known map counts as unknown (not lethal), as in a static layer.
-      for (int& mx : map_column_) if (mx < 0 || mx >= m.width) mx = -1;
-      for (int iy = 0; iy < ny_; ++iy) {
-        const int my = map_row_[static_cast<std::size_t>(iy)];
-        if (my < 0 || my >= m.height) continue;
-        const std::uint8_t* map_row = m.occupied.data() + static_cast<std::size_t>(my) * m.width;
-        std::uint8_t* window_row = static_.data() + static_cast<std::size_t>(iy) * nx_;
-        for (int ix = 0; ix < nx_; ++ix) {
-          const int mx = map_column_[static_cast<std::size_t>(ix)];
-          if (mx >= 0 && map_row[mx] != 0) window_row[ix] = 1;
-        }
+    return true;
+  };
+  const bool keep = shifted && same_cells(map_column_, old_column_, sx) && same_cells(map_row_, old_row_, sy);
+  if (keep) shift_layer(static_, scratch_, nx_, ny_, sx, sy);
+  for (int iy = 0; iy < ny_; ++iy) {
+    const int my = map_row_[static_cast<std::size_t>(iy)];
+    std::uint8_t* window_row = static_.data() + static_cast<std::size_t>(iy) * nx_;
+    const long oy = iy + sy;
+    const bool row_covered = keep && oy >= 0 && oy < ny_;
+    // Covered rows: only the columns the old window did not hold (ix + sx outside it).
+    const int x0 = row_covered ? static_cast<int>(std::clamp(-sx, 0L, static_cast<long>(nx_))) : 0;
+    const int x1 = row_covered ? static_cast<int>(std::clamp(nx_ - sx, 0L, static_cast<long>(nx_))) : 0;
+    auto compute = [&](int from, int to) {
+      for (int ix = from; ix < to; ++ix) {
+        const int mx = map_column_[static_cast<std::size_t>(ix)];
+        window_row[ix] = my >= 0 && mx >= 0 && m.occupied[static_cast<std::size_t>(my) * m.width + mx] != 0 ? 1 : 0;
       }
+    };
+    if (!row_covered) {
+      compute(0, nx_);
+    } else {
+      compute(0, x0);
+      compute(x1, nx_);
     }
-    initialised_ = true;
   }
 }
 
 void RollingCostmap::raytrace_clear(const Vec2& from, const Vec2& to, double max_len) {
-  clear_ray(obstacle_, nx_, ny_, origin_, params_.resolution, from, to, max_len);
+  clear_ray(obstacle_, nx_, ny_, origin_, params_.resolution, from, to, max_len, lethal_counts_);
 }
 
 void RollingCostmap::update(const Vec2& sensor_origin, const std::vector<Vec2>& hit_points,
                             const std::vector<Vec2>& no_return_ray_ends) {
   if (!std::isfinite(sensor_origin.x()) || !std::isfinite(sensor_origin.y())) return;  // keep the last map
   recenter(sensor_origin);
-  // Clear first, then mark (costmap_2d ObstacleLayer::updateBounds order).
+  // Clear first, then mark (costmap_2d ObstacleLayer::updateBounds order). Clearing only
+  // lowers cells, so counts taken now let each ray skip the stretches with nothing to clear.
+  lethal_counts_.build(obstacle_, nx_, ny_);
   for (const Vec2& hit : hit_points) {
     if (!std::isfinite(hit.x()) || !std::isfinite(hit.y())) continue;
     raytrace_clear(sensor_origin, hit, params_.raytrace_range);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "planner/params.hpp"
+#include "planner/raytrace.hpp"
 #include "planner/types.hpp"
 
 namespace sidestep::planner {
@@ -45,6 +46,8 @@ class RollingCostmap {
 
  private:
   void recenter(const Vec2& center);
+  /// static_ for the new origin; `shifted`: the window moved by (sx, sy) cells from a valid one.
+  void refresh_static_layer(bool shifted, long sx, long sy);
   void raytrace_clear(const Vec2& from, const Vec2& to, double max_len);
   bool world_to_cell(const Vec2& p, int& ix, int& iy) const;
 
@@ -57,7 +60,9 @@ class RollingCostmap {
   std::vector<std::uint8_t> obstacle_;  ///< ObstacleLayer: 1 = lethal
   std::vector<std::uint8_t> static_;    ///< StaticLayer for the current window
   std::vector<std::uint8_t> scratch_;   ///< recenter: the shifted obstacle layer
-  std::vector<int> map_column_, map_row_;  ///< recenter: known-map cell of each window column / row
+  std::vector<int> map_column_, map_row_;  ///< recenter: known-map cell of each window column / row, -1 off the map
+  std::vector<int> old_column_, old_row_;  ///< the previous origin's
+  CellCounts lethal_counts_;  ///< update: obstacle_ before this scan's clearing
 };
 
 }  // namespace sidestep::planner

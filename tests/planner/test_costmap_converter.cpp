@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 #include "planner/costmap_to_polygons.hpp"
@@ -64,6 +65,39 @@ TEST_CASE("rolling_costmap static layer keeps the known walls lethal") {
   CHECK(lethal_at(map, {1.02, 0.0}));
   CHECK(lethal_at(map, {1.02, 1.9}));
   CHECK_FALSE(lethal_at(map, {1.02, 2.1}));  // beyond the known map: unknown, not lethal
+}
+
+TEST_CASE("rolling_costmap static layer rolled with the window equals one built at each origin") {
+  // Known maps 12 m x 10 m with random occupied cells, one on the window's cell grid and
+  // one off it (origin off the window grid, 0.04 m cells: several window cells per map cell).
+  // The sensor walks 0.07 m steps with jumps of 2.9 m and 8 m, and off the map: after each
+  // update every cell must read as in a costmap built fresh at that position.
+  for (const double res : {0.05, 0.04}) {
+    OccupancyGrid known;
+    known.origin = res == 0.05 ? Vec2(-1.0, -2.0) : Vec2(-1.013, -1.987);
+    known.resolution = res;
+    known.width = static_cast<int>(12.0 / res);
+    known.height = static_cast<int>(10.0 / res);
+    known.occupied.assign(static_cast<std::size_t>(known.width) * known.height, 0);
+    std::srand(11);
+    for (auto& v : known.occupied) v = std::rand() % 7 == 0 ? 1 : 0;
+    RollingCostmap rolled({}, &known);
+    Vec2 sensor(0.3, 0.2);
+    int mismatched_updates = 0;
+    for (int step = 0; step < 400; ++step) {
+      sensor += step % 97 == 50 ? Vec2(2.9, -1.0) : (step % 131 == 70 ? Vec2(-8.0, 3.0) : Vec2(0.07, 0.03));
+      if (sensor.x() > 14.0) sensor.x() -= 16.0;
+      if (sensor.y() > 11.0) sensor.y() -= 13.0;
+      rolled.update(sensor, {});
+      RollingCostmap fresh({}, &known);
+      fresh.update(sensor, {});
+      bool same = rolled.origin() == fresh.origin();
+      for (int ix = 0; ix < fresh.size_x() && same; ++ix)
+        for (int iy = 0; iy < fresh.size_y(); ++iy) same = same && rolled.lethal(ix, iy) == fresh.lethal(ix, iy);
+      if (!same) ++mismatched_updates;
+    }
+    CHECK(mismatched_updates == 0);
+  }
 }
 
 TEST_CASE("costmap_to_polygons clusters a synthetic costmap into the expected polygons") {
