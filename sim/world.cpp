@@ -333,13 +333,17 @@ double World::clearance() const {
   double d = distance_to_map(p, scenario_.map);
   for (const auto& c : spawned_circles_) d = std::min(d, distance_to_disc(p, c.center, c.radius));
   for (const auto& b : spawned_boxes_) d = std::min(d, distance_to_convex_polygon(p, b.corners()));
-  for (const AgentTruth& g : agents()) {
-    if (!g.legs.empty()) {
-      for (const auto& leg : g.legs) d = std::min(d, distance_to_disc(p, leg.center, leg.radius));
-    } else if (!g.polygon.empty()) {
-      d = std::min(d, distance_to_convex_polygon(p, g.polygon));
+  // The shapes agents() reports, read from the bodies without building AgentTruths: legs
+  // (two bodies), box obstacles (their polygon) and discs, in agents() order.
+  for (const auto& ap : agents_) {
+    const Agent& a = *ap;
+    const Vec2 body = from_b2(a.bodies[0]->GetPosition());
+    if (a.bodies.size() == 2) {
+      for (const b2Body* leg : a.bodies) d = std::min(d, distance_to_disc(p, from_b2(leg->GetPosition()), a.person->leg_radius));
+    } else if (a.kind == AgentKind::box) {
+      d = std::min(d, distance_to_convex_polygon(p, BoxShape{body, a.obstacle->size, a.box_angle}.corners()));
     } else {
-      d = std::min(d, distance_to_disc(p, g.position, g.radius));
+      d = std::min(d, distance_to_disc(p, body, a.kind == AgentKind::person ? a.extent : a.obstacle->radius));
     }
   }
   return d - scenario_.robot.radius;

@@ -1,9 +1,11 @@
 // People and moving obstacles: routes at constant speed, the two-leg gait, triggers.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <random>
 
 #include "scenario_text.hpp"
+#include "sim/geometry.hpp"
 #include "sim/motion.hpp"
 #include "sim/world.hpp"
 
@@ -119,4 +121,38 @@ TEST_CASE("people a person at the end of a stop route stands still: its legs sto
   // The gait holds the pose it had on arrival: s = 1 m = 3.33 steps of 0.3 m.
   const sim::LegPositions arrival = sim::leg_positions({-2.0, 3.0}, {0.0, 1.0}, 1.0, 0.5, 0.6, s.people[0].leg_spacing);
   CHECK((after.legs[0].center - arrival.left).norm() < 1e-4);
+}
+
+TEST_CASE("people clearance is the gap to the nearest shape agents() reports, for every kind") {
+  // A legs person, a cylinder person, a cylinder and a box obstacle walk past the robot;
+  // each tick, clearance() must equal (bit for bit) the minimum over the wall and the
+  // shapes in agents(): the leg discs, the box polygon, the other discs, minus 0.177 m.
+  auto lines = testing::base_scenario_lines();
+  lines.push_back("people:");
+  lines.push_back("  - {route: [[1.0, 2.0], [1.0, -2.0]], speed: 0.6, at_end: loop}");
+  lines.push_back("  - {model: cylinder, route: [[-1.5, -2.0], [-1.5, 2.0]], speed: 0.5}");
+  lines.push_back("obstacles:");
+  lines.push_back("  - {shape: cylinder, radius: 0.3, path: [[2.0, 2.0], [-2.0, -1.0]], speed: 0.8}");
+  lines.push_back("  - {shape: box, size: [0.4, 0.6], path: [[0.5, -2.5], [0.5, 2.5]], speed: 0.7}");
+  const sim::Scenario s = testing::scenario_from(lines);
+  std::mt19937_64 rng(1);
+  sim::World world(s, rng);
+  int differing = 0, ticks = 0;
+  for (; ticks < 60; ++ticks) {
+    const sim::Vec2 p(world.robot().pose.x, world.robot().pose.y);
+    double d = sim::distance_to_map(p, s.map);
+    for (const auto& g : world.agents()) {
+      if (!g.legs.empty()) {
+        for (const auto& leg : g.legs) d = std::min(d, sim::distance_to_disc(p, leg.center, leg.radius));
+      } else if (!g.polygon.empty()) {
+        d = std::min(d, sim::distance_to_convex_polygon(p, g.polygon));
+      } else {
+        d = std::min(d, sim::distance_to_disc(p, g.position, g.radius));
+      }
+    }
+    if (world.clearance() != d - 0.177) ++differing;
+    world.step_control_period();
+  }
+  CHECK(ticks == 60);
+  CHECK(differing == 0);
 }
