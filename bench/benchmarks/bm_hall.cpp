@@ -1,12 +1,13 @@
 // The crowd benchmarks (issue 14): bench/benchmarks/hall.yaml with N walkers on looping
 // routes, N = 0, 10, 25, 50, 100.
-//  - BM_Hall/<method>/N: one closed-loop trial of 30 s per iteration; counters: the
+//  - BM_Hall/<method>/N: one closed-loop trial per iteration, 30 s unless it ends at a
+//    collision (sim_s: its length, collided: the share of trials that did). Counters: the
 //    real-time factor (sim time / wall time; cpu_real_time_factor: / process CPU time, the
-//    per-core figure on a shared machine) and the trial's median perception and
-//    planning wall time per tick. As in an experiment, the trials share one KnownMapCache
-//    (the known-map planner and goal field are setup, not the loop): an untimed first
-//    trial fills it, and setup_ms is that trial's CPU time minus a timed trial's, so the
-//    factors mean "closed loop per tick".
+//    per-core figure on a shared machine) and the trial's median perception and planning
+//    wall time per tick. As in an experiment, the trials share one KnownMapCache (the
+//    known-map planner and goal field are setup, not the loop): an untimed first trial
+//    fills it, and setup_ms is that trial's CPU time minus a timed trial's, so the factors
+//    mean "closed loop per tick".
 //  - BM_HallSim/N: the simulator's stages per 10 Hz tick (physics: step_control_period,
 //    lidar: scan_into) with the robot driving across, as counters in microseconds of thread
 //    CPU time.
@@ -72,7 +73,7 @@ void hall_trial(benchmark::State& state, const std::string& method) {
   sidestep::bench::KnownMapCache known_maps;
   request.known_maps = &known_maps;
   const double first_cpu_s = cpu_seconds([&] { sidestep::bench::run_trial(request); });
-  double sim_s = 0.0, wall_s = 0.0, cpu_s = 0.0, perception = 0.0, planning = 0.0;
+  double sim_s = 0.0, wall_s = 0.0, cpu_s = 0.0, perception = 0.0, planning = 0.0, collided = 0.0;
   for (auto _ : state) {
     sidestep::bench::TrialResult r;
     cpu_s += cpu_seconds([&] { r = sidestep::bench::run_trial(request); });
@@ -80,6 +81,7 @@ void hall_trial(benchmark::State& state, const std::string& method) {
     wall_s += r.wall_time_s;
     perception += r.perception_us_median;
     planning += r.planning_us_median;
+    collided += r.outcome == sidestep::bench::Outcome::collision ? 1.0 : 0.0;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["real_time_factor"] = wall_s > 0.0 ? sim_s / wall_s : 0.0;
@@ -87,6 +89,8 @@ void hall_trial(benchmark::State& state, const std::string& method) {
   state.counters["perception_us"] = perception / n;
   state.counters["planning_us"] = planning / n;
   state.counters["setup_ms"] = 1e3 * (first_cpu_s - cpu_s / n);
+  state.counters["sim_s"] = sim_s / n;
+  state.counters["collided"] = collided / n;
   state.counters["walkers"] = static_cast<double>(state.range(0));
 }
 
