@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "planner/raytrace.hpp"
 
@@ -44,10 +45,27 @@ Vec2 RollingCostmap::cell_center(int ix, int iy) const {
 }
 
 std::vector<Vec2> RollingCostmap::lethal_cell_centers() const {
-  std::vector<Vec2> out;
-  for (int ix = 0; ix < nx_; ++ix)
-    for (std::size_t i = static_cast<std::size_t>(ix); i < obstacle_.size(); i += static_cast<std::size_t>(nx_))
-      if (obstacle_[i] != 0 || static_[i] != 0) out.push_back(cell_center(ix, static_cast<int>(i / nx_)));
+  // A row-major scan (eight cells at a time where both layers are clear), then the cells
+  // regrouped by column, rows ascending within each: the ix-major order of the converter.
+  std::vector<int> lethal;
+  const std::size_t n = obstacle_.size();
+  auto take = [&](std::size_t i) {
+    if (obstacle_[i] != 0 || static_[i] != 0) lethal.push_back(static_cast<int>(i));
+  };
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    std::uint64_t a, b;
+    std::memcpy(&a, obstacle_.data() + i, sizeof a);
+    std::memcpy(&b, static_.data() + i, sizeof b);
+    if ((a | b) == 0) continue;
+    for (std::size_t k = i; k < i + 8; ++k) take(k);
+  }
+  for (; i < n; ++i) take(i);
+  std::vector<int> next(static_cast<std::size_t>(nx_) + 1, 0);  // per column: its next slot in out
+  for (int j : lethal) ++next[static_cast<std::size_t>(j % nx_) + 1];
+  for (int x = 0; x < nx_; ++x) next[static_cast<std::size_t>(x) + 1] += next[static_cast<std::size_t>(x)];
+  std::vector<Vec2> out(lethal.size());
+  for (int j : lethal) out[static_cast<std::size_t>(next[static_cast<std::size_t>(j % nx_)]++)] = cell_center(j % nx_, j / nx_);
   return out;
 }
 

@@ -100,6 +100,29 @@ TEST_CASE("rolling_costmap static layer rolled with the window equals one built 
   }
 }
 
+TEST_CASE("rolling_costmap lethal cell centres come ix-major, rows ascending, as a scan of lethal()") {
+  // Random hits and a known map with a wall and scattered cells: the list must equal the
+  // (for ix, for iy) scan of lethal() with cell_center, element for element.
+  OccupancyGrid known;
+  known.origin = {-3.0, -3.0};
+  known.width = known.height = 120;
+  known.occupied.assign(120 * 120, 0);
+  std::srand(5);
+  for (int iy = 0; iy < 120; ++iy) known.occupied[static_cast<std::size_t>(iy) * 120 + 90] = 1;
+  for (auto& v : known.occupied) v = v != 0 || std::rand() % 60 == 0 ? 1 : 0;
+  RollingCostmap map({}, &known);
+  std::vector<Vec2> hits;
+  for (int k = 0; k < 300; ++k)
+    hits.emplace_back(-2.4 + 4.8 * (std::rand() % 1000) / 1000.0, -2.4 + 4.8 * (std::rand() % 1000) / 1000.0);
+  map.update({0.1, 0.2}, hits);
+  std::vector<Vec2> want;
+  for (int ix = 0; ix < map.size_x(); ++ix)
+    for (int iy = 0; iy < map.size_y(); ++iy)
+      if (map.lethal(ix, iy)) want.push_back(map.cell_center(ix, iy));
+  CHECK(want.size() > 300);
+  CHECK(map.lethal_cell_centers() == want);
+}
+
 TEST_CASE("costmap_to_polygons clusters a synthetic costmap into the expected polygons") {
   // Cell centres at 0.05 m: (a) a 5 x 5 block at [0, 0.2]^2 -> 25 points, one cluster
   // (< 30), hull = the 4 corners (0,0), (0.2,0), (0.2,0.2), (0,0.2), CCW;
