@@ -4,11 +4,14 @@
 /// order (the order fixes the floating-point sums, so it is part of the contract).
 /// Variables: dT_j at 4 j, pose i (1..n-2) x, y, theta at 4 i - 3 .. 4 i - 1; the fixed
 /// first and last poses have index -1.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
+#include "core/geometry.hpp"
 #include "planner/distance.hpp"
 #include "planner/params.hpp"
 #include "planner/teb_band.hpp"
@@ -46,6 +49,10 @@ struct TebRows {
   TebCost* split = nullptr;
   std::vector<double>* r_out = nullptr;
   std::vector<std::vector<double>>* j_out = nullptr;
+  /// A cost-only pass (nothing else set) may stop once cost >= cost_limit: a sum of squares
+  /// never decreases, so the full cost would not be below the limit either.
+  double cost_limit = std::numeric_limits<double>::infinity();
+  bool stopped() const { return hessian == nullptr && split == nullptr && r_out == nullptr && cost >= cost_limit; }
 
   /// Most Jacobian entries of one row (EdgeAcceleration: three poses and two dT).
   static constexpr int kMaxRowEntries = 11;
@@ -143,13 +150,21 @@ struct TebObstacleLink {
   double min_dist;  ///< [m] clearance asked for (min_obstacle_dist or the passage's)
 };
 
+/// [m] The clearance at and beyond which a link adds no row: max(min_dist + penalty_epsilon,
+/// inflation distance), as add_obstacle_edge tests them.
+double obstacle_row_reach(const TebParams& teb, const TebObstacleLink& link);
+
 /// A circle obstacle at a link's time: centre and radius (dynamic ones moved and grown).
 struct PredictedCircle {
   Vec2 center;
   double radius;
 };
 /// Dynamic: centre + velocity t, radius + min(growth t, max_growth); static: as it is.
-PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth, double max_growth);
+inline PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool dynamic, double growth,
+                                        double max_growth) {
+  if (!dynamic) return {c.center, c.radius};
+  return {c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth)};
+}
 
 /// EdgeInflatedObstacle / EdgeDynamicObstacle: min distance (+eps) with the weight times
 /// `multiplier`, inflation with the base weight.
@@ -163,9 +178,18 @@ void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, Te
 
 /// Number of obstacles in the flat index (circles, segments, polygons).
 int flat_obstacle_count(const ObstacleSet& o);
-/// Distance from p to flat obstacle idx at time t (dynamic circles moved by velocity t and
-/// grown by min(growth t, max_growth)).
-PointDistance flat_obstacle_distance(const ObstacleSet& o, int idx, const Vec2& p, double t, bool dynamic,
-                                     double growth = 0.0, double max_growth = 0.0);
-
+/// Distance from p to flat obstacle k as it stands (a circle not predicted), the gradient on
+/// demand: distance_to_circle, distance_to_segment or distance_to_polygon.
+inline ObstacleOffset static_obstacle_offset(const ObstacleSet& o, int k, const Vec2& p) {
+  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
+  if (k < nc) {
+    const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
+    return {offset_distance(p - c.center, c.radius), false};
+  }
+  if (k < nc + ns) {
+    const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
+    return {offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0), false};
+  }
+  return polygon_offset(p, o.polygons[static_cast<std::size_t>(k - nc - ns)].vertices);
+}
 }  // namespace sidestep::planner

@@ -16,8 +16,8 @@ namespace {
 constexpr int kBandwidth = kTebBandwidth;
 constexpr int kStride = kBandwidth + 1;
 constexpr double kLambdaTau = 1e-3;  // g2o uses 1e-5; 1e-3 halves the rejected first steps here
-/// [m] slack of the pruning bound in near_obstacles: far above the rounding of any
-/// distance computed here, far below any association distance.
+/// [m] slack of the pruning bounds (near_obstacles, link_margins): far above the rounding of
+/// any distance computed here, far below any association distance.
 constexpr double kPruneSlack = 1e-6;
 
 bool is_dynamic_circle(const ObstacleSet& o, int idx, bool include_dynamic) {
@@ -40,19 +40,49 @@ struct Box {
 
 Box box_of(const Vec2& p) { return Box{p, p}; }
 
-/// flat_obstacle_distance(o, k, p, 0, false), with the gradient of a circle or segment left
-/// zero when distance - radius >= cutoff (build_links drops those, by the same test).
-PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p, double radius, double cutoff) {
+constexpr int kChunkPoses = 8;  ///< poses per chunk of build_links' candidate lists
+
+/// False when flat obstacle k is provably beyond every association distance of build_links
+/// from the poses in box `poses` at times in [t_lo, t_hi].
+bool may_link(const TebParams& teb, double robot_radius, const ObstacleSet& o, int k, const Box& poses, double t_lo,
+              double t_hi) {
+  // build_links keeps a static obstacle only at clearance d < cutoff and a dynamic one at
+  // d < max(cutoff, dynamic inflation) + 1; d >= (distance between boxes) - radius - robot.
+  const double cutoff = teb.obstacle_association_cutoff_factor * teb.min_obstacle_dist;
   const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
-  if (k >= nc + ns) return flat_obstacle_distance(o, k, p, 0.0, false);
-  OffsetDistance od;
+  double bound;  // a lower bound of (centre distance - obstacle radius) over the poses
   if (k < nc) {
     const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
-    od = offset_distance(p - c.center, c.radius);
-  } else {
+    if (is_dynamic_circle(o, k, teb.include_dynamic_obstacles)) {
+      // Where it is predicted at t in [t_lo, t_hi] (rounding is monotone in t), grown by at most
+      // the maximum growth.
+      const double dynamic_reach = std::max(cutoff, teb.dynamic_obstacle_inflation_dist) + 1.0;
+      const double growth = std::max(0.0, teb.dynamic_obstacle_uncertainty_max);
+      Box swept = box_of(c.center + c.velocity * std::max(t_lo, 0.0));
+      swept.include(c.center + c.velocity * std::max(t_hi, 0.0));
+      bound = poses.gap(swept) - (c.radius + growth);
+      return !(bound - robot_radius >= dynamic_reach + kPruneSlack);
+    }
+    bound = poses.gap(box_of(c.center)) - c.radius;
+  } else if (k < nc + ns) {
     const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
-    od = offset_distance(p - closest_point_on_segment(p, s.first_point, s.last_point), 0.0);
+    Box b = box_of(s.first_point);
+    b.include(s.last_point);
+    bound = poses.gap(b);
+  } else {
+    const std::vector<Vec2>& v = o.polygons[static_cast<std::size_t>(k - nc - ns)].vertices;
+    if (v.empty()) return true;  // distance_to_polygon: +inf, build_links drops it itself
+    Box b = box_of(v.front());
+    for (const Vec2& q : v) b.include(q);
+    bound = poses.gap(b);
   }
+  return !(bound - robot_radius >= cutoff + kPruneSlack);
+}
+
+/// The static distance from p to flat obstacle k, with the gradient left zero when
+/// distance - radius >= cutoff (build_links drops those, by the same test).
+PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p, double radius, double cutoff) {
+  const ObstacleOffset od = static_obstacle_offset(o, k, p);
   const double d = od.distance();
   return {d, d - radius >= cutoff ? Vec2(Vec2::Zero()) : od.gradient()};
 }
@@ -62,47 +92,23 @@ PointDistance static_distance_within(const ObstacleSet& o, int k, const Vec2& p,
 void TebOptimizer::near_obstacles(const Band& band, const ObstacleSet& o) {
   near_.clear();
   const int n = static_cast<int>(band.size());
-  const int m = flat_obstacle_count(o);
   if (n < 3) return;
   // Box of the poses build_links looks at (1 .. n-2) and the band's last pose time.
   Box poses = box_of(band.poses[1].position());
   for (int i = 2; i + 1 < n; ++i) poses.include(band.poses[static_cast<std::size_t>(i)].position());
   const double t_max = band.total_time();
-  // build_links keeps a static obstacle only at clearance d < cutoff and a dynamic one at
-  // d < max(cutoff, dynamic inflation) + 1; d >= (distance between boxes) - radius - robot.
-  const double cutoff = teb_.obstacle_association_cutoff_factor * teb_.min_obstacle_dist;
-  const double dynamic_reach = std::max(cutoff, teb_.dynamic_obstacle_inflation_dist) + 1.0;
-  const double growth = std::max(0.0, teb_.dynamic_obstacle_uncertainty_max);
-  const int nc = static_cast<int>(o.circles.size()), ns = static_cast<int>(o.segments.size());
-  for (int k = 0; k < m; ++k) {
-    double bound;  // a lower bound of (centre distance - obstacle radius) over the band's poses
-    if (k < nc) {
-      const CircleObstacle& c = o.circles[static_cast<std::size_t>(k)];
-      if (is_dynamic_circle(o, k, teb_.include_dynamic_obstacles)) {
-        Box swept = box_of(c.center);
-        swept.include(c.center + c.velocity * std::max(t_max, 0.0));
-        bound = poses.gap(swept) - (c.radius + growth);
-        if (!(bound - robot_.radius >= dynamic_reach + kPruneSlack)) near_.push_back(k);
-        continue;
-      }
-      bound = poses.gap(box_of(c.center)) - c.radius;
-    } else if (k < nc + ns) {
-      const SegmentObstacle& s = o.segments[static_cast<std::size_t>(k - nc)];
-      Box b = box_of(s.first_point);
-      b.include(s.last_point);
-      bound = poses.gap(b);
-    } else {
-      const std::vector<Vec2>& v = o.polygons[static_cast<std::size_t>(k - nc - ns)].vertices;
-      if (v.empty()) {
-        near_.push_back(k);  // distance_to_polygon: +inf, build_links drops it itself
-        continue;
-      }
-      Box b = box_of(v.front());
-      for (const Vec2& q : v) b.include(q);
-      bound = poses.gap(b);
-    }
-    if (!(bound - robot_.radius >= cutoff + kPruneSlack)) near_.push_back(k);
-  }
+  const int m = flat_obstacle_count(o);
+  for (int k = 0; k < m; ++k)
+    if (may_link(teb_, robot_.radius, o, k, poses, 0.0, t_max)) near_.push_back(k);
+}
+
+void TebOptimizer::near_obstacles_of_chunk(const Band& band, const ObstacleSet& o, int first, int last) {
+  chunk_near_.clear();
+  Box poses = box_of(band.poses[static_cast<std::size_t>(first)].position());
+  for (int i = first + 1; i <= last; ++i) poses.include(band.poses[static_cast<std::size_t>(i)].position());
+  const double t_lo = times_[static_cast<std::size_t>(first)], t_hi = times_[static_cast<std::size_t>(last)];
+  for (const int k : near_)
+    if (may_link(teb_, robot_.radius, o, k, poses, t_lo, t_hi)) chunk_near_.push_back(k);
 }
 
 void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
@@ -119,6 +125,9 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
     const ObstacleSet& o = *problem.obstacles;
     near_obstacles(band, o);
     for (int i = 1; i + 1 < n; ++i) {
+      // The candidates of this pose's chunk of kChunkPoses: the others are provably beyond
+      // every association distance from its poses at their times.
+      if ((i - 1) % kChunkPoses == 0) near_obstacles_of_chunk(band, o, i, std::min(i + kChunkPoses - 1, n - 2));
       const BandPose& pose = band.poses[static_cast<std::size_t>(i)];
       const Vec2 p = pose.position();
       const Vec2 heading(std::cos(pose.theta), std::sin(pose.theta));
@@ -128,7 +137,7 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
       // passage this pose is in), for narrow_passage_min_dist.
       double near_left = left_d, near_right = left_d;
       const std::size_t first_static = links_.size();
-      for (const int k : near_) {
+      for (const int k : chunk_near_) {
         if (is_dynamic_circle(o, k, teb_.include_dynamic_obstacles)) {
           // EdgeDynamicObstacle: every pose against every dynamic obstacle at t_i
           // (skipped only when far beyond any penalty's reach).
@@ -182,6 +191,7 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
                                                      teb_.dynamic_obstacle_uncertainty_max)
                                   : PredictedCircle{});
   }
+  link_margins(band, problem);
   // Via-points: each to the closest pose at or after the previous one's (teb AddEdgesViaPoints).
   int from = 1;
   for (const Vec2& via : problem.via_points) {
@@ -197,23 +207,71 @@ void TebOptimizer::build_links(const Band& band, const TebProblem& problem) {
   }
 }
 
+void TebOptimizer::link_margins(const Band& band, const TebProblem& problem) {
+  // A circle's, segment's or convex polygon's distance is 1-Lipschitz in the pose: a pose that
+  // moved by m from where its link's clearance was d0 is at least d0 - m away, and adds no
+  // row while d0 - m >= obstacle_row_reach (kPruneSlack covers the rounding of d0, d and m).
+  // Other polygons are always evaluated (their "inside" test may jump).
+  link_margins_.clear();
+  link_poses_.clear();
+  any_margin_ = false;
+  if (!problem.obstacles || links_.empty()) return;
+  for (const BandPose& p : band.poses) link_poses_.push_back(p.position());
+  const ObstacleSet& o = *problem.obstacles;
+  const int first_polygon = static_cast<int>(o.circles.size() + o.segments.size());
+  polygon_lipschitz_.assign(o.polygons.size(), -1);  // -1: not checked yet
+  for (std::size_t k = 0; k < links_.size(); ++k) {
+    const TebObstacleLink& l = links_[k];
+    const Vec2& p = link_poses_[static_cast<std::size_t>(l.pose)];
+    double d0 = -std::numeric_limits<double>::infinity();
+    if (l.obstacle < static_cast<int>(o.circles.size())) {  // as add_circle_obstacle_edge computes it
+      d0 = offset_distance(p - link_circles_[k].center, link_circles_[k].radius).distance() - robot_.radius;
+    } else {  // as add_obstacle_edge computes it
+      signed char lipschitz = 1;
+      if (l.obstacle >= first_polygon) {
+        signed char& known = polygon_lipschitz_[static_cast<std::size_t>(l.obstacle - first_polygon)];
+        if (known < 0)
+          known = polygon_distance_is_lipschitz(o.polygons[static_cast<std::size_t>(l.obstacle - first_polygon)].vertices,
+                                                kPruneSlack)
+                      ? 1
+                      : 0;
+        lipschitz = known;
+      }
+      if (lipschitz) d0 = static_obstacle_offset(o, l.obstacle, p).distance() - robot_.radius;
+    }
+    link_margins_.push_back(d0 - obstacle_row_reach(teb_, l) - kPruneSlack);
+    any_margin_ = any_margin_ || link_margins_.back() >= 0.0;
+  }
+}
+
 void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double multiplier, TebRows& rows) const {
   TebEdgeContext& c = context_;
   c.set_params(teb_, robot_);
   c.prepare(band);
   const int n = c.n();
   for (int j = 0; j + 1 < n; ++j) {
+    if (rows.stopped()) return;
     add_time_optimal_edge(c, j, rows);
     add_velocity_edge(c, j, rows);
     add_kinematics_edge(c, j, rows);
   }
-  for (int j = 0; j + 2 < n; ++j) add_acceleration_edge(c, j, rows);
+  for (int j = 0; j + 2 < n; ++j) {
+    if (rows.stopped()) return;
+    add_acceleration_edge(c, j, rows);
+  }
   add_acceleration_end_edge(c, 0, problem.start_v, problem.start_omega, 1.0, rows);
   add_acceleration_end_edge(c, n - 2, 0.0, 0.0, -1.0, rows);
   if (problem.obstacles) {
     const int circles = static_cast<int>(problem.obstacles->circles.size());
+    const bool skips = any_margin_;
+    moves_.resize(static_cast<std::size_t>(n));
+    for (int i = 0; skips && i < n; ++i)
+      moves_[static_cast<std::size_t>(i)] =
+          (band.poses[static_cast<std::size_t>(i)].position() - link_poses_[static_cast<std::size_t>(i)]).norm();
     for (std::size_t k = 0; k < links_.size(); ++k) {
+      if (rows.stopped()) return;
       const TebObstacleLink& l = links_[k];
+      if (skips && moves_[static_cast<std::size_t>(l.pose)] <= link_margins_[k]) continue;  // provably no row
       if (l.obstacle < circles)
         add_circle_obstacle_edge(c, link_circles_[k], l, multiplier, rows);
       else
@@ -230,22 +288,16 @@ namespace {
 typedef double Pair __attribute__((vector_size(16)));
 
 /// Row i's elimination step: scales R(i, i+1 .. i+w) and updates the rows below, two
-/// entries at a time. W > 0: the width known at compile time; the same operations on every
-/// entry as the scalar loop.
-template <int W>
-inline void eliminate_row(double* a, int i, int w_runtime) {
-  const int w = W > 0 ? W : w_runtime;
+/// entries at a time; the same operations on every entry as the scalar loop.
+inline void eliminate_row(double* a, int i, int w) {
   double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
   const double d = row[0];
-#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) row[k] /= d;
-#pragma GCC unroll 10
   for (int k = 1; k <= w; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
     double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
     const double rk = row[k];
     const Pair rk2 = {rk, rk};
     int l = k;
-#pragma GCC unroll 10
     for (; l < w; l += 2) {
       Pair t, r;
       std::memcpy(&t, target + l, sizeof t);
@@ -257,16 +309,96 @@ inline void eliminate_row(double* a, int i, int w_runtime) {
   }
 }
 
-}  // namespace
+typedef long long PairMask __attribute__((vector_size(16)));
 
-bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
+/// eliminate_row for w = W >= 2 known at compile time, with row i's scaled entries held in
+/// registers as the pairs (2m, 2m+1) in which the rows above stored them (so no load spans
+/// two stores); the pairs (l, l+1) for odd l are shuffled from two of them. The same
+/// operations on every entry.
+template <int W>
+inline void eliminate_row_in_registers(double* a, int i) {
+  static_assert(W >= 2 && W <= kBandwidth);
+  constexpr int M = W / 2 + 1;  // P[m] = R(i, i+2m .. i+2m+1); P[0] holds R(i, i+1) in lane 1
+  double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
+  const double d = row[0];
+  const Pair d2 = {d, d};
+  Pair P[M];
+  P[0] = Pair{d, row[1] / d};
+  row[1] = P[0][1];
+#pragma GCC unroll 5
+  for (int m = 1; m < M; ++m) {
+    if (2 * m + 1 <= W) {
+      std::memcpy(&P[m], row + 2 * m, sizeof(Pair));
+      P[m] /= d2;
+      std::memcpy(row + 2 * m, &P[m], sizeof(Pair));
+    } else {  // W even: R(i, i+W) alone
+      P[m] = Pair{row[W] / d, 0.0};
+      row[W] = P[m][0];
+    }
+  }
+  auto entry = [&](int l) { return P[l / 2][l % 2]; };
+  auto pair_at = [&](int l) {  // (R(i, i+l), R(i, i+l+1)), l + 1 <= W
+    return (l % 2 == 0) ? P[l / 2] : __builtin_shuffle(P[l / 2], P[l / 2 + 1], PairMask{1, 2});
+  };
+#pragma GCC unroll 10
+  for (int k = 1; k <= W; ++k) {  // H(i+k, i+l) -= R(i, i+k) R(i, i+l), l >= k
+    double* target = a + static_cast<std::ptrdiff_t>(i + k) * kStride - k;
+    const double rk = entry(k);
+    const Pair rk2 = {rk, rk};
+    int l = k;
+#pragma GCC unroll 10
+    for (; l < W; l += 2) {
+      Pair t;
+      std::memcpy(&t, target + l, sizeof t);
+      t -= rk2 * pair_at(l);
+      std::memcpy(target + l, &t, sizeof t);
+    }
+    if (l == W) target[l] -= rk * entry(l);
+  }
+}
+
+/// y[i + k] -= R(i, i+k) y[i] for k = 1 .. w (element-wise, the same operations one at a
+/// time or two at a time); W > 0: w known at compile time. The pairs start at even indices,
+/// so each row reloads exactly the pairs the row before stored (store-to-load forwarding).
+template <int W>
+inline void forward_update(const double* row, double* y, int i, int w_runtime) {
+  const int w = W > 0 ? W : w_runtime;
+  const double yi = y[i];
+  const Pair yi2 = {yi, yi};
+  int k = 1;
+  if (((i + 1) & 1) != 0 && w >= 1) {
+    y[i + 1] -= row[1] * yi;
+    k = 2;
+  }
+#pragma GCC unroll 5
+  for (; k < w; k += 2) {
+    Pair t, r;
+    std::memcpy(&t, y + i + k, sizeof t);
+    std::memcpy(&r, row + k, sizeof r);
+    t -= r * yi2;
+    std::memcpy(y + i + k, &t, sizeof t);
+  }
+  if (k == w) y[i + k] -= row[k] * yi;
+}
+
+/// y[i] - sum of R(i, i+k) y[i+k] for k = 1 .. e >= 1, subtracted in that order, with
+/// y[i+1] = y_next from a register (it was stored just before); E > 0: e known at compile time.
+template <int E>
+inline double back_sum(const double* row, const double* y, int i, double y_next, int e_runtime) {
+  const int e = E > 0 ? E : e_runtime;
+  double sum = y[i] - row[1] * y_next;
+#pragma GCC unroll 10
+  for (int k = 2; k <= e; ++k) sum -= row[k] * y[i + k];
+  return sum;
+}
+
+/// H = R^T R in place and R^T y = rhs in place of y; row_ends[i]: row i's last nonzero entry.
+bool factor_and_forward(double* a, int n, double* y, unsigned char* row_ends) {
   // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
   // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
   // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
   // R^T y = rhs runs in the same loop, row i as soon as it is final: y[j] still gets its
   // updates in the order of i and its division last, and the two dependency chains overlap.
-  double* a = H.data();
-  double* y = x.data();
   for (int i = 0; i < n; ++i) {
     double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     if (!(row[0] > 0.0)) return false;
@@ -274,35 +406,69 @@ bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x
     const int w = std::min(kBandwidth, n - 1 - i);
     int e = w;
     while (e > 0 && row[e] == 0.0) --e;
+    row_ends[i] = static_cast<unsigned char>(e);
     switch (e) {
-      case kBandwidth: eliminate_row<kBandwidth>(a, i, e); break;
-      case kBandwidth - 1: eliminate_row<kBandwidth - 1>(a, i, e); break;
-      case kBandwidth - 2: eliminate_row<kBandwidth - 2>(a, i, e); break;
-      case kBandwidth - 3: eliminate_row<kBandwidth - 3>(a, i, e); break;
-      default: eliminate_row<0>(a, i, e);
+      case kBandwidth: eliminate_row_in_registers<kBandwidth>(a, i); break;
+      case kBandwidth - 1: eliminate_row_in_registers<kBandwidth - 1>(a, i); break;
+      case kBandwidth - 2: eliminate_row_in_registers<kBandwidth - 2>(a, i); break;
+      case kBandwidth - 3: eliminate_row_in_registers<kBandwidth - 3>(a, i); break;
+      default: eliminate_row(a, i, e);
     }
     y[i] /= row[0];
-    for (int k = 1; k <= w; ++k) y[i + k] -= row[k] * y[i];
+    if (w == kBandwidth)
+      forward_update<kBandwidth>(row, y, i, w);
+    else
+      forward_update<0>(row, y, i, w);
   }
-  // R x = y. A product with a zero entry of R is +-0 while every y is finite, and
-  // subtracting +-0 leaves a nonzero sum as it is: those terms are applied only to a zero
-  // sum (whose sign they may flip) or after a non-finite y, so x keeps every bit of the
-  // full loop.
+  return true;
+}
+
+/// R x = y in place of y.
+void back_substitute(const double* a, int n, double* y, const unsigned char* row_ends) {
+  // A product with a zero entry of R is +-0 while every y is finite, and subtracting +-0
+  // leaves a nonzero sum as it is: those terms are applied only to a zero sum (whose sign
+  // they may flip) or after a non-finite y, so x keeps every bit of the full loop. Row i's
+  // entries after row_ends[i] were zeros before its scaling, which left them as they were:
+  // the search for its last nonzero entry starts there.
   bool finite = std::all_of(y, y + n, [](double v) { return std::isfinite(v); });
+  double y_next = 0.0;  // y[i + 1], the row before's result
   for (int i = n - 1; i >= 0; --i) {
     const double* row = a + static_cast<std::ptrdiff_t>(i) * kStride;
     const int w = std::min(kBandwidth, n - 1 - i);
     int e = w;
-    if (finite)
+    if (finite) {
+      e = row_ends[i];
       while (e > 0 && row[e] == 0.0) --e;
+    }
     double sum = y[i];
-    for (int k = 1; k <= e; ++k) sum -= row[k] * y[i + k];
+    switch (e) {
+      case 0: break;
+      case kBandwidth: sum = back_sum<kBandwidth>(row, y, i, y_next, e); break;
+      case kBandwidth - 1: sum = back_sum<kBandwidth - 1>(row, y, i, y_next, e); break;
+      case kBandwidth - 2: sum = back_sum<kBandwidth - 2>(row, y, i, y_next, e); break;
+      case kBandwidth - 3: sum = back_sum<kBandwidth - 3>(row, y, i, y_next, e); break;
+      default: sum = back_sum<0>(row, y, i, y_next, e);
+    }
     if (sum == 0.0)
       for (int k = e + 1; k <= w; ++k) sum -= row[k] * y[i + k];
-    y[i] = sum / row[0];
-    finite = finite && std::isfinite(y[i]);
+    y_next = sum / row[0];
+    y[i] = y_next;
+    finite = finite && std::isfinite(y_next);
   }
+}
+
+}  // namespace
+
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends) {
+  row_ends.resize(static_cast<std::size_t>(std::max(n, 0)));
+  if (!factor_and_forward(H.data(), n, x.data(), row_ends.data())) return false;
+  back_substitute(H.data(), n, x.data(), row_ends.data());
   return true;
+}
+
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x) {
+  std::vector<unsigned char> row_ends;
+  return banded_cholesky_solve(H, n, x, row_ends);
 }
 
 namespace {
@@ -359,7 +525,7 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
         step.assign(gradient_.begin(), gradient_.end());
         for (double& s : step) s = -s;
         ++stats.solves;
-        if (!banded_cholesky_solve(H, n_vars, step)) {
+        if (!banded_cholesky_solve(H, n_vars, step, row_ends_)) {
           lambda *= nu;
           nu *= 2.0;
           continue;
@@ -368,6 +534,7 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
         apply_step(trial, step);
         TebRows ev;
         ev.n_vars = n_vars;
+        ev.cost_limit = cost;  // a trial costing as much is rejected: its full cost is not needed
         add_terms(trial, problem, multiplier, ev);
         new_cost = ev.cost;
         double predicted = 0.0;  // step . (lambda step - g)

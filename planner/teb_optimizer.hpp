@@ -53,25 +53,41 @@ class TebOptimizer {
   /// Indices of the obstacles that can take part in build_links for this band: the others
   /// are provably beyond every association distance from every pose (exact pruning).
   void near_obstacles(const Band& band, const ObstacleSet& o);
-  /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp.
+  /// chunk_near_: the near_ obstacles that can take part for poses first .. last (exact pruning).
+  void near_obstacles_of_chunk(const Band& band, const ObstacleSet& o, int first, int last);
+  /// link_poses_ and link_margins_ for the links just built on `band`.
+  void link_margins(const Band& band, const TebProblem& problem);
+  /// Adds every edge's rows to `rows`, in the fixed order of teb_edges.hpp; a cost-only pass
+  /// returns early once rows.stopped().
   void add_terms(const Band& band, const TebProblem& problem, double multiplier, TebRows& rows) const;
 
   TebParams teb_;
   RobotLimits robot_;
   std::vector<TebObstacleLink> links_;
   std::vector<PredictedCircle> link_circles_;  ///< per link: its circle at the link's time (circle links only)
+  /// Per link: how far its pose may move from where it was at the association before the
+  /// link can add a row (-inf: always evaluated); see link_margins.
+  std::vector<double> link_margins_;
+  std::vector<Vec2> link_poses_;        ///< the band's pose positions at the association
+  bool any_margin_ = false;             ///< some link can be skipped (a margin >= 0)
+  std::vector<signed char> polygon_lipschitz_;  ///< scratch of link_margins, per polygon
+  mutable std::vector<double> moves_;   ///< scratch of add_terms: each pose's move since then
   std::vector<ViaLink> vias_;
   std::vector<int> near_;        ///< scratch of build_links: flat obstacle indices, ascending
+  std::vector<int> chunk_near_;  ///< scratch of build_links: near_ for the current chunk of poses
   std::vector<double> times_;    ///< scratch of build_links: pose times
   std::vector<double> hessian_;  ///< band storage, N x (kTebBandwidth + 1)
   std::vector<double> gradient_;
   mutable TebEdgeContext context_;  ///< per-call scratch (no allocation per call)
   std::vector<double> damped_;   ///< scratch: hessian_ + lambda I, factorised in place
+  std::vector<unsigned char> row_ends_;  ///< scratch of banded_cholesky_solve
 };
 
 /// In-place banded Cholesky H = R^T R of the n x n matrix in upper band storage (row i holds
 /// H(i, i .. i + kTebBandwidth)), then solves H x = rhs in place of x. False when H is not
 /// positive definite.
 bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x);
+/// The same with the caller's scratch for each row's last nonzero entry (no allocation).
+bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends);
 
 }  // namespace sidestep::planner
