@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates the README's tables from results/ (never edit them by hand):
 #   headline  results/summary.csv (sidestep reproduce --extended: both stacks on every study)
-#   speed     results/benchmarks.txt (build/sidestep_bench medians), goals listed below
+#   speed     results/benchmarks.txt (build/sidestep_bench medians and counters), reproduce_time.txt,
+#             memory_soak.txt; goals listed below
 #   suite     results/summary.csv (sidestep reproduce --extended): the generalization suite, in
 #             docs/robustness.md
 # Each table sits between "<!-- generated:NAME -->" and "<!-- /generated:NAME -->".
@@ -23,8 +24,15 @@ benchmarks=(
   "BM_TrackerScan|12|tracker, one 751-beam scan, 10 obstacles"
   "BM_TebCycle|600|TEB cycle, 10 obstacles (3 dynamic), alternatives"
   "BM_BaselineCycle||costmap, converter and TEB cycle"
+  "BM_TrackerCrowd/100/751/0|60|tracker, one scan with 100 movers in view"
+  "BM_TebCycleCrowd100|1000|TEB cycle, 100 obstacles (30 dynamic)"
   "BM_LidarScan/20|150|lidar scan, 20 walking people"
   "BM_Trial/zshape6_30s||a 30 s trial of proposed, no rendering"
+)
+# benchmark|counter|goal (at least)|what: closed-loop rates from benchmarks.txt's counters.
+rates=(
+  "BM_Hall/proposed/100|cpu_real_time_factor|100|\`proposed\`, 30 m x 24 m hall, 100 walkers: sim time / CPU time"
+  "BM_Hall/baseline/100|cpu_real_time_factor|100|\`baseline\`, the same hall"
 )
 
 # The generalization suite (issue 12), in the order of reproduce --extended.
@@ -126,6 +134,24 @@ speed_table() {
         exit
       }' results/benchmarks.txt
   done
+  local counter
+  for row in "${rates[@]}"; do
+    IFS='|' read -r name counter goal what <<<"$row"
+    awk -v n="$name" -v c="$counter" -v goal="$goal" -v what="$what" '
+      {
+        base = $1; sub(/_median$/, "", base); gsub(/\/(repeats|iterations):[0-9]+|\/real_time/, "", base)
+        if ($1 !~ /_median$/ || base != n) next
+        for (i = 2; i <= NF; i++) if (index($i, c "=") == 1) v = substr($i, length(c) + 2) + 0
+        verdict = v >= goal + 0 ? sprintf(">= %sx: met", goal) : sprintf(">= %sx: not met", goal)
+        printf "| %s | %s | %.0fx real time per core | %s |\n", n, what, v, verdict
+        exit
+      }' results/benchmarks.txt
+  done
+  # results/reproduce_time.txt (scripts/time-reproduce.sh): "wall: 1 min 27 s", then "time: 87.03 s wall, ..."
+  awk '/^time: / { s = $2 + 0; printf "| sidestep reproduce | the paper'"'"'s 3,800 trials, --jobs 2 ([results/reproduce_time.txt](results/reproduce_time.txt)) | %d min %d s | <= 2 min: %s |\n", s / 60, s % 60, s <= 120 ? "met" : "not met" }' results/reproduce_time.txt
+  # results/memory_soak.txt (scripts/memory-soak.sh): "change 500 -> 10000: +1.0 %, peak +2.0 % (goal: within 5 %)"
+  awk '/^change / { c = $5; p = $8; gsub(/[+,%]/, "", c); gsub(/[+,%]/, "", p); ok = (c + 0 <= 5 && c + 0 >= -5 && p + 0 <= 5 && p + 0 >= -5) ? "met" : "not met"
+                    printf "| memory soak | resident memory, trial 500 to 10,000 ([results/memory_soak.txt](results/memory_soak.txt)) | %s %%, peak %s %% | within 5 %%: %s |\n", $5, $8, ok }' results/memory_soak.txt
 }
 
 # splice NAME: replace the lines between the NAME markers of $readme by the table.
