@@ -11,7 +11,7 @@
 #                                                     stacks (feasibility check, command look-ahead)
 #   results/tracking_moving1.txt                      sidestep track on the annotated real sequence
 #                                                     (experiments' tracker, both circles; the paper's)
-#   results/benchmarks.txt                            build/sidestep_bench (medians of 5)
+#   results/benchmarks.txt                            scripts/benchmarks.sh (medians of 5)
 #   README.md tables                                  scripts/readme-tables.sh (from the files above)
 #   results/frame_headon.png                          one rendered frame of a head-on trial
 #   docs/parameters.md                                sidestep params (every parameter)
@@ -52,10 +52,6 @@ rm -rf /tmp/sidestep-frames
 $B run scenarios/headon.yaml --method proposed --seed 1 --frames /tmp/sidestep-frames --every 10 --size 800x600 > /dev/null
 cp /tmp/sidestep-frames/frame_000060.png results/frame_headon.png
 
-{
-  echo "\$ build/sidestep_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true"
-  echo "# $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs), $(date -u +%Y-%m-%d), git $(git rev-parse --short HEAD)"
-  build/sidestep_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 | grep -E "_median|^Benchmark|^-"
-} > results/benchmarks.txt
+bash scripts/benchmarks.sh build results/benchmarks.txt > /dev/null
 bash scripts/readme-tables.sh
 echo "regenerate-results: done"
