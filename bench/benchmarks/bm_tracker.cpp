@@ -125,9 +125,9 @@ StageInputs& inputs() {
 /// the paper as printed (TrackerParams{}).
 void tracker_scan(benchmark::State& state, const tracker::TrackerParams& params, std::vector<Scan> scans) {
   tracker::Tracker trk(params);
-  double stamp = 0.0;
   std::size_t k = 0;
   for (int i = 0; i < 3; ++i, ++k) trk.process(scans[k]);  // fill the median history
+  double stamp = scans[k - 1].stamp;  // the timed scans follow the warm-up's last
   std::size_t circles = 0, tracks = 0;
   for (auto _ : state) {
     Scan& s = scans[k % scans.size()];
