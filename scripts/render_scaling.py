@@ -79,19 +79,20 @@ def main():
     lines = ["# Scaling with the crowd", "",
              "Made by `scripts/scaling.sh` (Google Benchmark JSON in results/scaling.json, rendered by",
              "scripts/render_scaling.py into results/scaling.svg). A 30 m x 24 m hall",
-             "(bench/benchmarks/hall.yaml), N walkers on looping routes, the robot crossing it for 30 s.",
+             "(bench/benchmarks/hall.yaml), N walkers on looping routes, the robot crossing it for up to 30 s",
+             "(a trial ends at a collision: the walkers do not avoid the robot; sim s is how long it ran).",
              f"Machine: {ctx.get('num_cpus', '?')} CPUs, {ctx.get('date', '')}; load: {load.strip()}", "",
              "| walkers | physics us/tick | lidar us/tick | proposed perception us | proposed planning us | "
-             "proposed real-time factor / core | baseline perception us | baseline planning us | "
-             "baseline real-time factor / core |",
-             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+             "proposed real-time factor / core | proposed sim s | baseline perception us | baseline planning us | "
+             "baseline real-time factor / core | baseline sim s |",
+             "|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
     for n in ns:
         lines.append(f"| {n} | {sim[n]['physics_us']:.0f} | {sim[n]['lidar_us']:.0f} | "
                      f"{prop[n]['perception_us']:.0f} | {prop[n]['planning_us']:.0f} | "
-                     f"{prop[n]['cpu_real_time_factor']:.0f}x | {base[n]['perception_us']:.0f} | "
-                     f"{base[n]['planning_us']:.0f} | {base[n]['cpu_real_time_factor']:.0f}x |")
+                     f"{prop[n]['cpu_real_time_factor']:.0f}x | {prop[n]['sim_s']:.1f} | {base[n]['perception_us']:.0f} | "
+                     f"{base[n]['planning_us']:.0f} | {base[n]['cpu_real_time_factor']:.0f}x | {base[n]['sim_s']:.1f} |")
     lines += ["", "Perception and planning: the trial's median wall time per tick (inflated by the load); physics and lidar:",
-              "BM_HallSim's mean thread CPU time per tick; real-time factor: 30 s over the trial's process CPU time.", "",
+              "BM_HallSim's mean thread CPU time per tick; real-time factor: the trial's sim time over its process CPU time (the known-map cache shared, as in an experiment).", "",
               "## Tracker complexity (Google Benchmark fits, CPU time)", "",
               "| case | N | median CPU us per scan |", "|---|---:|---:|"]
     for prefix, what in (("BM_TrackerCrowd/", "obstacles (movers + 4 walls)"), ("BM_TrackerBeams/", "beams")):
