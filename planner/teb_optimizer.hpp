@@ -9,6 +9,7 @@
 /// multiplied by weight_adapt_factor after each outer loop.
 #include <vector>
 
+#include "planner/banded_cholesky.hpp"
 #include "planner/params.hpp"
 #include "planner/teb_band.hpp"
 #include "planner/teb_edges.hpp"
@@ -82,12 +83,5 @@ class TebOptimizer {
   std::vector<double> damped_;   ///< scratch: hessian_ + lambda I, factorised in place
   std::vector<unsigned char> row_ends_;  ///< scratch of banded_cholesky_solve
 };
-
-/// In-place banded Cholesky H = R^T R of the n x n matrix in upper band storage (row i holds
-/// H(i, i .. i + kTebBandwidth)), then solves H x = rhs in place of x. False when H is not
-/// positive definite.
-bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x);
-/// The same with the caller's scratch for each row's last nonzero entry (no allocation).
-bool banded_cholesky_solve(std::vector<double>& H, int n, std::vector<double>& x, std::vector<unsigned char>& row_ends);
 
 }  // namespace sidestep::planner
