@@ -130,7 +130,7 @@ inline double back_sum(const double* row, const double* y, int i, double y_next,
 bool factor_and_forward(double* a, int n, double* y, unsigned char* row_ends) {
   // Right-looking so every inner loop runs over contiguous memory. Row i is eliminated only
   // up to its last nonzero entry e: the skipped steps would divide zeros and subtract zero
-  // products, which leaves every entry as it is (the TEB's rows end at 7 .. 9 of the 10).
+  // products, which leaves every entry as it is (the TEB's rows end at 3 .. 9 of the 10).
   // R^T y = rhs runs in the same loop, row i as soon as it is final: y[j] still gets its
   // updates in the order of i and its division last, and the two dependency chains overlap.
   // The pivot chain (sqrt, division, the update of the next pivot) is the critical path: the
@@ -150,6 +150,11 @@ bool factor_and_forward(double* a, int n, double* y, unsigned char* row_ends) {
       case kBandwidth - 1: pivot = eliminate_row_in_registers<kBandwidth - 1>(a, i, d); break;
       case kBandwidth - 2: pivot = eliminate_row_in_registers<kBandwidth - 2>(a, i, d); break;
       case kBandwidth - 3: pivot = eliminate_row_in_registers<kBandwidth - 3>(a, i, d); break;
+      case kBandwidth - 4: pivot = eliminate_row_in_registers<kBandwidth - 4>(a, i, d); break;
+      case kBandwidth - 5: pivot = eliminate_row_in_registers<kBandwidth - 5>(a, i, d); break;
+      case kBandwidth - 6: pivot = eliminate_row_in_registers<kBandwidth - 6>(a, i, d); break;
+      case kBandwidth - 7: pivot = eliminate_row_in_registers<kBandwidth - 7>(a, i, d); break;
+      case kBandwidth - 8: pivot = eliminate_row_in_registers<kBandwidth - 8>(a, i, d); break;
       case 0: pivot = w > 0 ? row[kStride] : 0.0; break;  // row i + 1 untouched
       default: pivot = eliminate_row(a, i, d, e);
     }
@@ -186,6 +191,9 @@ void back_substitute(const double* a, int n, double* y, const unsigned char* row
       case kBandwidth - 1: sum = back_sum<kBandwidth - 1>(row, y, i, y_next, e); break;
       case kBandwidth - 2: sum = back_sum<kBandwidth - 2>(row, y, i, y_next, e); break;
       case kBandwidth - 3: sum = back_sum<kBandwidth - 3>(row, y, i, y_next, e); break;
+      case kBandwidth - 4: sum = back_sum<kBandwidth - 4>(row, y, i, y_next, e); break;
+      case kBandwidth - 5: sum = back_sum<kBandwidth - 5>(row, y, i, y_next, e); break;
+      case kBandwidth - 6: sum = back_sum<kBandwidth - 6>(row, y, i, y_next, e); break;
       default: sum = back_sum<0>(row, y, i, y_next, e);
     }
     if (sum == 0.0)

@@ -118,27 +118,30 @@ Eigen::MatrixXd random_banded_system(std::mt19937_64& rng) {
 }
 
 /// J^T J + d I shaped as the TEB's normal equations for 3 .. 60 poses (variables dT0, p1, dT1,
-/// p2, ...): acceleration rows over three poses, kinematics rows over two, time rows, each
-/// present with probability 3/4, so rows end at 7, 9, 8, 8 of 10 with zero tails (or earlier).
+/// p2, ...): time rows, kinematics rows over two poses (each present with probability 3/4) and
+/// acceleration rows over three (probability 1/4, as few penalties are active), so rows end
+/// anywhere in 0 .. 9 of 10 with zero tails, mostly at 3 .. 6 as the TEB's do.
 Eigen::MatrixXd random_teb_system(std::mt19937_64& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const int poses = 3 + static_cast<int>(rng() % 58), n = 4 * poses - 7;
   auto pose_var = [&](int i, int c) { return (i <= 0 || i >= poses - 1) ? -1 : 4 * i - 3 + c; };
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
-  auto add_row = [&](std::initializer_list<int> vars) {
-    if (rng() % 4 == 0) return;
+  auto add_row = [&](std::initializer_list<int> vars, bool likely) {
+    if ((rng() % 4 == 0) == likely) return;
     Eigen::VectorXd j = Eigen::VectorXd::Zero(n);
     for (const int v : vars)
       if (v >= 0) j(v) = u(rng);
     A += j * j.transpose();
   };
   for (int p = 0; p + 1 < poses; ++p) {
-    add_row({4 * p});
-    add_row({pose_var(p, 0), pose_var(p, 1), pose_var(p, 2), pose_var(p + 1, 0), pose_var(p + 1, 1), pose_var(p + 1, 2)});
+    add_row({4 * p}, true);
+    add_row({pose_var(p, 0), pose_var(p, 1), pose_var(p, 2), pose_var(p + 1, 0), pose_var(p + 1, 1), pose_var(p + 1, 2)},
+            true);
     if (p + 2 < poses) {
       add_row({pose_var(p, 0), pose_var(p, 1), 4 * p, pose_var(p + 1, 0), pose_var(p + 1, 1), 4 * p + 4,
-               pose_var(p + 2, 0), pose_var(p + 2, 1)});
-      add_row({pose_var(p, 2), 4 * p, pose_var(p + 1, 2), 4 * p + 4, pose_var(p + 2, 2)});
+               pose_var(p + 2, 0), pose_var(p + 2, 1)},
+              false);
+      add_row({pose_var(p, 2), 4 * p, pose_var(p + 1, 2), 4 * p + 4, pose_var(p + 2, 2)}, false);
     }
   }
   return A + std::ldexp(1.0, -static_cast<int>(rng() % 30)) * Eigen::MatrixXd::Identity(n, n);
@@ -173,7 +176,7 @@ int solve_like_the_plain_loops(MakeSystem make_system, int trials) {
 }  // namespace
 
 TEST_CASE("banded_cholesky_solve gives the bits of the plain loops for every row length") {
-  // The solver skips the zero tail of each row, unrolls rows ending at 7 .. 10, works on
+  // The solver skips the zero tail of each row, unrolls rows ending at 2 .. 10, works on
   // pairs and passes each pivot in a register; none of that may change a bit. (The plain
   // loops subtract products with zero entries of R; starting from +0 those leave H as it is,
   // and the solver applies them in R x = y where a sign could change.) d >= 2^-29 keeps
@@ -182,6 +185,6 @@ TEST_CASE("banded_cholesky_solve gives the bits of the plain loops for every row
 }
 
 TEST_CASE("banded_cholesky_solve gives the bits of the plain loops on systems shaped as the TEB's") {
-  // Rows ending at 7, 9, 8, 8 (the unrolled lengths) with zero tails, bands of 3 .. 60 poses.
+  // Rows ending anywhere in 0 .. 9 with zero tails, bands of 3 .. 60 poses.
   CHECK(solve_like_the_plain_loops(random_teb_system, 300) > 285);
 }
