@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <tuple>
 
 namespace sidestep::planner {
 
@@ -166,18 +165,21 @@ GlobalPlanResult GlobalPlanner::astar(const Vec2& start, const Vec2& goal, const
     const double dx = std::abs(ix - gx), dy = std::abs(iy - gy);
     return res * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
-  using Entry = std::tuple<double, double, int>;  // f, h (tie-break), idx: a total order
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
+  AStarHeap& open = open_;
+  open.clear();
   stamp_[s_idx] = generation_;
   closed_[s_idx] = 0;
   g_[s_idx] = 0.0;
   parent_[s_idx] = -1;
-  open.emplace(heuristic(sx, sy), heuristic(sx, sy), s_idx);
+  open.push({heuristic(sx, sy), heuristic(sx, sy), s_idx});
   bool found = false;
   while (!open.empty()) {
-    const auto [f, h, idx] = open.top();
-    open.pop();
-    if (closed_[idx]) continue;
+    const int idx = open.top().idx;
+    if (closed_[idx]) {
+      open.pop();
+      continue;
+    }
+    bool top_gone = false;  // open.push_successor: the first successor takes the top's place
     closed_[idx] = 1;
     ++out.expanded;
     if (idx == g_idx) {
@@ -200,8 +202,9 @@ GlobalPlanResult GlobalPlanner::astar(const Vec2& start, const Vec2& goal, const
       parent_[j] = idx;
       const double hj = heuristic(jx, jy);
       if (!std::isfinite(hj)) continue;  // no way to the goal from there even without sensed cells
-      open.emplace(g_new + hj, hj, j);
+      open.push_successor({g_new + hj, hj, j}, top_gone);
     }
+    if (!top_gone) open.pop();
   }
   if (!found) {
     out.status = GlobalPlanStatus::no_path;

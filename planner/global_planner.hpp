@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "planner/min_heap.hpp"
 #include "planner/params.hpp"
 #include "planner/types.hpp"
 
@@ -110,6 +111,17 @@ class GlobalPlanner {
   std::vector<unsigned> stamp_;  ///< A* generation per cell, avoids clearing g_ each call
   std::vector<unsigned char> closed_;
   unsigned generation_ = 0;
+  struct AStarEntry {
+    double f, h;  ///< g + h, and h to break ties
+    int idx;
+  };
+  struct AStarLess {  // (f, h, idx): a total order, so the pops do not depend on the heap
+    bool operator()(const AStarEntry& a, const AStarEntry& b) const {
+      return a.f < b.f || (a.f == b.f && (a.h < b.h || (a.h == b.h && a.idx < b.idx)));
+    }
+  };
+  using AStarHeap = MinHeap<AStarEntry, AStarLess>;
+  AStarHeap open_;  ///< A*'s open list, storage kept between calls
   std::shared_ptr<const GoalField> field_;  ///< the cached cost-to-go field, never null
 };
 

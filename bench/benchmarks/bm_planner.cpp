@@ -261,6 +261,47 @@ void global_plan_case(benchmark::State& state, bool field) {
   state.counters["path_m"] = length;
 }
 
+/// The hall's 1 Hz replan (bench/trial/global_path.cpp): A* over the known map plus sensed
+/// cells, guided by the known map's goal field. 30 m x 24 m at 0.05 m, no inner walls, 100
+/// sensed discs of 0.25 m radius (walkers) at seeded positions; the start moves every call.
+void global_plan_guided_case(benchmark::State& state) {
+  OccupancyGrid g;
+  g.resolution = 0.05;
+  g.width = 600;
+  g.height = 480;
+  g.occupied.assign(static_cast<std::size_t>(g.width) * g.height, 0);
+  GlobalPlanner known(g);
+  const Vec2 goal(29.0, 12.0);
+  known.plan_with_goal_field({1.5, 12.0}, goal);  // the goal field, untimed
+  GlobalPlanner sensed(g);
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> ux(1.0, 29.0), uy(1.0, 23.0);
+  std::vector<int> cells;
+  for (int k = 0; k < 100; ++k) {
+    const Vec2 c(ux(rng), uy(rng));
+    if ((c - Vec2(1.5, 12.0)).norm() < 1.0 || (c - goal).norm() < 1.0) continue;
+    for (int dy = -5; dy <= 5; ++dy)
+      for (int dx = -5; dx <= 5; ++dx)
+        if (dx * dx + dy * dy <= 25) {
+          const int ix = static_cast<int>(c.x() / 0.05) + dx, iy = static_cast<int>(c.y() / 0.05) + dy;
+          if (ix >= 0 && iy >= 0 && ix < g.width && iy < g.height) cells.push_back(iy * g.width + ix);
+        }
+  }
+  sensed.set_sensed_cells(cells);
+  double length = 0.0;
+  long expanded = 0;
+  int k = 0;
+  for (auto _ : state) {
+    const Vec2 start(1.5 + 0.01 * (k++ % 100), 12.0);
+    const GlobalPlanResult r = sensed.plan_guided(start, goal, known.goal_field());
+    benchmark::DoNotOptimize(r.length);
+    length = r.length;
+    expanded = r.expanded;
+  }
+  state.counters["path_m"] = length;
+  state.counters["expanded"] = static_cast<double>(expanded);
+}
+
 const bool kRegistered = [] {
   for (const Case& c : kCases)
     benchmark::RegisterBenchmark(c.name, [c](benchmark::State& s) { run_case(s, c); })
@@ -269,6 +310,7 @@ const bool kRegistered = [] {
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_GlobalPlanGoalField30m", [](benchmark::State& s) { global_plan_case(s, true); })
       ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_GlobalPlanGuidedHall", global_plan_guided_case)->Unit(benchmark::kMillisecond);
   return true;
 }();
 
