@@ -202,8 +202,20 @@ std::vector<TebPlanner::HomotopyPoint> TebPlanner::homotopy_points(const std::ve
   const std::vector<double> s = arc_lengths(path);
   struct Ranked { double s; HomotopyPoint hp; };
   std::vector<Ranked> ranked;
+  // Obstacles whose possible points all lie farther from the path's box than the distance
+  // cut-off (with a margin far above rounding) would fail the cut-off below: skipped unprojected.
+  Vec2 path_lo = path.empty() ? Vec2::Zero() : path.front(), path_hi = path_lo;
+  for (const Vec2& p : path) {
+    path_lo = path_lo.cwiseMin(p);
+    path_hi = path_hi.cwiseMax(p);
+  }
+  auto beyond_cutoff = [&](const Vec2& lo, const Vec2& hi, double radius) {
+    const Vec2 gap = (path_lo - hi).cwiseMax(lo - path_hi).cwiseMax(0.0);
+    return gap.norm() > radius + teb.homotopy_obstacle_max_path_dist + 1e-6;
+  };
   auto consider = [&](const Vec2& point, double radius) {
     if (radius > kMaxHomotopyObstacleExtent) return;
+    if (beyond_cutoff(point, point, radius)) return;
     double sp, lat, dist;
     project(path, s, point, sp, lat, dist);
     if (dist - radius > teb.homotopy_obstacle_max_path_dist) return;
@@ -216,11 +228,15 @@ std::vector<TebPlanner::HomotopyPoint> TebPlanner::homotopy_points(const std::ve
   std::vector<Sample> drive;
   for (const CircleObstacle& c : obstacles.circles) {
     Vec2 at = c.center;
+    if (c.radius > kMaxHomotopyObstacleExtent) continue;  // consider() would drop it
     if (c.dynamic && teb.include_dynamic_obstacles && c.velocity.squaredNorm() > 0.0) {
       if (drive.empty()) {
         const double horizon = total / params_.robot.max_v + 1.0;
         for (double t = 0.0; t <= horizon; t += 0.1) drive.push_back({t, point_at(path, s, params_.robot.max_v * t)});
       }
+      // Its predictions c + v t for t in [0, horizon] lie in the box of those two points.
+      const Vec2 last = c.center + c.velocity * drive.back().t;
+      if (beyond_cutoff(c.center.cwiseMin(last), c.center.cwiseMax(last), c.radius)) continue;
       // Where the robot comes closest to the moving obstacle.
       double best = std::numeric_limits<double>::infinity();
       for (const Sample& sample : drive) {

@@ -431,3 +431,26 @@ TEST_CASE("teb_optimizer dynamic_obstacle_uncertainty_growth widens a predicted 
   obs.circles[0].dynamic = false;
   CHECK(b.evaluate_cost(band, problem).obstacle == Approx(0.0).margin(1e-12));
 }
+
+TEST_CASE("teb_planner seeds classes only around obstacles within homotopy_obstacle_max_path_dist, movers by their predictions") {
+  // One cold cycle on the straight path (0,0) -> (3,0); a circle r = 0.2 beside its middle.
+  // homotopy_obstacle_max_path_dist = 1.5: at y = 0.2 + 1.5 - 0.01 the circle is 1.49 m from
+  // the path and seeds bands passing it (more than one candidate), at y = 0.2 + 1.5 + 0.01 it
+  // is 1.51 m away and seeds none (one candidate). A mover that starts 5 m to the side and
+  // walks across the path at 1 m/s comes within the cut-off during the robot's drive (about
+  // 3 / 0.7 + 1 = 5.3 s), so it seeds classes too, although its centre is far now.
+  const std::vector<Vec2> path{{0, 0}, {3, 0}};
+  auto candidates_with = [&](const CircleObstacle& c) {
+    ObstacleSet obs;
+    obs.circles.push_back(c);
+    TebPlanner planner;
+    planner.plan({}, path, obs);
+    return planner.last_stats().candidates;
+  };
+  const double r = 0.2, cutoff = PlannerParams{}.teb.homotopy_obstacle_max_path_dist;
+  REQUIRE(cutoff == 1.5);
+  CHECK(candidates_with({{1.5, r + cutoff - 0.01}, {0, 0}, r, r, false, 0}) > 1);
+  CHECK(candidates_with({{1.5, r + cutoff + 0.01}, {0, 0}, r, r, false, 0}) == 1);
+  CHECK(candidates_with({{1.5, 5.0}, {0.0, -1.0}, r, r, true, 0}) > 1);
+  CHECK(candidates_with({{1.5, 5.0}, {0.0, 1.0}, r, r, true, 0}) == 1);  // walking away
+}
