@@ -10,8 +10,8 @@ namespace sidestep::planner {
 namespace {
 
 /// Uniform buckets of side eps for neighbour queries (costmap_converter's neighbour grid),
-/// stored flat: bucket b holds entries start_[b] .. start_[b + 1] - 1, by point index, each
-/// with its point's coordinates beside it (one pass over contiguous memory per bucket).
+/// stored flat: bucket b holds entries start_[b] .. start_[b + 1] - 1, by point index, as
+/// coordinate and index arrays (one pass over contiguous memory per bucket).
 class NeighbourGrid {
  public:
   NeighbourGrid(const std::vector<Vec2>& pts, double eps) : pts_(pts), eps_(eps) {
@@ -30,28 +30,46 @@ class NeighbourGrid {
     for (std::size_t i = 0; i < pts.size(); ++i) ++start_[(bucket_of[i] = bucket(pts[i])) + 1];
     for (std::size_t b = 1; b < start_.size(); ++b) start_[b] += start_[b - 1];
     std::vector<std::size_t> fill(start_.begin(), start_.end() - 1);
-    entries_.resize(pts.size());
-    for (std::size_t i = 0; i < pts.size(); ++i) entries_[fill[bucket_of[i]]++] = {pts[i], static_cast<int>(i)};
+    xs_.resize(pts.size());
+    ys_.resize(pts.size());
+    indices_.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const std::size_t e = fill[bucket_of[i]]++;
+      xs_[e] = pts[i].x();
+      ys_[e] = pts[i].y();
+      indices_[e] = static_cast<int>(i);
+    }
   }
+  /// The points within eps of point i, other than i, in bucket order (rows, then columns,
+  /// then index): the order DBSCAN expands them in.
   void query(int i, std::vector<int>& out) const {
-    out.clear();
     const Vec2& p = pts_[static_cast<std::size_t>(i)];
     const int bx = static_cast<int>((p.x() - min_.x()) / eps_), by = static_cast<int>((p.y() - min_.y()) / eps_);
-    const double eps2 = eps_ * eps_;
-    for (int y = std::max(0, by - 1); y <= std::min(ny_ - 1, by + 1); ++y) {
+    const int y0 = std::max(0, by - 1), y1 = std::min(ny_ - 1, by + 1);
+    std::size_t first[3], last[3], candidates = 0;
+    for (int y = y0; y <= y1; ++y) {  // a row's three buckets are adjacent
       const std::size_t row = static_cast<std::size_t>(y) * nx_;
-      const std::size_t first = start_[row + static_cast<std::size_t>(std::max(0, bx - 1))];
-      const std::size_t last = start_[row + static_cast<std::size_t>(std::min(nx_ - 1, bx + 1)) + 1];
-      for (std::size_t e = first; e < last; ++e)  // the row's three buckets are adjacent
-        if (entries_[e].index != i && (entries_[e].point - p).squaredNorm() <= eps2) out.push_back(entries_[e].index);
+      first[y - y0] = start_[row + static_cast<std::size_t>(std::max(0, bx - 1))];
+      last[y - y0] = start_[row + static_cast<std::size_t>(std::min(nx_ - 1, bx + 1)) + 1];
+      candidates += last[y - y0] - first[y - y0];
     }
+    out.resize(candidates);
+    // Every candidate is written; the slot advances past the ones that pass (no branch).
+    const double px = p.x(), py = p.y(), eps2 = eps_ * eps_;
+    const double* __restrict xs = xs_.data();
+    const double* __restrict ys = ys_.data();
+    const int* __restrict indices = indices_.data();
+    int* __restrict slot = out.data();
+    for (int r = 0; r <= y1 - y0; ++r)
+      for (std::size_t e = first[r]; e < last[r]; ++e) {
+        const double dx = xs[e] - px, dy = ys[e] - py;  // (point - p).squaredNorm(), term by term
+        *slot = indices[e];
+        slot += static_cast<int>(indices[e] != i) & static_cast<int>(dx * dx + dy * dy <= eps2);
+      }
+    out.resize(static_cast<std::size_t>(slot - out.data()));
   }
 
  private:
-  struct Entry {
-    Vec2 point;
-    int index;
-  };
   std::size_t bucket(const Vec2& p) const {
     const int bx = static_cast<int>((p.x() - min_.x()) / eps_), by = static_cast<int>((p.y() - min_.y()) / eps_);
     return static_cast<std::size_t>(by) * nx_ + bx;
@@ -61,7 +79,8 @@ class NeighbourGrid {
   Vec2 min_ = Vec2::Zero();
   int nx_ = 0, ny_ = 0;
   std::vector<std::size_t> start_;
-  std::vector<Entry> entries_;
+  std::vector<double> xs_, ys_;
+  std::vector<int> indices_;
 };
 
 double cross(const Vec2& o, const Vec2& a, const Vec2& b) {

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <random>
+#include <utility>
 
 #include "planner/costmap_to_polygons.hpp"
 #include "planner/rolling_costmap.hpp"
@@ -155,6 +157,75 @@ TEST_CASE("costmap_to_polygons clusters a synthetic costmap into the expected po
   CHECK(len_a + len_b == Approx(0.05 * 48).margin(1e-9));  // 30 + 20 points, one gap between
   REQUIRE(polys[4].vertices.size() == 1);
   CHECK(polys[4].vertices[0].isApprox(Vec2(-2.0, -2.0)));
+}
+
+namespace {
+/// DBSCAN as dbscan_clusters documents it, with brute-force neighbour lists: every other
+/// point within eps, ordered by the eps-sized bucket (anchored at the points' minimum corner)
+/// row, then column, then point index.
+std::vector<std::vector<int>> reference_dbscan(const std::vector<Vec2>& pts, const ConverterParams& p) {
+  const double eps = p.cluster_max_distance;
+  Vec2 lo = pts.front();
+  for (const Vec2& q : pts) lo = lo.cwiseMin(q);
+  auto bucket = [&](int i) {
+    return std::pair{static_cast<int>((pts[i].y() - lo.y()) / eps), static_cast<int>((pts[i].x() - lo.x()) / eps)};
+  };
+  auto neighbours_of = [&](int i) {
+    std::vector<int> out;
+    for (int j = 0; j < static_cast<int>(pts.size()); ++j)
+      if (j != i && (pts[j] - pts[i]).squaredNorm() <= eps * eps) out.push_back(j);
+    std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return bucket(a) < bucket(b); });
+    return out;
+  };
+  std::vector<std::vector<int>> clusters(1);
+  std::vector<char> visited(pts.size(), 0);
+  for (int i = 0; i < static_cast<int>(pts.size()); ++i) {
+    if (visited[i]) continue;
+    visited[i] = 1;
+    std::vector<int> queue = neighbours_of(i);
+    if (static_cast<int>(queue.size()) < p.cluster_min_pts) {
+      clusters[0].push_back(i);
+      continue;
+    }
+    std::vector<int> cluster{i};
+    for (std::size_t k = 0; k < queue.size() && static_cast<int>(cluster.size()) < p.cluster_max_pts; ++k) {
+      const int j = queue[k];
+      if (visited[j]) continue;
+      visited[j] = 1;
+      const std::vector<int> further = neighbours_of(j);
+      if (static_cast<int>(further.size()) >= p.cluster_min_pts) {
+        queue.insert(queue.end(), further.begin(), further.end());
+        cluster.push_back(j);
+      }
+    }
+    clusters.push_back(cluster);
+  }
+  return clusters;
+}
+}  // namespace
+
+TEST_CASE("costmap_to_polygons dbscan_clusters equals a brute-force DBSCAN, visiting order included") {
+  // 30 random layouts (std::mt19937_64 seed 11) of 150 .. 400 cell centres at 0.05 m in a
+  // 4 m x 4 m window: walls, blobs and scattered cells, so clusters hit cluster_max_pts (30)
+  // and which cells join which cluster depends on the order neighbours are visited in.
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> cell(0, 79), count(150, 400), kind(0, 2);
+  const ConverterParams p;
+  int capped = 0;
+  for (int layout = 0; layout < 30; ++layout) {
+    std::vector<Vec2> pts;
+    const int n = count(rng);
+    while (static_cast<int>(pts.size()) < n) {
+      const int x = cell(rng), y = cell(rng), k = kind(rng);
+      const int len = k == 2 ? 1 : 12;  // a wall piece (row or column) or one cell
+      for (int d = 0; d < len && static_cast<int>(pts.size()) < n; ++d)
+        pts.push_back({0.05 * (k == 0 ? std::min(79, x + d) : x), 0.05 * (k == 1 ? std::min(79, y + d) : y)});
+    }
+    const auto expected = reference_dbscan(pts, p);
+    CHECK(dbscan_clusters(pts, p) == expected);
+    for (std::size_t c = 1; c < expected.size(); ++c) capped += static_cast<int>(expected[c].size()) == p.cluster_max_pts;
+  }
+  CHECK(capped > 10);  // the cap binds, so the order is tested
 }
 
 TEST_CASE("costmap_to_polygons hull simplification drops vertices within 0.1 m of a chord") {
