@@ -7,18 +7,22 @@
 // toward 3 people walking at it, 5 static boxes, 2 walls = 10 obstacles) and records
 // the inputs of every cycle; the timed loop replays those cycles with a fresh stack, so
 // warm starts are realistic and only perception + planning is timed.
+// BM_TebSolve: one LM solve (banded Cholesky) on TEB-shaped normal equations.
 // Run: build/sidestep_bench --benchmark_filter='BM_(Teb|Baseline|Global|Costmap)'
 //        --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "planner/banded_cholesky.hpp"
 #include "planner/costmap_to_polygons.hpp"
 #include "planner/global_planner.hpp"
 #include "planner/rolling_costmap.hpp"
@@ -302,6 +306,47 @@ void global_plan_guided_case(benchmark::State& state) {
   state.counters["expanded"] = static_cast<double>(expanded);
 }
 
+/// One LM solve of the TEB (planner/banded_cholesky.hpp) on normal equations shaped as a
+/// 48-pose band's (185 variables): seeded Jacobian rows of the time and kinematics edges on
+/// every segment and of the acceleration edges on one in five (few are active), so the rows
+/// of H end at 3 .. 9 of 10, mostly 3 .. 6, as BM_TebCycle's do. The copy of H is timed too
+/// (the optimizer factorises a copy).
+void banded_cholesky_case(benchmark::State& state) {
+  const int poses = 48, n = 4 * poses - 7, stride = kTebBandwidth + 1;
+  std::mt19937_64 rng(1);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> H(static_cast<std::size_t>(n * stride), 0.0), rhs(static_cast<std::size_t>(n));
+  auto var = [&](int i, int c) { return (i <= 0 || i >= poses - 1) ? -1 : 4 * i - 3 + c; };
+  auto add_row = [&](std::initializer_list<int> vars) {
+    std::vector<std::pair<int, double>> j;
+    for (const int v : vars)
+      if (v >= 0) j.emplace_back(v, u(rng));
+    for (std::size_t a = 0; a < j.size(); ++a)
+      for (std::size_t b = a; b < j.size(); ++b)
+        H[static_cast<std::size_t>(j[a].first * stride + j[b].first - j[a].first)] += j[a].second * j[b].second;
+  };
+  for (int p = 0; p + 1 < poses; ++p) {
+    add_row({4 * p});
+    add_row({var(p, 0), var(p, 1), var(p, 2), var(p + 1, 0), var(p + 1, 1), var(p + 1, 2)});
+    if (p + 2 < poses && rng() % 5 == 0)
+      add_row({var(p, 0), var(p, 1), 4 * p, var(p + 1, 0), var(p + 1, 1), 4 * p + 4, var(p + 2, 0), var(p + 2, 1)});
+    if (p + 2 < poses && rng() % 5 == 0) add_row({var(p, 2), 4 * p, var(p + 1, 2), 4 * p + 4, var(p + 2, 2)});
+  }
+  for (int i = 0; i < n; ++i) {
+    H[static_cast<std::size_t>(i * stride)] += 1e-3;  // the LM damping
+    rhs[static_cast<std::size_t>(i)] = u(rng);
+  }
+  std::vector<double> factor, x;
+  std::vector<unsigned char> row_ends;
+  for (auto _ : state) {
+    factor = H;
+    x = rhs;
+    benchmark::DoNotOptimize(banded_cholesky_solve(factor, n, x, row_ends));
+    benchmark::DoNotOptimize(x.data());
+  }
+  state.counters["variables"] = n;
+}
+
 const bool kRegistered = [] {
   for (const Case& c : kCases)
     benchmark::RegisterBenchmark(c.name, [c](benchmark::State& s) { run_case(s, c); })
@@ -311,6 +356,7 @@ const bool kRegistered = [] {
   benchmark::RegisterBenchmark("BM_GlobalPlanGoalField30m", [](benchmark::State& s) { global_plan_case(s, true); })
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("BM_GlobalPlanGuidedHall", global_plan_guided_case)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_TebSolve", banded_cholesky_case)->Unit(benchmark::kMicrosecond);
   return true;
 }();
 
