@@ -131,8 +131,8 @@ void TebEdgeContext::prepare(const Band& b) {
 void add_time_optimal_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const double sw = c.sw_time;
   const int idx[1] = {TebEdgeContext::dt_var(j)};
-  const double J[1] = {sw};
-  rows.row(TebTermCategory::time, sw * c.band->dts[static_cast<std::size_t>(j)], idx, J, 1);
+  rows.row_at<0>(TebTermCategory::time, sw * c.band->dts[static_cast<std::size_t>(j)], idx,
+                 [&] { return std::array<double, 1>{sw}; });
 }
 
 void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
@@ -282,13 +282,13 @@ void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double dis
   };
   if (d < l.min_dist + eps) {
     const double sw = std::sqrt(w_min);
-    rows.row(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, [&] {
+    rows.row_at<0, 1>(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, [&] {
       return std::array<double, 2>{-sw * g_once().x(), -sw * g_once().y()};
     });
   }
   if (d < infl) {
     const double sw = std::sqrt(w_infl);
-    rows.row(TebTermCategory::obstacle, sw * (infl - d), idx, [&] {
+    rows.row_at<0, 1>(TebTermCategory::obstacle, sw * (infl - d), idx, [&] {
       return std::array<double, 2>{-sw * g_once().x(), -sw * g_once().y()};
     });
   }
