@@ -1,6 +1,7 @@
 // Tests of the global costmap's obstacle layer and of planning over known map + sensed cells.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -120,11 +121,13 @@ TEST_CASE("obstacle_layer guided A* over sensed cells matches plain A* with fewe
   CHECK(fallback.expanded == plain.expanded);
 }
 
-TEST_CASE("obstacle_layer skips only rays that cannot clear a mark: same cells as tracing every ray") {
-  // Reference: costmap_2d's order with every ray traced (clear_ray), then every hit within
-  // obstacle_range marked. A sensor wanders the 10 m x 6 m map casting 360 rays a scan to
-  // a random scatter of hits: one in ten within obstacle_range (marked), the rest beyond it
-  // (clearing only; some off the map), so most rays pass no mark and are skipped.
+namespace {
+/// Marked cells after each of 200 scans, against costmap_2d's order with every ray traced
+/// (clear_ray), then every hit within obstacle_range marked. A sensor wanders the 10 m x 6 m
+/// map casting `rays` rays a scan to a random scatter of hits: `near_share` of them within
+/// obstacle_range (marked), the rest beyond it (clearing only; some off the map). Returns
+/// the largest number of marks seen.
+std::size_t check_against_every_ray(int rays, double near_share) {
   const OccupancyGrid g = open_map();
   GlobalPlannerParams p;
   ObstacleLayer layer(g, p);
@@ -132,14 +135,14 @@ TEST_CASE("obstacle_layer skips only rays that cannot clear a mark: same cells a
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Vec2 sensor(5.0, 3.0);
-  long marked_total = 0;
+  std::size_t most = 0;
   for (int scan = 0; scan < 200; ++scan) {
     sensor += Vec2(unit(rng) - 0.5, unit(rng) - 0.5) * 0.3;
     sensor = sensor.cwiseMax(Vec2(0.5, 0.5)).cwiseMin(Vec2(9.5, 5.5));
     std::vector<Vec2> hits;
-    for (int i = 0; i < 360; ++i) {
-      const double a = 2.0 * std::numbers::pi * i / 360.0;
-      const double r = unit(rng) < 0.1 ? 0.3 + 2.2 * unit(rng) : 2.6 + 3.4 * unit(rng);
+    for (int i = 0; i < rays; ++i) {
+      const double a = 2.0 * std::numbers::pi * i / rays;
+      const double r = unit(rng) < near_share ? 0.3 + 2.2 * unit(rng) : 2.6 + 3.4 * unit(rng);
       hits.push_back(sensor + r * Vec2(std::cos(a), std::sin(a)));
     }
     layer.update(sensor, hits);
@@ -153,7 +156,20 @@ TEST_CASE("obstacle_layer skips only rays that cannot clear a mark: same cells a
       if (reference[j]) expected.push_back(static_cast<int>(j));
     INFO("scan " << scan);
     REQUIRE(layer.marked_cells() == expected);
-    marked_total += static_cast<long>(expected.size());
+    most = std::max(most, expected.size());
   }
-  CHECK(marked_total > 2000);  // ~36 hits a scan are marked
+  return most;
+}
+}  // namespace
+
+TEST_CASE("obstacle_layer skips only rays that cannot clear a mark: same cells as tracing every ray") {
+  // One hit in ten marked: ~36 marks a scan at most a few hundred, so most rays pass no
+  // mark's bearing cone and are skipped.
+  CHECK(check_against_every_ray(360, 0.1) > 36);
+}
+
+TEST_CASE("obstacle_layer past kMaxCones marks traces every ray: same cells") {
+  // 720 rays, six hits in ten marked (~430 a scan, up to ~520): past 400 marks (kMaxCones)
+  // the bearing cones are not built and every ray is traced.
+  CHECK(check_against_every_ray(720, 0.6) > 450);
 }
