@@ -49,6 +49,26 @@ TebSegmentVelocity segment_velocity(const BandPose& a, const BandPose& b, double
   return s;
 }
 
+/// An edge's variables, ascending (teb_edges.hpp's numbering).
+template <int N>
+struct EdgeVars {
+  int idx[N];
+};
+
+/// Pose j, dT_j, pose j+1: EdgeVelocity and EdgeAcceleration(Start/Goal). Built only for a
+/// row that is added (most penalties are inactive).
+EdgeVars<7> segment_vars(const TebEdgeContext& c, int j) {
+  return {{c.pose_var(j, 0), c.pose_var(j, 1), c.pose_var(j, 2), TebEdgeContext::dt_var(j), c.pose_var(j + 1, 0),
+           c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)}};
+}
+
+/// Pose j, dT_j, pose j+1, dT_j+1, pose j+2: EdgeAcceleration.
+EdgeVars<11> two_segment_vars(const TebEdgeContext& c, int j) {
+  return {{c.pose_var(j, 0), c.pose_var(j, 1), c.pose_var(j, 2), TebEdgeContext::dt_var(j), c.pose_var(j + 1, 0),
+           c.pose_var(j + 1, 1), c.pose_var(j + 1, 2), TebEdgeContext::dt_var(j + 1), c.pose_var(j + 2, 0),
+           c.pose_var(j + 2, 1), c.pose_var(j + 2, 2)}};
+}
+
 }  // namespace
 
 void TebRows::add_cost(TebTermCategory category, double r) {
@@ -139,20 +159,18 @@ void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const TebSegmentVelocity& s = c.segments[static_cast<std::size_t>(j)];
   const double eps = c.teb->penalty_epsilon;
   const double sw_v = c.sw_v, sw_w = c.sw_w;
-  const int idx[7] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),    TebEdgeContext::dt_var(j),
-                      c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
   double val, slope;
   penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_v * slope;
-    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val, idx, [&] {
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val, segment_vars(c, j).idx, [&] {
       return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
   }
   penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_w * slope;
-    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val, idx, [&] {
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val, segment_vars(c, j).idx, [&] {
       return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
     });
   }
@@ -188,17 +206,12 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const double eps = c.teb->penalty_epsilon;
   const double sw_a = c.sw_a, sw_al = c.sw_al;
   const double T = c.band->dts[static_cast<std::size_t>(j)] + c.band->dts[static_cast<std::size_t>(j + 1)];
-  const int idx[11] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),
-                       TebEdgeContext::dt_var(j),
-                       c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2),
-                       TebEdgeContext::dt_var(j + 1),
-                       c.pose_var(j + 2, 0), c.pose_var(j + 2, 1), c.pose_var(j + 2, 2)};
   const double a = 2.0 * (s2.v - s1.v) / T;
   double val, slope;
   penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_a * slope, q = 2.0 / T;
-    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val, idx, [&] {
+    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val, two_segment_vars(c, j).idx, [&] {
       return std::array<double, 11>{k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
                                     k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
                                     k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
@@ -208,7 +221,7 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_al * slope, q = 2.0 / T;
-    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val, idx, [&] {
+    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val, two_segment_vars(c, j).idx, [&] {
       return std::array<double, 11>{0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
                                     0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
                                     0.0, 0.0, k * q * s2.dw_dth2};
@@ -222,15 +235,13 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   const double eps = c.teb->penalty_epsilon;
   const double sw_a = c.sw_a, sw_al = c.sw_al;
   const double dt = c.band->dts[static_cast<std::size_t>(j)];
-  const int idx[7] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),    TebEdgeContext::dt_var(j),
-                      c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
   // start: a = (v - v0)/dt ; goal: a = (0 - v)/dt = sign * (v - 0)/dt with sign -1.
   const double a = sign * (s.v - v_from) / dt;
   double val, slope;
   penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_a * slope * sign / dt;
-    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val, idx, [&] {
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val, segment_vars(c, j).idx, [&] {
       return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
                                    k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
@@ -239,7 +250,7 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
   if (val != 0.0) {
     const double k = sw_al * slope * sign / dt;
-    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val, idx, [&] {
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val, segment_vars(c, j).idx, [&] {
       return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt,
                                    0.0, 0.0, k * s.dw_dth2};
     });
