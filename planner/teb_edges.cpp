@@ -55,19 +55,24 @@ struct EdgeVars {
   int idx[N];
 };
 
-/// Pose j, dT_j, pose j+1: EdgeVelocity and EdgeAcceleration(Start/Goal). Built only for a
-/// row that is added (most penalties are inactive).
-EdgeVars<7> segment_vars(const TebEdgeContext& c, int j) {
-  return {{c.pose_var(j, 0), c.pose_var(j, 1), c.pose_var(j, 2), TebEdgeContext::dt_var(j), c.pose_var(j + 1, 0),
-           c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)}};
+/// Poses j .. j+P-1 with the dT between them: the variables 4 j - 3 .. 4 j + 4 P - 5, those of
+/// the fixed first and last poses -1 (TebEdgeContext::pose_var and dt_var, a pose at a time).
+template <int P>
+EdgeVars<4 * P - 1> consecutive_vars(const TebEdgeContext& c, int j) {
+  EdgeVars<4 * P - 1> v;
+  for (int k = 0; k < 4 * P - 1; ++k) v.idx[k] = 4 * j - 3 + k;
+  const int n = c.n();
+  for (int p = 0; p < P; ++p)
+    if (j + p <= 0 || j + p >= n - 1) v.idx[4 * p] = v.idx[4 * p + 1] = v.idx[4 * p + 2] = -1;
+  return v;
 }
 
+/// Pose j, dT_j, pose j+1: EdgeVelocity and EdgeAcceleration(Start/Goal). Built once per edge
+/// and only when it adds a row (most penalties are inactive).
+EdgeVars<7> segment_vars(const TebEdgeContext& c, int j) { return consecutive_vars<2>(c, j); }
+
 /// Pose j, dT_j, pose j+1, dT_j+1, pose j+2: EdgeAcceleration.
-EdgeVars<11> two_segment_vars(const TebEdgeContext& c, int j) {
-  return {{c.pose_var(j, 0), c.pose_var(j, 1), c.pose_var(j, 2), TebEdgeContext::dt_var(j), c.pose_var(j + 1, 0),
-           c.pose_var(j + 1, 1), c.pose_var(j + 1, 2), TebEdgeContext::dt_var(j + 1), c.pose_var(j + 2, 0),
-           c.pose_var(j + 2, 1), c.pose_var(j + 2, 2)}};
-}
+EdgeVars<11> two_segment_vars(const TebEdgeContext& c, int j) { return consecutive_vars<3>(c, j); }
 
 }  // namespace
 
@@ -108,7 +113,7 @@ void TebRows::row(TebTermCategory category, double r, const int* idx, const doub
   }
 }
 
-void TebEdgeContext::set_params(const TebParams& t, const RobotLimits& r) {
+void TebEdgeContext::set_params(const TebParams& t, const RobotLimits& r, double obstacle_multiplier) {
   teb = &t;
   robot = &r;
   sw_time = std::sqrt(t.weight_optimaltime);
@@ -119,6 +124,10 @@ void TebEdgeContext::set_params(const TebParams& t, const RobotLimits& r) {
   sw_nh = std::sqrt(t.weight_kinematics_nh);
   sw_fd = std::sqrt(t.weight_kinematics_forward_drive);
   sw_via = std::sqrt(t.weight_viapoint);
+  sw_obstacle = std::sqrt(t.weight_obstacle * obstacle_multiplier);
+  sw_dynamic_obstacle = std::sqrt(t.weight_dynamic_obstacle * obstacle_multiplier);
+  sw_inflation = std::sqrt(t.weight_inflation);
+  sw_dynamic_inflation = std::sqrt(t.weight_dynamic_obstacle_inflation);
 }
 
 namespace {
@@ -159,18 +168,20 @@ void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const TebSegmentVelocity& s = c.segments[static_cast<std::size_t>(j)];
   const double eps = c.teb->penalty_epsilon;
   const double sw_v = c.sw_v, sw_w = c.sw_w;
-  double val, slope;
-  penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val, slope);
-  if (val != 0.0) {
-    const double k = sw_v * slope;
-    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val, segment_vars(c, j).idx, [&] {
+  double val_v, slope_v, val_w, slope_w;
+  penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val_v, slope_v);
+  penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val_w, slope_w);
+  if (val_v == 0.0 && val_w == 0.0) return;
+  const EdgeVars<7> vars = segment_vars(c, j);
+  if (val_v != 0.0) {
+    const double k = sw_v * slope_v;
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val_v, vars.idx, [&] {
       return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
   }
-  penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val, slope);
-  if (val != 0.0) {
-    const double k = sw_w * slope;
-    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val, segment_vars(c, j).idx, [&] {
+  if (val_w != 0.0) {
+    const double k = sw_w * slope_w;
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val_w, vars.idx, [&] {
       return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
     });
   }
@@ -184,17 +195,17 @@ void add_kinematics_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const double c1 = c.cosines[static_cast<std::size_t>(j)], s1 = c.sines[static_cast<std::size_t>(j)];
   const double c2 = c.cosines[static_cast<std::size_t>(j + 1)], s2 = c.sines[static_cast<std::size_t>(j + 1)];
   const double cs = c1 + c2, ss = s1 + s2;
-  const int idx[6] = {c.pose_var(j, 0),     c.pose_var(j, 1),     c.pose_var(j, 2),
-                      c.pose_var(j + 1, 0), c.pose_var(j + 1, 1), c.pose_var(j + 1, 2)};
+  const EdgeVars<7> vars = segment_vars(c, j);  // dT_j (position 3) has a zero derivative
+  const auto& idx = vars.idx;
   const double e = cs * dy - ss * dx;  // upstream |e|; same squared cost
-  rows.row_at<0, 1, 2, 3, 4, 5>(TebTermCategory::other, sw_nh * e, idx, [&] {
-    return std::array<double, 6>{sw_nh * ss,  -sw_nh * cs, sw_nh * (-s1 * dy - c1 * dx),
+  rows.row_at<0, 1, 2, 4, 5, 6>(TebTermCategory::other, sw_nh * e, idx, [&] {
+    return std::array<double, 7>{sw_nh * ss,  -sw_nh * cs, sw_nh * (-s1 * dy - c1 * dx), 0.0,
                                  -sw_nh * ss, sw_nh * cs,  sw_nh * (-s2 * dy - c2 * dx)};
   });
   const double proj = c1 * dx + s1 * dy;
   if (proj < 0.0) {  // penaltyBoundFromBelow(proj, 0, 0) = -proj
-    rows.row_at<0, 1, 2, 3, 4>(TebTermCategory::other, -sw_fd * proj, idx, [&] {
-      return std::array<double, 6>{sw_fd * c1,  sw_fd * s1,  -sw_fd * (-s1 * dx + c1 * dy),
+    rows.row_at<0, 1, 2, 4, 5>(TebTermCategory::other, -sw_fd * proj, idx, [&] {
+      return std::array<double, 7>{sw_fd * c1,  sw_fd * s1,  -sw_fd * (-s1 * dx + c1 * dy), 0.0,
                                    -sw_fd * c1, -sw_fd * s1, 0.0};
     });
   }
@@ -207,21 +218,24 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const double sw_a = c.sw_a, sw_al = c.sw_al;
   const double T = c.band->dts[static_cast<std::size_t>(j)] + c.band->dts[static_cast<std::size_t>(j + 1)];
   const double a = 2.0 * (s2.v - s1.v) / T;
-  double val, slope;
-  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
-  if (val != 0.0) {
-    const double k = sw_a * slope, q = 2.0 / T;
-    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val, two_segment_vars(c, j).idx, [&] {
+  const double al = 2.0 * (s2.omega - s1.omega) / T;
+  double val_a, slope_a, val_al, slope_al;
+  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val_a, slope_a);
+  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val_al, slope_al);
+  if (val_a == 0.0 && val_al == 0.0) return;
+  const EdgeVars<11> vars = two_segment_vars(c, j);
+  const double q = 2.0 / T;
+  if (val_a != 0.0) {
+    const double k = sw_a * slope_a;
+    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val_a, vars.idx, [&] {
       return std::array<double, 11>{k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
                                     k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
                                     k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
     });
   }
-  const double al = 2.0 * (s2.omega - s1.omega) / T;
-  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
-  if (val != 0.0) {
-    const double k = sw_al * slope, q = 2.0 / T;
-    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val, two_segment_vars(c, j).idx, [&] {
+  if (val_al != 0.0) {
+    const double k = sw_al * slope_al;
+    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val_al, vars.idx, [&] {
       return std::array<double, 11>{0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
                                     0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
                                     0.0, 0.0, k * q * s2.dw_dth2};
@@ -237,24 +251,45 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   const double dt = c.band->dts[static_cast<std::size_t>(j)];
   // start: a = (v - v0)/dt ; goal: a = (0 - v)/dt = sign * (v - 0)/dt with sign -1.
   const double a = sign * (s.v - v_from) / dt;
-  double val, slope;
-  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
-  if (val != 0.0) {
-    const double k = sw_a * slope * sign / dt;
-    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val, segment_vars(c, j).idx, [&] {
-      return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
+  const double al = sign * (s.omega - w_from) / dt;
+  double val_a, slope_a, val_al, slope_al;
+  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val_a, slope_a);
+  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val_al, slope_al);
+  if (val_a == 0.0 && val_al == 0.0) return;
+  const EdgeVars<7> vars = segment_vars(c, j);
+  if (val_a != 0.0) {
+    const double k = sw_a * slope_a * sign / dt;
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val_a, vars.idx, [&] {
+      return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope_a * a / dt,
                                    k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
   }
-  const double al = sign * (s.omega - w_from) / dt;
-  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
-  if (val != 0.0) {
-    const double k = sw_al * slope * sign / dt;
-    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val, segment_vars(c, j).idx, [&] {
-      return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt,
+  if (val_al != 0.0) {
+    const double k = sw_al * slope_al * sign / dt;
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val_al, vars.idx, [&] {
+      return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope_al * al / dt,
                                    0.0, 0.0, k * s.dw_dth2};
     });
   }
+}
+
+// flatten: the edges are inlined into the loop (one call per band, not three per segment).
+[[gnu::flatten]] bool add_segment_edges(const TebEdgeContext& c, TebRows& rows) {
+  for (int j = 0; j + 1 < c.n(); ++j) {
+    if (rows.stopped()) return false;
+    add_time_optimal_edge(c, j, rows);
+    add_velocity_edge(c, j, rows);
+    add_kinematics_edge(c, j, rows);
+  }
+  return true;
+}
+
+[[gnu::flatten]] bool add_acceleration_edges(const TebEdgeContext& c, TebRows& rows) {
+  for (int j = 0; j + 2 < c.n(); ++j) {
+    if (rows.stopped()) return false;
+    add_acceleration_edge(c, j, rows);
+  }
+  return true;
 }
 
 int flat_obstacle_count(const ObstacleSet& o) {
@@ -276,11 +311,9 @@ namespace {
 /// d(distance)/d(pose), asked for only when a row's Jacobian is wanted (once for both rows).
 template <class Gradient>
 void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double distance, Gradient gradient,
-                   double multiplier, TebRows& rows) {
+                   TebRows& rows) {
   const TebParams& teb = *c.teb;
   const double d = distance - c.robot->radius;
-  const double w_min = (l.dynamic ? teb.weight_dynamic_obstacle : teb.weight_obstacle) * multiplier;
-  const double w_infl = l.dynamic ? teb.weight_dynamic_obstacle_inflation : teb.weight_inflation;
   const double infl = link_inflation_dist(teb, l);
   const int idx[2] = {c.pose_var(l.pose, 0), c.pose_var(l.pose, 1)};
   const double eps = teb.penalty_epsilon;
@@ -292,13 +325,13 @@ void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double dis
     return g;
   };
   if (d < l.min_dist + eps) {
-    const double sw = std::sqrt(w_min);
+    const double sw = l.dynamic ? c.sw_dynamic_obstacle : c.sw_obstacle;
     rows.row_at<0, 1>(TebTermCategory::obstacle, sw * (l.min_dist + eps - d), idx, [&] {
       return std::array<double, 2>{-sw * g_once().x(), -sw * g_once().y()};
     });
   }
   if (d < infl) {
-    const double sw = std::sqrt(w_infl);
+    const double sw = l.dynamic ? c.sw_dynamic_inflation : c.sw_inflation;
     rows.row_at<0, 1>(TebTermCategory::obstacle, sw * (infl - d), idx, [&] {
       return std::array<double, 2>{-sw * g_once().x(), -sw * g_once().y()};
     });
@@ -307,27 +340,27 @@ void obstacle_rows(const TebEdgeContext& c, const TebObstacleLink& l, double dis
 }  // namespace
 
 void add_circle_obstacle_edge(const TebEdgeContext& c, const PredictedCircle& circle, const TebObstacleLink& l,
-                              double multiplier, TebRows& rows) {
+                              TebRows& rows) {
   // distance_to_circle, with the gradient built only when a row needs it.
   const OffsetDistance o =
       offset_distance(c.band->poses[static_cast<std::size_t>(l.pose)].position() - circle.center, circle.radius);
-  obstacle_rows(c, l, o.distance(), [&] { return o.gradient(); }, multiplier, rows);
+  obstacle_rows(c, l, o.distance(), [&] { return o.gradient(); }, rows);
 }
 
 void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& l,
-                       double multiplier, TebRows& rows) {
+                       TebRows& rows) {
   const TebParams& teb = *c.teb;
   if (l.obstacle < static_cast<int>(obstacles.circles.size())) {
     add_circle_obstacle_edge(c,
                              predicted_circle(obstacles.circles[static_cast<std::size_t>(l.obstacle)], l.t, l.dynamic,
                                               teb.dynamic_obstacle_uncertainty_growth,
                                               teb.dynamic_obstacle_uncertainty_max),
-                             l, multiplier, rows);
+                             l, rows);
     return;
   }
   const ObstacleOffset o =
       static_obstacle_offset(obstacles, l.obstacle, c.band->poses[static_cast<std::size_t>(l.pose)].position());
-  obstacle_rows(c, l, o.distance(), [&] { return o.gradient(); }, multiplier, rows);
+  obstacle_rows(c, l, o.distance(), [&] { return o.gradient(); }, rows);
 }
 
 void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows) {

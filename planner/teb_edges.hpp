@@ -113,12 +113,15 @@ struct TebEdgeContext {
   std::vector<double> cosines, sines;
   std::vector<TebSegmentVelocity> segments;
   double sw_time = 0.0, sw_v = 0.0, sw_w = 0.0, sw_a = 0.0, sw_al = 0.0, sw_nh = 0.0, sw_fd = 0.0, sw_via = 0.0;
+  /// Obstacle rows: min distance (weights times the multiplier) and inflation, static and dynamic.
+  double sw_obstacle = 0.0, sw_dynamic_obstacle = 0.0, sw_inflation = 0.0, sw_dynamic_inflation = 0.0;
 
   int n() const { return static_cast<int>(band->size()); }
   int pose_var(int i, int c) const { return (i <= 0 || i >= n() - 1) ? -1 : 4 * i - 3 + c; }
   static int dt_var(int j) { return 4 * j; }
-  /// Sets the parameters and the square roots of their weights.
-  void set_params(const TebParams& t, const RobotLimits& r);
+  /// Sets the parameters and the square roots of their weights, the obstacle min-distance
+  /// weights times `obstacle_multiplier` (the outer loop's weight_adapt_factor power).
+  void set_params(const TebParams& t, const RobotLimits& r, double obstacle_multiplier = 1.0);
   /// Recomputes cosines, sines and segments for `b` (reuses their storage); nothing to do
   /// when b holds the same bits as the band prepared last (the LM's accepted trial step).
   void prepare(const Band& b);
@@ -136,6 +139,11 @@ void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows);
 void add_kinematics_edge(const TebEdgeContext& c, int j, TebRows& rows);
 /// EdgeAcceleration over segments j and j+1.
 void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows);
+/// Every segment's EdgeTimeOptimal, EdgeVelocity and EdgeKinematicsDiffDrive, segment by
+/// segment; false when it stopped early (rows.stopped() before a segment).
+bool add_segment_edges(const TebEdgeContext& c, TebRows& rows);
+/// EdgeAcceleration over every pair of consecutive segments; false when it stopped early.
+bool add_acceleration_edges(const TebEdgeContext& c, TebRows& rows);
 /// EdgeAccelerationStart (sign +1, from (v_from, w_from)) or EdgeAccelerationGoal (sign -1,
 /// to rest) on segment j.
 void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, double w_from, double sign,
@@ -166,13 +174,13 @@ inline PredictedCircle predicted_circle(const CircleObstacle& c, double t, bool 
   return {c.center + c.velocity * t, c.radius + std::min(growth * std::max(t, 0.0), max_growth)};
 }
 
-/// EdgeInflatedObstacle / EdgeDynamicObstacle: min distance (+eps) with the weight times
-/// `multiplier`, inflation with the base weight.
+/// EdgeInflatedObstacle / EdgeDynamicObstacle: min distance (+eps) with the weight times the
+/// context's multiplier, inflation with the base weight.
 void add_obstacle_edge(const TebEdgeContext& c, const ObstacleSet& obstacles, const TebObstacleLink& link,
-                       double multiplier, TebRows& rows);
+                       TebRows& rows);
 /// add_obstacle_edge for a circle link whose circle is already predicted to the link's time.
 void add_circle_obstacle_edge(const TebEdgeContext& c, const PredictedCircle& circle, const TebObstacleLink& link,
-                              double multiplier, TebRows& rows);
+                              TebRows& rows);
 /// EdgeViaPoint: r = sqrt(w) (p_pose - point), two rows.
 void add_via_point_edge(const TebEdgeContext& c, int pose, const Vec2& point, TebRows& rows);
 

@@ -245,36 +245,32 @@ void TebOptimizer::link_margins(const Band& band, const TebProblem& problem) {
 
 void TebOptimizer::add_terms(const Band& band, const TebProblem& problem, double multiplier, TebRows& rows) const {
   TebEdgeContext& c = context_;
-  c.set_params(teb_, robot_);
+  c.set_params(teb_, robot_, multiplier);
   c.prepare(band);
   const int n = c.n();
-  for (int j = 0; j + 1 < n; ++j) {
-    if (rows.stopped()) return;
-    add_time_optimal_edge(c, j, rows);
-    add_velocity_edge(c, j, rows);
-    add_kinematics_edge(c, j, rows);
-  }
-  for (int j = 0; j + 2 < n; ++j) {
-    if (rows.stopped()) return;
-    add_acceleration_edge(c, j, rows);
-  }
+  if (!add_segment_edges(c, rows) || !add_acceleration_edges(c, rows)) return;
   add_acceleration_end_edge(c, 0, problem.start_v, problem.start_omega, 1.0, rows);
   add_acceleration_end_edge(c, n - 2, 0.0, 0.0, -1.0, rows);
   if (problem.obstacles) {
     const int circles = static_cast<int>(problem.obstacles->circles.size());
     const bool skips = any_margin_;
-    moves_.resize(static_cast<std::size_t>(n));
-    for (int i = 0; skips && i < n; ++i)
-      moves_[static_cast<std::size_t>(i)] =
-          (band.poses[static_cast<std::size_t>(i)].position() - link_poses_[static_cast<std::size_t>(i)]).norm();
+    // A pose's move is computed when a link that may be skipped first asks for it (-1: not
+    // yet); a link with a negative margin is never skipped, as moves are >= 0 or NaN.
+    moves_.assign(static_cast<std::size_t>(n), -1.0);
+    auto move = [&](int i) {
+      double& m = moves_[static_cast<std::size_t>(i)];
+      if (m == -1.0)
+        m = (band.poses[static_cast<std::size_t>(i)].position() - link_poses_[static_cast<std::size_t>(i)]).norm();
+      return m;
+    };
     for (std::size_t k = 0; k < links_.size(); ++k) {
       if (rows.stopped()) return;
       const TebObstacleLink& l = links_[k];
-      if (skips && moves_[static_cast<std::size_t>(l.pose)] <= link_margins_[k]) continue;  // provably no row
+      if (skips && link_margins_[k] >= 0.0 && move(l.pose) <= link_margins_[k]) continue;  // provably no row
       if (l.obstacle < circles)
-        add_circle_obstacle_edge(c, link_circles_[k], l, multiplier, rows);
+        add_circle_obstacle_edge(c, link_circles_[k], l, rows);
       else
-        add_obstacle_edge(c, *problem.obstacles, l, multiplier, rows);
+        add_obstacle_edge(c, *problem.obstacles, l, rows);
     }
   }
   for (const ViaLink& v : vias_) add_via_point_edge(c, v.pose, v.point, rows);

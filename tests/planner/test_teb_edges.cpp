@@ -35,12 +35,14 @@ void perturb(Band& b, int var, double h) {
   (comp == 0 ? p.x : comp == 1 ? p.y : p.theta) += h;
 }
 
-/// Residuals (and, with j, dense Jacobian rows) of `edge` at `band`.
-std::vector<double> edge_rows(const EdgeRows& edge, const Band& band, std::vector<std::vector<double>>* j = nullptr) {
+/// Residuals (and, with j, dense Jacobian rows) of `edge` at `band`, obstacle weights times
+/// `multiplier`.
+std::vector<double> edge_rows(const EdgeRows& edge, const Band& band, double multiplier,
+                              std::vector<std::vector<double>>* j = nullptr) {
   static const TebParams teb;
   static const RobotLimits robot;
   TebEdgeContext c;
-  c.set_params(teb, robot);
+  c.set_params(teb, robot, multiplier);
   c.prepare(band);
   std::vector<double> r;
   std::vector<std::vector<double>> jac;
@@ -56,10 +58,10 @@ std::vector<double> edge_rows(const EdgeRows& edge, const Band& band, std::vecto
 /// Checks every Jacobian entry of `edge` against central differences (h = 1e-6, agreement
 /// to 1e-4 absolute or relative); variables whose perturbation switches a penalty on or off
 /// are skipped. Returns how many entries were checked.
-int check_jacobian(const EdgeRows& edge) {
+int check_jacobian(const EdgeRows& edge, double multiplier = 1.0) {
   const Band band = test_band();
   std::vector<std::vector<double>> J;
-  const std::vector<double> r0 = edge_rows(edge, band, &J);
+  const std::vector<double> r0 = edge_rows(edge, band, multiplier, &J);
   REQUIRE(!r0.empty());
   const int n_vars = 4 * static_cast<int>(band.size()) - 7;
   int checked = 0;
@@ -68,7 +70,8 @@ int check_jacobian(const EdgeRows& edge) {
     Band plus = band, minus = band;
     perturb(plus, v, h);
     perturb(minus, v, -h);
-    const std::vector<double> rp = edge_rows(edge, plus), rm = edge_rows(edge, minus);
+    const std::vector<double> rp = edge_rows(edge, plus, multiplier),
+                              rm = edge_rows(edge, minus, multiplier);
     if (rp.size() != r0.size() || rm.size() != r0.size()) continue;
     for (std::size_t k = 0; k < r0.size(); ++k) {
       INFO("var " << v << " residual " << k);
@@ -129,8 +132,8 @@ TEST_CASE("teb_edges EdgeInflatedObstacle and EdgeDynamicObstacle Jacobians matc
   const std::vector<TebObstacleLink> links{
       {3, 0, 0.7, true, 0.25}, {2, 1, 0.0, false, 0.25}, {1, 2, 0.0, false, 0.25}, {5, 3, 0.0, false, 0.1}};
   CHECK(check_jacobian([&](const TebEdgeContext& c, TebRows& r) {
-          for (const TebObstacleLink& l : links) add_obstacle_edge(c, obs, l, 2.0, r);
-        }) >= 4 * 21);
+          for (const TebObstacleLink& l : links) add_obstacle_edge(c, obs, l, r);
+        }, 2.0) >= 4 * 21);
 }
 
 TEST_CASE("teb_edges EdgeViaPoint Jacobian matches finite differences") {
