@@ -56,7 +56,11 @@ struct Segment {
 /// (tracker/motion_evidence.hpp).
 struct SurfacePoints {
   static constexpr int kCapacity = 6;
-  std::array<Vec2, kCapacity> p{};
+  std::array<Vec2, kCapacity> p = [] {  // zeros: Eigen's default constructor leaves a Vec2 unset
+    std::array<Vec2, kCapacity> zeros;
+    zeros.fill(Vec2::Zero());
+    return zeros;
+  }();
   int n = 0;  ///< points in use
 };
 
