@@ -67,8 +67,19 @@ EdgeVars<4 * P - 1> consecutive_vars(const TebEdgeContext& c, int j) {
   return v;
 }
 
-/// Pose j, dT_j, pose j+1: EdgeVelocity and EdgeAcceleration(Start/Goal). Built once per edge
-/// and only when it adds a row (most penalties are inactive).
+/// An edge's variable list as a callable that builds it with `build` when first called: once
+/// per edge and only when it adds a row (most penalties are inactive).
+template <int N, class Build>
+auto lazy_vars(Build build) {
+  return [build, vars = EdgeVars<N>{}, built = false]() mutable -> const int(&)[N] {
+    if (!built) vars = build();
+    built = true;
+    return vars.idx;
+  };
+}
+
+/// Pose j, dT_j, pose j+1: EdgeVelocity and EdgeAcceleration(Start/Goal) (and EdgeKinematics,
+/// whose rows do not depend on dT_j).
 EdgeVars<7> segment_vars(const TebEdgeContext& c, int j) { return consecutive_vars<2>(c, j); }
 
 /// Pose j, dT_j, pose j+1, dT_j+1, pose j+2: EdgeAcceleration.
@@ -168,20 +179,19 @@ void add_velocity_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const TebSegmentVelocity& s = c.segments[static_cast<std::size_t>(j)];
   const double eps = c.teb->penalty_epsilon;
   const double sw_v = c.sw_v, sw_w = c.sw_w;
-  double val_v, slope_v, val_w, slope_w;
-  penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val_v, slope_v);
-  penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val_w, slope_w);
-  if (val_v == 0.0 && val_w == 0.0) return;
-  const EdgeVars<7> vars = segment_vars(c, j);
-  if (val_v != 0.0) {
-    const double k = sw_v * slope_v;
-    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val_v, vars.idx, [&] {
+  auto idx = lazy_vars<7>([&] { return segment_vars(c, j); });
+  double val, slope;
+  penalty_interval(s.v, -c.robot->max_v_backwards, c.robot->max_v, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_v * slope;
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_v * val, idx(), [&] {
       return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt, k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
   }
-  if (val_w != 0.0) {
-    const double k = sw_w * slope_w;
-    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val_w, vars.idx, [&] {
+  penalty_interval(s.omega, -c.robot->max_omega, c.robot->max_omega, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_w * slope;
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_w * val, idx(), [&] {
       return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt, 0.0, 0.0, k * s.dw_dth2};
     });
   }
@@ -218,24 +228,22 @@ void add_acceleration_edge(const TebEdgeContext& c, int j, TebRows& rows) {
   const double sw_a = c.sw_a, sw_al = c.sw_al;
   const double T = c.band->dts[static_cast<std::size_t>(j)] + c.band->dts[static_cast<std::size_t>(j + 1)];
   const double a = 2.0 * (s2.v - s1.v) / T;
-  const double al = 2.0 * (s2.omega - s1.omega) / T;
-  double val_a, slope_a, val_al, slope_al;
-  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val_a, slope_a);
-  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val_al, slope_al);
-  if (val_a == 0.0 && val_al == 0.0) return;
-  const EdgeVars<11> vars = two_segment_vars(c, j);
-  const double q = 2.0 / T;
-  if (val_a != 0.0) {
-    const double k = sw_a * slope_a;
-    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val_a, vars.idx, [&] {
+  auto idx = lazy_vars<11>([&] { return two_segment_vars(c, j); });
+  double val, slope;
+  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_a * slope, q = 2.0 / T;
+    rows.row_at<0, 1, 3, 4, 5, 7, 8, 9>(TebTermCategory::other, sw_a * val, idx(), [&] {
       return std::array<double, 11>{k * -q * s1.dv_dx1, k * -q * s1.dv_dy1, 0.0, k * (-q * s1.dv_ddt - a / T),
                                     k * (-q * s1.dv_dx2 + q * s2.dv_dx1), k * (-q * s1.dv_dy2 + q * s2.dv_dy1), 0.0,
                                     k * (q * s2.dv_ddt - a / T), k * q * s2.dv_dx2, k * q * s2.dv_dy2, 0.0};
     });
   }
-  if (val_al != 0.0) {
-    const double k = sw_al * slope_al;
-    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val_al, vars.idx, [&] {
+  const double al = 2.0 * (s2.omega - s1.omega) / T;
+  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_al * slope, q = 2.0 / T;
+    rows.row_at<2, 3, 6, 7, 10>(TebTermCategory::other, sw_al * val, idx(), [&] {
       return std::array<double, 11>{0.0, 0.0, k * -q * s1.dw_dth1, k * (-q * s1.dw_ddt - al / T),
                                     0.0, 0.0, k * (-q * s1.dw_dth2 + q * s2.dw_dth1), k * (q * s2.dw_ddt - al / T),
                                     0.0, 0.0, k * q * s2.dw_dth2};
@@ -249,25 +257,24 @@ void add_acceleration_end_edge(const TebEdgeContext& c, int j, double v_from, do
   const double eps = c.teb->penalty_epsilon;
   const double sw_a = c.sw_a, sw_al = c.sw_al;
   const double dt = c.band->dts[static_cast<std::size_t>(j)];
+  auto idx = lazy_vars<7>([&] { return segment_vars(c, j); });
   // start: a = (v - v0)/dt ; goal: a = (0 - v)/dt = sign * (v - 0)/dt with sign -1.
   const double a = sign * (s.v - v_from) / dt;
-  const double al = sign * (s.omega - w_from) / dt;
-  double val_a, slope_a, val_al, slope_al;
-  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val_a, slope_a);
-  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val_al, slope_al);
-  if (val_a == 0.0 && val_al == 0.0) return;
-  const EdgeVars<7> vars = segment_vars(c, j);
-  if (val_a != 0.0) {
-    const double k = sw_a * slope_a * sign / dt;
-    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val_a, vars.idx, [&] {
-      return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope_a * a / dt,
+  double val, slope;
+  penalty_interval(a, -c.robot->acc_v, c.robot->acc_v, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_a * slope * sign / dt;
+    rows.row_at<0, 1, 3, 4, 5>(TebTermCategory::other, sw_a * val, idx(), [&] {
+      return std::array<double, 7>{k * s.dv_dx1, k * s.dv_dy1, 0.0, k * s.dv_ddt - sw_a * slope * a / dt,
                                    k * s.dv_dx2, k * s.dv_dy2, 0.0};
     });
   }
-  if (val_al != 0.0) {
-    const double k = sw_al * slope_al * sign / dt;
-    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val_al, vars.idx, [&] {
-      return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope_al * al / dt,
+  const double al = sign * (s.omega - w_from) / dt;
+  penalty_interval(al, -c.robot->acc_omega, c.robot->acc_omega, eps, val, slope);
+  if (val != 0.0) {
+    const double k = sw_al * slope * sign / dt;
+    rows.row_at<2, 3, 6>(TebTermCategory::other, sw_al * val, idx(), [&] {
+      return std::array<double, 7>{0.0, 0.0, k * s.dw_dth1, k * s.dw_ddt - sw_al * slope * al / dt,
                                    0.0, 0.0, k * s.dw_dth2};
     });
   }
