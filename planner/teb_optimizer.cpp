@@ -327,8 +327,8 @@ TebOptimizeStats TebOptimizer::optimize(Band& band, const TebProblem& problem, i
         damped_ = hessian_;
         std::vector<double>& H = damped_;
         for (int i = 0; i < n_vars; ++i) H[static_cast<std::size_t>(i * kStride)] += lambda;
-        step.assign(gradient_.begin(), gradient_.end());
-        for (double& s : step) s = -s;
+        step.resize(gradient_.size());
+        std::transform(gradient_.begin(), gradient_.end(), step.begin(), [](double g) { return -g; });
         ++stats.solves;
         if (!banded_cholesky_solve(H, n_vars, step, row_ends_)) {
           lambda *= nu;
