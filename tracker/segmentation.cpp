@@ -102,16 +102,19 @@ void for_each_segmented_run(const std::vector<double>& ranges, const BeamTable& 
   for (std::size_t base = 0; base < n; base += kChunk) {
     const std::size_t m = std::min(kChunk, n - base);
     find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
-    for (std::size_t k = 0; k < m; ++k) {
+    std::size_t k = 0;
+    while (k < m) {  // two tight searches: the next start (a beam not <= 0), then its end
       if (!in_run) {
-        if (r[base + k] <= 0.0) continue;
+        while (k < m && r[base + k] <= 0.0) ++k;
+        if (k == m) break;
         in_run = true;
         first = base + k;
       }
-      if (ends[k] != 0.0) {
-        run(first, base + k);
-        in_run = false;
-      }
+      while (k < m && ends[k] == 0.0) ++k;
+      if (k == m) break;  // the run goes on into the next chunk
+      run(first, base + k);
+      in_run = false;
+      ++k;
     }
   }
 }
