@@ -13,21 +13,33 @@ std::vector<double> range_filter(const Scan& scan) {
   return out;
 }
 
-void range_filter(const Scan& scan, std::vector<double>& out) {
-  const std::size_t n = scan.ranges.size();
-  out.resize(n);
-  const double* in = scan.ranges.data();
-  double* __restrict o = out.data();
-  // 0 < r < inf (rejecting NaN, +-inf, 0 and negatives) and lo <= r <= hi, as two bounds: for
-  // a number r, r > 0 is r >= the least positive double, r < inf is r <= the greatest, and
-  // std::max / std::min return a NaN limit unchanged, which no r passes, as before.
-  const double lo = std::max(scan.range_min, std::numeric_limits<double>::denorm_min());
-  const double hi = std::min(scan.range_max, std::numeric_limits<double>::max());
+namespace {
+
+/// o[i] = in[i] where lo <= in[i] <= hi, else 0: branch-free, so that GCC vectorizes it.
+[[gnu::always_inline]] inline void keep_within(const double* __restrict in, std::size_t n, double lo, double hi,
+                                               double* __restrict o) {
   for (std::size_t i = 0; i < n; ++i) {
     const double r = in[i];
     const bool valid = (r >= lo) & (r <= hi);  // non-short-circuit & keeps it branch-free
     o[i] = valid ? r : 0.0;
   }
+}
+void keep_within_baseline(const double* in, std::size_t n, double lo, double hi, double* o) { keep_within(in, n, lo, hi, o); }
+SIDESTEP_TARGET_AVX2 void keep_within_avx2(const double* in, std::size_t n, double lo, double hi, double* o) {
+  keep_within(in, n, lo, hi, o);
+}
+
+}  // namespace
+
+void range_filter(const Scan& scan, std::vector<double>& out, Isa isa) {
+  const std::size_t n = scan.ranges.size();
+  out.resize(n);
+  // 0 < r < inf (rejecting NaN, +-inf, 0 and negatives) and lo <= r <= hi, as two bounds: for
+  // a number r, r > 0 is r >= the least positive double, r < inf is r <= the greatest, and
+  // std::max / std::min return a NaN limit unchanged, which no r passes, as before.
+  const double lo = std::max(scan.range_min, std::numeric_limits<double>::denorm_min());
+  const double hi = std::min(scan.range_max, std::numeric_limits<double>::max());
+  (isa == Isa::avx2 ? keep_within_avx2 : keep_within_baseline)(scan.ranges.data(), n, lo, hi, out.data());
 }
 
 namespace {
@@ -96,13 +108,20 @@ double median_of_valid(const std::array<double, 9>& entries) {
 /// median_with_gaps of one row's interior beams (3 entries each) by selection, branch-free so
 /// that GCC vectorizes it: with the invalid entries as +0, median3 is the median when all three
 /// are valid, the smaller of two valid ones (the 0 is the minimum), else 0: the same values.
-[[gnu::noinline]] void median_of_three_valid(const double* __restrict row, std::size_t n, double* __restrict out) {
+[[gnu::always_inline]] inline void median_of_three_valid(const double* __restrict row, std::size_t n,
+                                                         double* __restrict out) {
   for (std::size_t i = 1; i + 1 < n; ++i) {
     const double a = row[i - 1] > 0.0 ? row[i - 1] : 0.0;
     const double b = row[i] > 0.0 ? row[i] : 0.0;
     const double c = row[i + 1] > 0.0 ? row[i + 1] : 0.0;
     out[i] = median3(a, b, c);
   }
+}
+[[gnu::noinline]] void median_of_three_valid_baseline(const double* row, std::size_t n, double* out) {
+  median_of_three_valid(row, n, out);
+}
+[[gnu::noinline]] SIDESTEP_TARGET_AVX2 void median_of_three_valid_avx2(const double* row, std::size_t n, double* out) {
+  median_of_three_valid(row, n, out);
 }
 
 }  // namespace
@@ -115,14 +134,14 @@ std::vector<double> median_filter(const std::vector<double>* row_a, const std::v
 }
 
 void median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b, const std::vector<double>* row_c,
-                   std::vector<double>& out, std::vector<double>& columns) {
+                   std::vector<double>& out, std::vector<double>& columns, Isa isa) {
   const std::size_t n = row_b.size();
   out.resize(n);  // every entry written below
   const std::array<const std::vector<double>*, 3> rows{row_a, &row_b, row_c};
   const bool full = row_a != nullptr && row_c != nullptr && row_a->size() == n && row_c->size() == n;
   if (row_a == nullptr && row_c == nullptr && n >= 3) {  // one row (the spatial median)
     out[0] = median_with_gaps(rows, 0, n);
-    median_of_three_valid(row_b.data(), n, out.data());
+    (isa == Isa::avx2 ? median_of_three_valid_avx2 : median_of_three_valid_baseline)(row_b.data(), n, out.data());
     out[n - 1] = median_with_gaps(rows, n - 1, n);
     return;
   }

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/scan.hpp"
+#include "tracker/isa.hpp"
 #include "tracker/types.hpp"
 
 namespace sidestep::tracker {
@@ -12,8 +13,9 @@ namespace sidestep::tracker {
 /// Range filter (III-A-1): NaN, +-inf, values below range_min and above range_max become
 /// 0, the paper's "invalid". Valid ranges pass unchanged.
 std::vector<double> range_filter(const Scan& scan);
-/// range_filter into `out` (resized; its storage reused: the pipeline's path, no allocation).
-void range_filter(const Scan& scan, std::vector<double>& out);
+/// range_filter into `out` (resized; its storage reused: the pipeline's path, no allocation),
+/// its loop built for `isa` (one cpu_supports; every Isa gives the same bits).
+void range_filter(const Scan& scan, std::vector<double>& out, Isa isa = fastest_isa());
 
 /// Eq. (2): per beam i, the median of beams i-1..i+1 of up to three range rows (already
 /// range-filtered, equal length). The median is symmetric in its rows: pass scans
@@ -24,9 +26,10 @@ void range_filter(const Scan& scan, std::vector<double>& out);
 /// even v, so the output is always a measured range), and 0 otherwise.
 std::vector<double> median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b,
                                   const std::vector<double>* row_c);
-/// median_filter into `out`, with `columns` as scratch (both resized; their storage reused).
+/// median_filter into `out`, with `columns` as scratch (both resized; their storage reused), the
+/// one-row loop built for `isa` (one cpu_supports; every Isa gives the same bits).
 void median_filter(const std::vector<double>* row_a, const std::vector<double>& row_b, const std::vector<double>* row_c,
-                   std::vector<double>& out, std::vector<double>& columns);
+                   std::vector<double>& out, std::vector<double>& columns, Isa isa = fastest_isa());
 
 /// Every beam's angle (angle_min + i angle_increment) and its cos/sin, computed once per scan geometry.
 struct BeamTable {

@@ -34,8 +34,9 @@ bool splits(double r_i, double r_next, double cos_da, const TrackerParams::Segme
 /// ends[k] (k < m) = 1 when a run through beam k stops there: k is the last of the `left` beams
 /// r[0..left), beam k + 1 is not > 0, or splits() between k and k + 1. Computed for every k
 /// whatever r[k] is, as selects of doubles, so that GCC vectorizes the loop.
-void find_run_ends(const double* __restrict r, std::size_t m, std::size_t left, double cos_da,
-                   const TrackerParams::Segmentation& p, double* __restrict ends) {
+[[gnu::always_inline]] inline void find_run_ends(const double* __restrict r, std::size_t m, std::size_t left,
+                                                 double cos_da, const TrackerParams::Segmentation& p,
+                                                 double* __restrict ends) {
   const std::size_t pairs = std::min(m, left - 1);  // k with a beam k + 1
   const double t_d = p.t_d, k_near = p.k_near, w = p.robot_width;
   const bool printed = p.variant == SegmentationVariant::printed;
@@ -49,6 +50,14 @@ void find_run_ends(const double* __restrict r, std::size_t m, std::size_t left, 
     ends[k] = d2 > threshold * threshold ? 1.0 : stop;
   }
   for (std::size_t k = pairs; k < m; ++k) ends[k] = 1.0;  // the last beam
+}
+void find_run_ends_baseline(const double* r, std::size_t m, std::size_t left, double cos_da,
+                            const TrackerParams::Segmentation& p, double* ends) {
+  find_run_ends(r, m, left, cos_da, p, ends);
+}
+SIDESTEP_TARGET_AVX2 void find_run_ends_avx2(const double* r, std::size_t m, std::size_t left, double cos_da,
+                                             const TrackerParams::Segmentation& p, double* ends) {
+  find_run_ends(r, m, left, cos_da, p, ends);
 }
 
 }  // namespace
@@ -91,7 +100,8 @@ namespace {
 /// time, branch-free.
 template <class Run>
 void for_each_segmented_run(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
-                            const TrackerParams::Segmentation& p, const Run& run) {
+                            const TrackerParams::Segmentation& p, Isa isa, const Run& run) {
+  const auto run_ends = isa == Isa::avx2 ? find_run_ends_avx2 : find_run_ends_baseline;
   const std::size_t n = std::min(ranges.size(), beams.cos.size());
   const double cos_da = std::cos(angle_increment);
   const double* r = ranges.data();
@@ -101,7 +111,7 @@ void for_each_segmented_run(const std::vector<double>& ranges, const BeamTable& 
   std::size_t first = 0;
   for (std::size_t base = 0; base < n; base += kChunk) {
     const std::size_t m = std::min(kChunk, n - base);
-    find_run_ends(r + base, m, n - base, cos_da, p, ends.data());
+    run_ends(r + base, m, n - base, cos_da, p, ends.data());
     std::size_t k = 0;
     while (k < m) {  // two tight searches: the next start (a beam not <= 0), then its end
       if (!in_run) {
@@ -232,13 +242,13 @@ PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable
 }
 
 void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
-                         const TrackerParams::Segmentation& p, PointRuns& out) {
+                         const TrackerParams::Segmentation& p, PointRuns& out, Isa isa) {
   out.points.resize(std::min(ranges.size(), beams.cos.size()));  // at most one point per beam
   out.runs.clear();
   ScanPoint* __restrict points = out.points.data();
   std::size_t used = 0;
   const BeamPoints point(ranges, beams);
-  for_each_segmented_run(ranges, beams, angle_increment, p, [&](std::size_t s, std::size_t e) {
+  for_each_segmented_run(ranges, beams, angle_increment, p, isa, [&](std::size_t s, std::size_t e) {
     const std::size_t begin = used;
     for (std::size_t i = s; i <= e; ++i) points[used++] = point(i);
     out.runs.push_back(PointRun{begin, used, s, e});
@@ -260,10 +270,10 @@ void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, Point
 }
 
 void segment_and_merge(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
-                       const TrackerParams::Segmentation& p, PointRuns& out) {
+                       const TrackerParams::Segmentation& p, PointRuns& out, Isa isa) {
   RunMerger merger(p, out, std::min(ranges.size(), beams.cos.size()));
   const BeamPoints point(ranges, beams);
-  for_each_segmented_run(ranges, beams, angle_increment, p, [&](std::size_t s, std::size_t e) {
+  for_each_segmented_run(ranges, beams, angle_increment, p, isa, [&](std::size_t s, std::size_t e) {
     merger.add(e - s + 1, s, e, [point, s](std::size_t j) { return point(s + j); });
   });
   merger.finish();

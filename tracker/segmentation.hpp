@@ -2,6 +2,7 @@
 /// Section III-A-2: segmentation (eq. 3-4) and merging with compensated points (eq. 5).
 #include <vector>
 
+#include "tracker/isa.hpp"
 #include "tracker/params.hpp"
 #include "tracker/preprocess.hpp"
 #include "tracker/types.hpp"
@@ -31,9 +32,10 @@ std::vector<Block> segment(std::vector<Block> blocks, double angle_increment,
 /// two stages stay separate functions for their own tests.
 PointRuns find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
                               const TrackerParams::Segmentation& p);
-/// find_segmented_runs into `out` (its storage reused: no allocation once warm).
+/// find_segmented_runs into `out` (its storage reused: no allocation once warm), the per-beam
+/// loop built for `isa` (one cpu_supports; every Isa gives the same bits).
 void find_segmented_runs(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
-                         const TrackerParams::Segmentation& p, PointRuns& out);
+                         const TrackerParams::Segmentation& p, PointRuns& out, Isa isa = fastest_isa());
 
 /// Eq. (5) and Fig. 2(c): merges angularly adjacent blocks whose end-to-start gap L is
 /// below W. N = round(L / d_aver): N - 1 points are compensated between p and q, where d_aver is the mean
@@ -47,8 +49,8 @@ PointRuns merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p);
 void merge_runs(const PointRuns& in, const TrackerParams::Segmentation& p, PointRuns& out);
 /// find_segmented_runs and merge_runs in one pass into `out` (its storage reused), without the
 /// segmented copy of every point: the same runs and bits as merge_runs of find_segmented_runs
-/// (tested). The pipeline's path.
+/// (tested). The pipeline's path. The per-beam loop is built for `isa` (as find_segmented_runs).
 void segment_and_merge(const std::vector<double>& ranges, const BeamTable& beams, double angle_increment,
-                       const TrackerParams::Segmentation& p, PointRuns& out);
+                       const TrackerParams::Segmentation& p, PointRuns& out, Isa isa = fastest_isa());
 
 }  // namespace sidestep::tracker

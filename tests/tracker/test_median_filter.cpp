@@ -6,8 +6,11 @@
 #include <limits>
 #include <vector>
 
+#include "tests/skip.hpp"
 #include "tracker/preprocess.hpp"
 
+using sidestep::tracker::cpu_supports;
+using sidestep::tracker::Isa;
 using sidestep::tracker::median_filter;
 
 TEST_CASE("median_filter: 3x3 median of eq. (2) over scans t-1, t, t+1") {
@@ -93,5 +96,30 @@ TEST_CASE("median_filter: the one-row (spatial) median equals the majority rule 
     std::sort(valid.begin(), valid.end());
     const double expected = valid.size() >= 2 ? valid[(valid.size() - 1) / 2] : 0.0;
     REQUIRE(std::bit_cast<std::uint64_t>(m[i]) == std::bit_cast<std::uint64_t>(expected));
+  }
+}
+
+TEST_CASE("median_filter: the one-row (spatial) median's AVX2 build gives the baseline build's bits") {
+  // Random rows of every length up to 40 (the vector loops' tails) with invalid entries (0,
+  // negative, NaN), +inf and ties: each output bit pattern equal.
+  if (!cpu_supports(Isa::avx2)) SIDESTEP_SKIP("this CPU has no AVX2");
+  std::uint64_t state = 31;
+  const auto next = [&] {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return state >> 33;
+  };
+  const double kinds[] = {0.0, -1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()};
+  std::vector<double> baseline, avx2, columns;
+  for (std::size_t n = 0; n <= 40; ++n) {
+    std::vector<double> row(n);
+    for (double& r : row) {
+      const auto k = next() % 8;
+      r = k < 4 ? kinds[k] : 0.1 + static_cast<double>(next() % 1000) / 100.0;
+    }
+    median_filter(nullptr, row, nullptr, baseline, columns, Isa::baseline);
+    median_filter(nullptr, row, nullptr, avx2, columns, Isa::avx2);
+    REQUIRE(avx2.size() == n);
+    for (std::size_t i = 0; i < n; ++i)
+      REQUIRE(std::bit_cast<std::uint64_t>(avx2[i]) == std::bit_cast<std::uint64_t>(baseline[i]));
   }
 }

@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
+#include "tests/skip.hpp"
 #include "tracker/preprocess.hpp"
 #include "tracker/rounding.hpp"
 #include "tracker/segmentation.hpp"
@@ -116,4 +119,53 @@ TEST_CASE("merge_blocks: segment_and_merge equals merge_runs of find_segmented_r
     }
   }
   CHECK(compensated > 100);  // merges with compensated points were compared
+}
+
+TEST_CASE("merge_blocks: segment_and_merge and find_segmented_runs, the AVX2 build gives the baseline build's bits") {
+  // Random walls at 1-25 m (both sides of T_d, so both eq. (4) factors decide) with range jumps
+  // and invalid beams, every scan length from 1 to 600 in steps of 37 (chunk and vector tails),
+  // both variants: the same runs and the same bits of every point.
+  if (!cpu_supports(Isa::avx2)) SIDESTEP_SKIP("this CPU has no AVX2");
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  const auto same = [&](const PointRuns& a, const PointRuns& b) {
+    REQUIRE(a.runs.size() == b.runs.size());
+    for (std::size_t k = 0; k < a.runs.size(); ++k) {
+      const PointRun& f = a.runs[k];
+      const PointRun& t = b.runs[k];
+      REQUIRE((f.begin == t.begin && f.end == t.end && f.first_beam == t.first_beam && f.last_beam == t.last_beam));
+      for (std::size_t i = f.begin; i < f.end; ++i) {
+        const ScanPoint& x = a.points[i];
+        const ScanPoint& y = b.points[i];
+        REQUIRE((bits(x.p.x()) == bits(y.p.x()) && bits(x.p.y()) == bits(y.p.y()) && bits(x.range) == bits(y.range) &&
+                 bits(x.angle) == bits(y.angle) && x.compensated == y.compensated));
+      }
+    }
+  };
+  PointRuns baseline, avx2;
+  std::size_t compared = 0;
+  for (std::size_t n = 1; n <= 600; n += 37) {
+    const double increment = 1.5 * M_PI / static_cast<double>(n);
+    const BeamTable beams = make_beam_table(-0.75 * M_PI, increment, n);
+    std::vector<double> r(n);
+    double wall = 1.0 + 24.0 * unit(rng);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double u = unit(rng);
+      if (u < 0.03) wall = 1.0 + 24.0 * unit(rng);
+      r[i] = u > 0.95 ? 0.0 : wall + 0.02 * unit(rng);
+    }
+    for (auto variant : {SegmentationVariant::printed, SegmentationVariant::growing}) {
+      TrackerParams::Segmentation p;
+      p.variant = variant;
+      find_segmented_runs(r, beams, increment, p, baseline, Isa::baseline);
+      find_segmented_runs(r, beams, increment, p, avx2, Isa::avx2);
+      same(avx2, baseline);
+      segment_and_merge(r, beams, increment, p, baseline, Isa::baseline);
+      segment_and_merge(r, beams, increment, p, avx2, Isa::avx2);
+      same(avx2, baseline);
+      compared += baseline.runs.size();
+    }
+  }
+  CHECK(compared > 100);  // many runs were compared
 }
