@@ -120,17 +120,27 @@ Circle circle_least_squares(std::span<const ScanPoint> points, const TrackerPara
   Vec2 mean = Vec2::Zero();
   for (const ScanPoint& q : points) mean += q.p;
   mean /= static_cast<double>(n);
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  // The normal equations of the rows (dx, dy, 1) and right-hand sides -(dx^2 + dy^2): the sums
+  // of row * row^T and row * rhs, each distinct entry once (x y = y x and x 1 = x exactly, so
+  // the mirrored entries and the sums of 1 are the same values).
+  double sxx = 0.0, sxy = 0.0, sx = 0.0, syy = 0.0, sy = 0.0, bx = 0.0, by = 0.0, b1 = 0.0;
   double nearest2 = std::numeric_limits<double>::infinity();  // squared: sqrt is monotonic, so sqrt(min) = min(sqrt)
   for (const ScanPoint& q : points) {
-    const Vec2 d = q.p - mean;
-    const Eigen::Vector3d row(d.x(), d.y(), 1.0);
-    const double rhs = -(d.x() * d.x() + d.y() * d.y());
-    ata += row * row.transpose();
-    atb += row * rhs;
+    const double dx = q.p.x() - mean.x(), dy = q.p.y() - mean.y();
+    const double rhs = -(dx * dx + dy * dy);
+    sxx += dx * dx;
+    sxy += dx * dy;
+    sx += dx;
+    syy += dy * dy;
+    sy += dy;
+    bx += dx * rhs;
+    by += dy * rhs;
+    b1 += rhs;
     nearest2 = std::min(nearest2, q.p.squaredNorm());
   }
+  Eigen::Matrix3d ata;
+  ata << sxx, sxy, sx, sxy, syy, sy, sx, sy, static_cast<double>(n);  // n ones summed: exact below 2^53
+  const Eigen::Vector3d atb(bx, by, b1);
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(ata);
   if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || std::abs(ata.determinant()) < 1e-18)
     return circle_chord_midpoint(points, p);

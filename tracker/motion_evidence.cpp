@@ -118,6 +118,13 @@ bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, c
 
 SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan, const BeamTable& beams,
                              const std::vector<double>& unfiltered_ranges, double max_median_change) {
+  return sample_surface(points, scan, beams, unfiltered_ranges, max_median_change, std::cos(scan.sensor_pose.theta),
+                        std::sin(scan.sensor_pose.theta));
+}
+
+SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan, const BeamTable& beams,
+                             const std::vector<double>& unfiltered_ranges, double max_median_change, double cos_theta,
+                             double sin_theta) {
   // eq. (5)'s compensated points are interpolated and the median mixes scans from other poses,
   // so both may lie in free space: the sample is the scan's own returns at the block's beams.
   auto measured_range = [&](const ScanPoint& q) {  // 0 when the point is not a measured return
@@ -144,7 +151,7 @@ SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan
   }
   SurfacePoints s;
   const std::size_t take = std::min<std::size_t>(n, SurfacePoints::kCapacity);
-  const double c = std::cos(scan.sensor_pose.theta), sn = std::sin(scan.sensor_pose.theta);
+  const double c = cos_theta, sn = sin_theta;
   const auto to_world = [&](const ScanPoint& q, double r) {
     const Vec2 u = unit_vector(q.angle, beams);
     const Vec2 local(r * u.x(), r * u.y());

@@ -47,6 +47,10 @@ bool seen_free_enough(const SurfacePoints& surface, const FreeSpaceScan& scan, c
 /// (the scan's geometry) gives the cos/sin of a point at a beam angle.
 SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan, const BeamTable& beams,
                              const std::vector<double>& unfiltered_ranges, double max_median_change);
+/// sample_surface given cos and sin of scan.sensor_pose.theta (a caller's, computed once per scan).
+SurfacePoints sample_surface(std::span<const ScanPoint> points, const Scan& scan, const BeamTable& beams,
+                             const std::vector<double>& unfiltered_ranges, double max_median_change, double cos_theta,
+                             double sin_theta);
 
 /// The surface of two merged detections: their points taken in turn, up to capacity.
 SurfacePoints combine_surfaces(const SurfacePoints& a, const SurfacePoints& b);

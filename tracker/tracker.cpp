@@ -166,7 +166,7 @@ Detections detect_obstacles(const std::vector<double>& filtered_ranges, const Sc
     const bool wants_surface = p.motion_evidence.variant == MotionEvidenceVariant::free_space ||
                                p.classification.static_shape == StaticShape::surface_hull;
     if (wants_surface && unfiltered_ranges != nullptr)
-      c.surface = sample_surface(points, scan, beams, *unfiltered_ranges, p.motion_evidence.margin);
+      c.surface = sample_surface(points, scan, beams, *unfiltered_ranges, p.motion_evidence.margin, to_world.c, to_world.s);
     if (background != nullptr) {
       world_points.clear();
       for (const ScanPoint& q : points) world_points.push_back(to_world(q.p));
