@@ -5,24 +5,89 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace sidestep::tracker {
 
 namespace {
 
-/// Squared distance from x to the segment from a along ab (len2 = |ab|^2).
-double squared_distance_to_segment(const Vec2& x, const Vec2& a, const Vec2& ab, double len2) {
-  if (len2 <= 0.0) return (x - a).squaredNorm();
-  const double t = std::clamp((x - a).dot(ab) / len2, 0.0, 1.0);
-  return (x - (a + t * ab)).squaredNorm();
+/// out[j] = squared distance from (x[j], y[j]) to the segment from a along ab (len2 = |ab|^2, not
+/// <= 0), in the scalar form of Eigen's (x - (a + t ab)).squaredNorm() with t = clamp((x - a).ab
+/// / len2, 0, 1): the same bits. Branch-free over plain arrays, so that GCC vectorizes it.
+[[gnu::always_inline]] inline void squared_distances_to_segment(const double* __restrict x, const double* __restrict y,
+                                                                std::size_t m, const Vec2& a, const Vec2& ab,
+                                                                double len2, double* __restrict out) {
+  const double ax = a.x(), ay = a.y(), abx = ab.x(), aby = ab.y();
+  for (std::size_t j = 0; j < m; ++j) {
+    const double u = ((x[j] - ax) * abx + (y[j] - ay) * aby) / len2;
+    const double t0 = u < 0.0 ? 0.0 : u;  // std::clamp(u, 0, 1) as selects of values
+    const double t = 1.0 < t0 ? 1.0 : t0;
+    const double dx = x[j] - (ax + t * abx), dy = y[j] - (ay + t * aby);
+    out[j] = dx * dx + dy * dy;
+  }
+}
+// Without PRE, which would move t ab into the clamp's branches where if-conversion cannot undo it.
+[[gnu::noinline, gnu::optimize("no-tree-pre")]] void squared_distances_to_segment_baseline(
+    const double* x, const double* y, std::size_t m, const Vec2& a, const Vec2& ab, double len2, double* out) {
+  squared_distances_to_segment(x, y, m, a, ab, len2, out);
+}
+[[gnu::noinline, gnu::optimize("no-tree-pre")]] SIDESTEP_TARGET_AVX2 void squared_distances_to_segment_avx2(
+    const double* x, const double* y, std::size_t m, const Vec2& a, const Vec2& ab, double len2, double* out) {
+  squared_distances_to_segment(x, y, m, a, ab, len2, out);
+}
+
+/// The first of pts[lo + 1 .. hi - 1] farthest from the segment a-b (ab = b - a, len2 = |ab|^2) by
+/// squared distance (NaN never), with that squared distance; (lo, -1) when there is none. A chunk
+/// at a time: the coordinates copied out, the distances computed vectorized, then four running
+/// maxima over interleaved points (independent chains), merged first index first.
+std::pair<std::size_t, double> farthest_from_segment(const std::vector<ScanPoint>& pts, std::size_t lo, std::size_t hi,
+                                                     const Vec2& a, const Vec2& ab, double len2, Isa isa) {
+  constexpr std::size_t kChunk = 128, kLanes = 4;
+  std::array<double, kChunk> x, y, d2;
+  const auto distances = isa == Isa::avx2 ? squared_distances_to_segment_avx2 : squared_distances_to_segment_baseline;
+  double d2_max = -1.0;
+  std::size_t k = lo;
+  for (std::size_t base = lo + 1; base < hi; base += kChunk) {
+    const std::size_t m = std::min(kChunk, hi - base);
+    if (len2 <= 0.0) {
+      for (std::size_t j = 0; j < m; ++j) d2[j] = (pts[base + j].p - a).squaredNorm();
+    } else {
+      for (std::size_t j = 0; j < m; ++j) {
+        x[j] = pts[base + j].p.x();
+        y[j] = pts[base + j].p.y();
+      }
+      distances(x.data(), y.data(), m, a, ab, len2, d2.data());
+    }
+    std::array<double, kLanes> best{-1.0, -1.0, -1.0, -1.0};
+    std::array<std::size_t, kLanes> at{};
+    std::size_t j = 0;
+    for (; j + kLanes <= m; j += kLanes)
+      for (std::size_t l = 0; l < kLanes; ++l)
+        if (d2[j + l] > best[l]) {
+          best[l] = d2[j + l];
+          at[l] = j + l;
+        }
+    for (; j < m; ++j)
+      if (d2[j] > best[j % kLanes]) {
+        best[j % kLanes] = d2[j];
+        at[j % kLanes] = j;
+      }
+    for (std::size_t l = 0; l < kLanes; ++l)  // the chunk's first maximum, after every earlier chunk's
+      if (best[l] > d2_max || (best[l] == d2_max && best[l] >= 0.0 && base + at[l] < k)) {
+        d2_max = best[l];
+        k = base + at[l];
+      }
+  }
+  return {k, d2_max};
 }
 
 double cross(const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); }
 
 void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::size_t hi, const PointRun& parent,
-                        const TrackerParams::Classification& p, RunClassification& out) {
+                        const TrackerParams::Classification& p, Isa isa, RunClassification& out) {
   const std::size_t n = hi - lo + 1;
   const bool short_chord = p.circle_rule == CircleRule::point_count_or_chord &&
                            (pts[hi].p - pts[lo].p).norm() < p.max_circle_chord;
@@ -35,15 +100,7 @@ void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::
   const Vec2 ab = b - a;
   const double len2 = ab.squaredNorm();
   // The farthest point by squared distance (one sqrt per block, not per point).
-  double d2_max = -1.0;
-  std::size_t k = lo;
-  for (std::size_t i = lo + 1; i < hi; ++i) {
-    const double d2 = squared_distance_to_segment(pts[i].p, a, ab, len2);
-    if (d2 > d2_max) {
-      d2_max = d2;
-      k = i;
-    }
-  }
+  const auto [k, d2_max] = farthest_from_segment(pts, lo, hi, a, ab, len2, isa);
   const double d_max = d2_max < 0.0 ? -1.0 : std::sqrt(d2_max);
   const double tolerance = p.split_criterion == SplitCriterion::relative_chord
                                ? p.split_ratio * (b - a).norm()
@@ -52,8 +109,8 @@ void classify_recursive(const std::vector<ScanPoint>& pts, std::size_t lo, std::
     out.segments.push_back(Segment{a, b});
     return;
   }
-  classify_recursive(pts, lo, k, parent, p, out);
-  classify_recursive(pts, k, hi, parent, p, out);
+  classify_recursive(pts, lo, k, parent, p, isa, out);
+  classify_recursive(pts, k, hi, parent, p, isa, out);
 }
 
 }  // namespace
@@ -64,12 +121,12 @@ RunClassification classify_runs(const PointRuns& blocks, const TrackerParams::Cl
   return out;
 }
 
-void classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p, RunClassification& out) {
+void classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p, RunClassification& out, Isa isa) {
   out.segments.clear();
   out.circle_runs.clear();
   for (const PointRun& r : blocks.runs) {
     if (r.size() == 0) continue;
-    classify_recursive(blocks.points, r.begin, r.end - 1, r, p, out);
+    classify_recursive(blocks.points, r.begin, r.end - 1, r, p, isa, out);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <span>
 #include <vector>
 
+#include "tracker/isa.hpp"
 #include "tracker/params.hpp"
 #include "tracker/types.hpp"
 
@@ -29,8 +30,10 @@ struct RunClassification {
   std::vector<PointRun> circle_runs;  ///< into the classified PointRuns::points
 };
 RunClassification classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p);
-/// classify_runs into `out` (its storage reused).
-void classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p, RunClassification& out);
+/// classify_runs into `out` (its storage reused), the distance loop built for `isa` (one
+/// cpu_supports; every Isa gives the same bits).
+void classify_runs(const PointRuns& blocks, const TrackerParams::Classification& p, RunClassification& out,
+                   Isa isa = fastest_isa());
 
 /// Algorithm 2: point p_i is inside the triangle (o_l, p_1, p_N) when the cross products
 /// T1 = p_i o_l x p_i p_1, T2 = p_i p_1 x p_i p_N, T3 = p_i p_N x p_i o_l share one strict

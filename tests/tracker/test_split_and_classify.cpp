@@ -1,5 +1,11 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
 
+#include "tests/skip.hpp"
 #include "tracker/classify.hpp"
 
 using namespace sidestep::tracker;
@@ -57,4 +63,86 @@ TEST_CASE("split_and_classify: circle rule, paper point count vs short chord") {
   out = split_and_classify({b}, p);
   CHECK(out.segments.empty());
   CHECK(out.circle_blocks.size() == 1);
+}
+
+namespace {
+/// Algorithm 1 written plainly (one point at a time, the Eigen forms): the reference for the
+/// pipeline's chunked, vectorized farthest-point search.
+void reference_classify(const std::vector<ScanPoint>& pts, std::size_t lo, std::size_t hi, const PointRun& parent,
+                        const TrackerParams::Classification& p, RunClassification& out) {
+  const bool short_chord = p.circle_rule == CircleRule::point_count_or_chord &&
+                           (pts[hi].p - pts[lo].p).norm() < p.max_circle_chord;
+  if (static_cast<int>(hi - lo + 1) < p.t_n || short_chord) {
+    out.circle_runs.push_back(PointRun{lo, hi + 1, parent.first_beam, parent.last_beam});
+    return;
+  }
+  const Vec2 a = pts[lo].p, b = pts[hi].p, ab = b - a;
+  const double len2 = ab.squaredNorm();
+  double d2_max = -1.0;
+  std::size_t k = lo;
+  for (std::size_t i = lo + 1; i < hi; ++i) {
+    const Vec2& x = pts[i].p;
+    double d2 = (x - a).squaredNorm();
+    if (len2 > 0.0) d2 = (x - (a + std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) * ab)).squaredNorm();
+    if (d2 > d2_max) {
+      d2_max = d2;
+      k = i;
+    }
+  }
+  const double d_max = d2_max < 0.0 ? -1.0 : std::sqrt(d2_max);
+  const double tolerance = p.split_criterion == SplitCriterion::relative_chord
+                               ? p.split_ratio * ab.norm()
+                               : p.max_split_distance + p.distance_proportion * pts[k].range;
+  if (d_max <= tolerance) {
+    out.segments.push_back(Segment{a, b});
+    return;
+  }
+  reference_classify(pts, lo, k, parent, p, out);
+  reference_classify(pts, k, hi, parent, p, out);
+}
+}  // namespace
+
+TEST_CASE("split_and_classify: classify_runs equals Algorithm 1 point by point, bit for bit, in every build") {
+  // Random polylines of 1-400 points (corners, noise, repeated points: ties and zero-length
+  // chords) in both split criteria; the chunked search (128 points a chunk, four interleaved
+  // maxima) must pick the same first farthest point and give the same segments and runs.
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const auto bits = [](double x) { return std::bit_cast<std::uint64_t>(x); };
+  std::vector<Isa> isas{Isa::baseline};
+  if (cpu_supports(Isa::avx2)) isas.push_back(Isa::avx2);
+  int splits = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    PointRuns runs;
+    const std::size_t n = 1 + static_cast<std::size_t>(unit(rng) * 400);
+    Vec2 q(1.0 + 5.0 * unit(rng), -3.0 + 6.0 * unit(rng));
+    Vec2 step(0.02 * (unit(rng) - 0.5), 0.03 * unit(rng));
+    for (std::size_t i = 0; i < n; ++i) {
+      if (unit(rng) < 0.02) step = Vec2(0.05 * (unit(rng) - 0.5), 0.05 * (unit(rng) - 0.5));  // a corner
+      if (unit(rng) > 0.1) q += step + Vec2(0.002 * unit(rng), 0.002 * unit(rng));          // else a repeat
+      runs.points.push_back(ScanPoint{q, q.norm(), std::atan2(q.y(), q.x()), false});
+    }
+    runs.runs.push_back(PointRun{0, n, 0, n - 1});
+    for (auto criterion : {SplitCriterion::relative_chord, SplitCriterion::absolute}) {
+      TrackerParams::Classification p;
+      p.split_criterion = criterion;
+      p.max_split_distance = 0.02;
+      RunClassification expected;
+      reference_classify(runs.points, 0, n - 1, runs.runs[0], p, expected);
+      splits += static_cast<int>(expected.segments.size() + expected.circle_runs.size()) - 1;
+      for (Isa isa : isas) {
+        RunClassification got;
+        classify_runs(runs, p, got, isa);
+        REQUIRE(got.segments.size() == expected.segments.size());
+        REQUIRE(got.circle_runs.size() == expected.circle_runs.size());
+        for (std::size_t s = 0; s < got.segments.size(); ++s)
+          REQUIRE((bits(got.segments[s].first_point.x()) == bits(expected.segments[s].first_point.x()) &&
+                   bits(got.segments[s].last_point.y()) == bits(expected.segments[s].last_point.y())));
+        for (std::size_t c = 0; c < got.circle_runs.size(); ++c)
+          REQUIRE((got.circle_runs[c].begin == expected.circle_runs[c].begin && got.circle_runs[c].end == expected.circle_runs[c].end));
+      }
+    }
+  }
+  CHECK(splits > 300);  // the blocks were split often: the farthest points were compared
+  if (!cpu_supports(Isa::avx2)) SIDESTEP_SKIP("this CPU has no AVX2: only the baseline build was compared");
 }
