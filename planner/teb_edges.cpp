@@ -55,15 +55,15 @@ struct EdgeVars {
   int idx[N];
 };
 
-/// Poses j .. j+P-1 with the dT between them: the variables 4 j - 3 .. 4 j + 4 P - 5, those of
-/// the fixed first and last poses -1 (TebEdgeContext::pose_var and dt_var, a pose at a time).
+/// Poses j .. j+P-1 with the dT between them (pose j+p at 4 p .. 4 p + 2, dT_{j+p} at 4 p + 3),
+/// numbered by TebEdgeContext::pose_var and dt_var (the fixed first and last poses -1).
 template <int P>
 EdgeVars<4 * P - 1> consecutive_vars(const TebEdgeContext& c, int j) {
   EdgeVars<4 * P - 1> v;
-  for (int k = 0; k < 4 * P - 1; ++k) v.idx[k] = 4 * j - 3 + k;
-  const int n = c.n();
-  for (int p = 0; p < P; ++p)
-    if (j + p <= 0 || j + p >= n - 1) v.idx[4 * p] = v.idx[4 * p + 1] = v.idx[4 * p + 2] = -1;
+  for (int p = 0; p < P; ++p) {
+    for (int k = 0; k < 3; ++k) v.idx[4 * p + k] = c.pose_var(j + p, k);
+    if (p + 1 < P) v.idx[4 * p + 3] = TebEdgeContext::dt_var(j + p);
+  }
   return v;
 }
 

@@ -12,6 +12,9 @@ bool cpu_supports(Isa isa) {
 #endif
 }
 
-Isa fastest_isa() { return cpu_supports(Isa::avx2) ? Isa::avx2 : Isa::baseline; }
+Isa fastest_isa() {
+  static const Isa fastest = cpu_supports(Isa::avx2) ? Isa::avx2 : Isa::baseline;  // asked once per process
+  return fastest;
+}
 
 }  // namespace sidestep::tracker

@@ -10,7 +10,7 @@ enum class Isa { baseline, avx2 };
 
 /// Whether this CPU runs `isa` (avx2: x86-64 CPUs that report it).
 bool cpu_supports(Isa isa);
-/// The fastest Isa this CPU runs: the pipeline's.
+/// The fastest Isa this CPU runs: the pipeline's (the CPU is asked on the first call only).
 Isa fastest_isa();
 
 }  // namespace sidestep::tracker
