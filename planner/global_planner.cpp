@@ -305,21 +305,28 @@ void GlobalPlanner::use_goal_field(std::shared_ptr<const GoalField> field) {
 }
 
 GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Vec2& goal) {
+  int sx, sy, gx, gy;
+  if (end_cells(start, goal, sx, sy, gx, gy) == GlobalPlanStatus::ok && field_->goal != gy * map_.width + gx)
+    field_ = dijkstra_from(gy * map_.width + gx);
+  return plan_with_goal_field(*field_, start, goal);
+}
+
+GlobalPlanResult GlobalPlanner::plan_with_goal_field(const GoalField& field, const Vec2& start, const Vec2& goal) const {
   GlobalPlanResult out;
   int sx, sy, gx, gy;
   out.status = end_cells(start, goal, sx, sy, gx, gy);
   if (out.status != GlobalPlanStatus::ok) return out;
   const int w = map_.width;
   const int g_idx = gy * w + gx;
-  if (field_->goal != g_idx) field_ = dijkstra_from(g_idx);
+  if (field.goal != g_idx) return plan_with_goal_field(*dijkstra_from(g_idx), start, goal);
   const int s_idx = sy * w + sx;
-  if (!std::isfinite(field_->cost[static_cast<std::size_t>(s_idx)])) {
+  if (!std::isfinite(field.cost[static_cast<std::size_t>(s_idx)])) {
     out.status = GlobalPlanStatus::no_path;
     return out;
   }
   std::vector<Vec2> raw;
-  for (int idx = s_idx; idx != -1; idx = field_->next[static_cast<std::size_t>(idx)]) raw.push_back(center_of(idx));
-  return finish(raw, start, goal, field_->expanded);
+  for (int idx = s_idx; idx != -1; idx = field.next[static_cast<std::size_t>(idx)]) raw.push_back(center_of(idx));
+  return finish(raw, start, goal, field.expanded);
 }
 
 std::vector<Vec2> GlobalPlanner::prune(const std::vector<Vec2>& raw) const {

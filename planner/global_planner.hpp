@@ -52,6 +52,9 @@ class GlobalPlanner {
   /// a goal cell runs Dijkstra from the goal over the map (a navfn-style cost-to-go field,
   /// cached); later calls only walk the field from the start (microseconds).
   GlobalPlanResult plan_with_goal_field(const Vec2& start, const Vec2& goal);
+  /// The same plan walking `field` (from compute_goal_field() of a planner with the same map,
+  /// sensed cells and parameters); a field for another goal cell is computed here, not kept.
+  GlobalPlanResult plan_with_goal_field(const GoalField& field, const Vec2& start, const Vec2& goal) const;
   /// The cached cost-to-go field of the last plan_with_goal_field() goal (empty before).
   const std::vector<double>& goal_field() const { return field_->cost; }
   /// The field plan_with_goal_field() computes toward `goal`'s cell on the current costs;

@@ -55,13 +55,36 @@ std::shared_ptr<const planner::GoalField> KnownMapCache::goal_field(const planne
   return e.fields.back().second;
 }
 
+KnownMapCache::LentPlanner KnownMapCache::lend_planner(const planner::OccupancyGrid& map,
+                                                       const planner::GlobalPlannerParams& params) {
+  std::lock_guard lock(mutex_);
+  Entry& e = entry(map, params);
+  std::unique_ptr<planner::GlobalPlanner> p;
+  if (e.idle.empty()) {
+    p = std::make_unique<planner::GlobalPlanner>(*e.planner);
+  } else {
+    p = std::move(e.idle.back());
+    e.idle.pop_back();
+  }
+  return LentPlanner(p.release(), GiveBack{this, &e});
+}
+
+void KnownMapCache::GiveBack::operator()(planner::GlobalPlanner* p) const {
+  std::unique_ptr<planner::GlobalPlanner> owned(p);
+  if (cache == nullptr || owned == nullptr) return;
+  owned->set_sensed_cells({});  // back to the known map, outside the lock
+  std::lock_guard lock(cache->mutex_);
+  entry->idle.push_back(std::move(owned));
+}
+
 GlobalPathProvider::GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
                                        const GlobalPathParams& params,
                                        const planner::GlobalPlannerParams& planner_params, KnownMapCache* cache)
     : planner_params_(inflated_by(planner_params, robot_radius)),
-      cache_(cache),
-      known_(cache ? cache->planner(known_map, planner_params_) : planner::GlobalPlanner(known_map, planner_params_)),
-      sensed_(planner_params.plan_with_sensed_obstacles ? known_ : planner::GlobalPlanner({}, planner_params_)),
+      own_cache_(cache ? nullptr : std::make_unique<KnownMapCache>()),
+      cache_(cache ? cache : own_cache_.get()),
+      known_(&cache_->planner(known_map, planner_params_)),
+      sensed_(planner_params.plan_with_sensed_obstacles ? cache_->lend_planner(known_map, planner_params_) : nullptr),
       layer_(planner_params.plan_with_sensed_obstacles ? known_map : planner::OccupancyGrid{}, planner_params),
       use_sensed_(planner_params.plan_with_sensed_obstacles),
       params_(params) {}
@@ -77,18 +100,19 @@ const std::vector<planner::Vec2>& GlobalPathProvider::path(std::int64_t control_
   if (!new_goal && !due) return path_;
   if (new_goal) {
     have_path_ = false;
-    if (cache_) known_.use_goal_field(cache_->goal_field(known_.map(), planner_params_, goal));
+    field_ = cache_->goal_field(known_->map(), planner_params_, goal);
   }
   goal_ = goal;
   last_plan_tick_ = control_tick;
   planner::GlobalPlanResult r;
   // Known map: the goal's cost-to-go field is computed once per goal; each replan walks it.
-  planner::GlobalPlanResult known = known_.plan_with_goal_field(position, goal);
+  static const planner::GoalField kNoField;  // goal blocked: the plan stops at that test
+  planner::GlobalPlanResult known = known_->plan_with_goal_field(field_ ? *field_ : kNoField, position, goal);
   if (use_sensed_ && known.status == planner::GlobalPlanStatus::ok) {
     // Known map + sensed cells: A* guided by the known field (a lower bound of these costs),
     // so only the detours around sensed obstacles are searched.
-    sensed_.set_sensed_cells(layer_.marked_cells());
-    r = sensed_.plan_guided(position, goal, known_.goal_field());
+    sensed_->set_sensed_cells(layer_.marked_cells());
+    r = sensed_->plan_guided(position, goal, field_->cost);
     if (r.status != planner::GlobalPlanStatus::ok) ++sensed_fallbacks_;
   }
   // Without an obstacle layer, or when the sensed cells leave no way: the known-map path.

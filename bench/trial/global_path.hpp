@@ -31,13 +31,27 @@ struct GlobalPathParams {
 /// the planner parameters and the goal, so a trial that takes them from here plans exactly
 /// as one that builds its own, in any order and with any number of threads. Thread-safe.
 class KnownMapCache {
+  struct Entry;
+
  public:
+  /// Hands a lent planner back to the cache it came from (or deletes it).
+  struct GiveBack {
+    KnownMapCache* cache = nullptr;
+    Entry* entry = nullptr;
+    void operator()(planner::GlobalPlanner* p) const;
+  };
+  using LentPlanner = std::unique_ptr<planner::GlobalPlanner, GiveBack>;
+
   /// The planner over `map` with `params`, before any sensed cells; built on first use.
   const planner::GlobalPlanner& planner(const planner::OccupancyGrid& map, const planner::GlobalPlannerParams& params);
   /// That planner's compute_goal_field(goal), computed on first use.
   std::shared_ptr<const planner::GoalField> goal_field(const planner::OccupancyGrid& map,
                                                        const planner::GlobalPlannerParams& params,
                                                        const planner::Vec2& goal);
+  /// A planner in the state of planner(map, params), for one trial to mark sensed cells on;
+  /// it returns here when released. A returned planner is reused after set_sensed_cells({}),
+  /// which restores every cell, so each trial plans as on a fresh copy (no copy per trial).
+  LentPlanner lend_planner(const planner::OccupancyGrid& map, const planner::GlobalPlannerParams& params);
 
  private:
   struct Entry {
@@ -45,6 +59,7 @@ class KnownMapCache {
     planner::GlobalPlannerParams params;
     std::unique_ptr<const planner::GlobalPlanner> planner;
     std::vector<std::pair<planner::Vec2, std::shared_ptr<const planner::GoalField>>> fields;
+    std::vector<std::unique_ptr<planner::GlobalPlanner>> idle;  ///< returned lent planners
   };
   Entry& entry(const planner::OccupancyGrid& map, const planner::GlobalPlannerParams& params);  ///< under mutex_
 
@@ -56,7 +71,8 @@ class GlobalPathProvider {
  public:
   /// The known map is inflated by `robot_radius` [m] (costmap_2d inscribed radius);
   /// `planner_params` supplies everything else (its inflation_radius is replaced). With a
-  /// `cache`, the known-map planner and goal fields come from it (same paths, less work).
+  /// `cache`, the known-map planner and goal fields come from it (same paths, less work);
+  /// without one, the provider builds its own.
   GlobalPathProvider(const planner::OccupancyGrid& known_map, double robot_radius,
                      const GlobalPathParams& params = {}, const planner::GlobalPlannerParams& planner_params = {},
                      KnownMapCache* cache = nullptr);
@@ -78,9 +94,11 @@ class GlobalPathProvider {
 
  private:
   planner::GlobalPlannerParams planner_params_;  ///< with the robot's inflation
+  std::unique_ptr<KnownMapCache> own_cache_;     ///< when no cache was given
   KnownMapCache* cache_;
-  planner::GlobalPlanner known_;   ///< known map only, cached goal field
-  planner::GlobalPlanner sensed_;  ///< known map + obstacle layer, A* per replan
+  const planner::GlobalPlanner* known_;          ///< known map only (the cache's)
+  std::shared_ptr<const planner::GoalField> field_;  ///< known-map cost-to-go toward goal_ (null: goal blocked)
+  KnownMapCache::LentPlanner sensed_;            ///< known map + obstacle layer, A* per replan
   planner::ObstacleLayer layer_;
   bool use_sensed_;
   GlobalPathParams params_;

@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 
 #include "planner/global_planner.hpp"
 #include "tests/planner/grid_fixtures.hpp"
@@ -108,4 +109,26 @@ TEST_CASE("global_planner goal field replans like A*") {
   wall_x(h, 5.0, 0.0, 6.0);
   GlobalPlanner closed(h);
   CHECK(closed.plan_with_goal_field({2.0, 1.0}, {8.0, 1.0}).status == GlobalPlanStatus::no_path);
+}
+
+TEST_CASE("global_planner walks a given goal field as it walks its own") {
+  // The const walk over compute_goal_field()'s field returns the cached walk's path bit for
+  // bit; a field for another goal cell is replaced by this goal's (same path again).
+  OccupancyGrid g = box_map();
+  wall_x(g, 5.0, 0.0, 4.0);
+  GlobalPlanner planner(g);
+  const Vec2 start(2.0, 1.0), goal(8.0, 1.0);
+  const GlobalPlanResult own = planner.plan_with_goal_field(start, goal);
+  const auto field = planner.compute_goal_field(goal);
+  REQUIRE(field != nullptr);
+  const GlobalPlanResult given = std::as_const(planner).plan_with_goal_field(*field, start, goal);
+  REQUIRE(given.status == GlobalPlanStatus::ok);
+  CHECK(given.path == own.path);
+  CHECK(given.expanded == own.expanded);
+  const auto other = planner.compute_goal_field({8.0, 5.0});
+  REQUIRE(other != nullptr);
+  CHECK(std::as_const(planner).plan_with_goal_field(*other, start, goal).path == own.path);
+  // A blocked goal stops at the end-cell test, whatever the field.
+  CHECK(std::as_const(planner).plan_with_goal_field(GoalField{}, start, {5.0, 2.0}).status ==
+        GlobalPlanStatus::goal_blocked);
 }
