@@ -37,15 +37,26 @@ BeamSpan beams_toward_disc(const Scan& scan, const Vec2& center, double radius) 
           std::min(n - 1, static_cast<long>(std::ceil((bearing + half_width - scan.angle_min) / scan.angle_increment)))};
 }
 
+/// [m] the farthest point of on_agent()'s discs from the agent's position.
+double reach_of(const sim::AgentTruth& a) {
+  double reach = a.legs.empty() ? a.radius : 0.0;
+  for (const sim::CircleShape& leg : a.legs) reach = std::max(reach, (leg.center - a.position).norm() + leg.radius);
+  return reach + kOnSurfaceTolerance;
+}
+
 /// True when some return of the scan lies on the agent: seen, not occluded, in range and view.
 bool seen_by_scan(const Scan& scan, const sim::AgentTruth& a) {
   const Vec2 sensor(scan.sensor_pose.x, scan.sensor_pose.y);
-  if (scan.size() == 0 || !(scan.angle_increment > 0.0) || (a.position - sensor).norm() - a.radius > scan.range_max)
-    return false;
+  const double distance = (a.position - sensor).norm();
+  if (scan.size() == 0 || !(scan.angle_increment > 0.0) || distance - a.radius > scan.range_max) return false;
+  // A return point at range r is at least |r - distance| from the agent's position (triangle
+  // inequality; 1 um covers rounding): ranges outside this window cannot lie on it, so their
+  // end points are not computed. The result is the same.
+  const double window = reach_of(a) + 1e-6;
   const BeamSpan span = beams_toward_disc(scan, a.position, a.radius);
   for (long i = span.first; i <= span.last; ++i) {
     const double r = scan.ranges[static_cast<std::size_t>(i)];
-    if (!std::isfinite(r)) continue;
+    if (!std::isfinite(r) || std::abs(r - distance) > window) continue;
     const double angle = scan.sensor_pose.theta + scan.angle(static_cast<std::size_t>(i));
     if (on_agent(a, sensor + r * Vec2(std::cos(angle), std::sin(angle)))) return true;
   }
