@@ -107,8 +107,9 @@ void World::drive_agents_to(double t_next) {
     const AgentPose next = evaluate_agent(a, t_next);
     for (std::size_t k = 0; k < a.bodies.size(); ++k) {
       const Vec2 target = a.bodies.size() == 2 ? next.legs[k] : next.center;
-      const Vec2 now = from_b2(a.bodies[k]->GetPosition());
-      a.bodies[k]->SetLinearVelocity(to_b2((target - now) / dt_));
+      const b2Vec2 v = to_b2((target - body_position(a, k)) / dt_);
+      if (a.discs[k] >= 0) far_discs_->set_velocity(a.discs[k], v);
+      else a.bodies[k]->SetLinearVelocity(v);
     }
   }
 }

@@ -25,15 +25,16 @@ namespace sidestep::sim {
 
 namespace {
 
-/// Keeps the closest fixture along the ray, skipping the robot's own body. Returning the
-/// hit fraction clips the ray, so every later report is closer (Box2D manual, ray casts).
+/// Keeps the closest fixture along the ray, skipping the robot's own body and far discs'
+/// bodies (not where their discs are: those are cast apart). Returning the hit fraction
+/// clips the ray, so every later report is closer (Box2D manual, ray casts).
 class ClosestHit final : public b2RayCastCallback {
  public:
   explicit ClosestHit(const b2Body* ignore) : ignore_(ignore) {}
   void reset() { fraction_ = -1.0f; }
   float fraction() const { return fraction_; }  ///< -1: no hit
   float ReportFixture(b2Fixture* fixture, const b2Vec2&, const b2Vec2&, float fraction) override {
-    if (fixture->GetBody() == ignore_) return -1.0f;  // filter: continue as if not there
+    if (fixture->GetBody() == ignore_ || FarDiscs::is_far(*fixture->GetBody())) return -1.0f;  // as if not there
     fraction_ = fraction;
     return fraction;
   }
@@ -96,7 +97,30 @@ bool nearest_candidate(const World::BeamCandidates& c, int beam, const b2RayCast
   return true;
 }
 
+/// The nearer of two fractions (-1: no hit).
+float nearer(float a, float b) { return a < 0.0f ? b : (b < 0.0f ? a : std::min(a, b)); }
+
 }  // namespace
+
+float World::far_disc_fraction(int beam, const b2RayCastInput& in, bool cull) const {
+  // b2World::RayCast returns the least fraction of the shapes it visits (see the top), so
+  // adding the far discs it skips gives the least over all of them.
+  float fraction = -1.0f;
+  auto cast = [&](const b2Shape& shape, const b2Transform& xf, int child) {
+    b2RayCastOutput out;
+    if (shape.RayCast(&out, in, xf, child)) fraction = nearer(fraction, out.fraction);
+  };
+  if (!cull) {
+    far_discs_->for_each_far([&](const b2Shape& shape, const b2Transform& xf) { cast(shape, xf, 0); });
+    return fraction;
+  }
+  const BeamCandidates& c = *beams_;
+  for (int k = c.offsets[static_cast<std::size_t>(beam)]; k < c.offsets[static_cast<std::size_t>(beam) + 1]; ++k) {
+    const BeamCandidates::Shape& s = c.shapes[static_cast<std::size_t>(c.items[static_cast<std::size_t>(k)])];
+    if (s.far) cast(*s.shape, *s.transform, s.child);
+  }
+  return fraction;
+}
 
 // Speed: the beam directions are a table rotated by the heading (no trig per beam), and
 // each ray is cut where it leaves the box that holds every shape that can ever be hit
@@ -166,19 +190,20 @@ void World::collect_beam_candidates() {
   };
   for (const b2Body* b = world_->GetBodyList(); b != nullptr; b = b->GetNext()) {
     if (b == robot_) continue;
-    const b2Transform& xf = b->GetTransform();
+    const b2Transform& xf = far_discs_->transform(*b);
+    const bool far = FarDiscs::is_far(*b);
     for (const b2Fixture* f = b->GetFixtureList(); f != nullptr; f = f->GetNext()) {
       const b2Shape* shape = f->GetShape();
       for (int child = 0; child < shape->GetChildCount(); ++child) {
         const int index = static_cast<int>(c.shapes.size());
         if (shape->GetType() == b2Shape::e_circle) {
           const auto* circle = static_cast<const b2CircleShape*>(shape);
-          c.shapes.push_back({shape, &xf, child});
+          c.shapes.push_back({shape, &xf, child, far});
           add_disc(index, from_b2(b2Mul(xf, circle->m_p)), circle->m_radius);
         } else if (shape->GetType() == b2Shape::e_edge) {
           const auto* edge = static_cast<const b2EdgeShape*>(shape);
           const Vec2 a = from_b2(b2Mul(xf, edge->m_vertex1)) - p, e = from_b2(b2Mul(xf, edge->m_vertex2)) - p;
-          c.shapes.push_back({shape, &xf, child});
+          c.shapes.push_back({shape, &xf, child, far});
           // The directions to a segment not through the sensor: the arc between its ends.
           if (distance_to_segment(Vec2::Zero(), a, e) <= kSlack) {
             c.cones.push_back({index, 0, n - 1});
@@ -243,7 +268,7 @@ void World::fill_scan(Scan& out, bool cull) {
       if (!cull || !nearest_candidate(*beams_, i, in, fraction)) {
         hit.reset();
         world_->RayCast(&hit, origin, end);
-        fraction = hit.fraction();
+        fraction = nearer(hit.fraction(), far_disc_fraction(i, in, cull));
       }
       if (fraction >= 0.0f) r = static_cast<double>(fraction) * t1;
     }

@@ -125,6 +125,10 @@ struct PhysicsSpec {
   double rate_hz = 100.0;        ///< `physics.rate_hz` [Hz] fixed Box2D step; a multiple of lidar.rate_hz
   int velocity_iterations = 8;   ///< `physics.velocity_iterations` (Box2D manual's suggestion)
   int position_iterations = 3;   ///< `physics.position_iterations`
+  /// `physics.far_movers_outside_box2d`: kinematic discs (legs, cylinders) beyond the robot's
+  /// reach in a step are stepped outside b2World::Step with its arithmetic (sim/far_discs.hpp);
+  /// false: Box2D steps every body, the reference it must equal
+  bool far_movers_outside_box2d = true;
 
   /// Every field; the reader also checks that rate_hz is a whole multiple of lidar.rate_hz.
   template <class A>
@@ -133,6 +137,8 @@ struct PhysicsSpec {
     a.field("rate_hz", rate_hz, "Hz", "[0.001, 10000]", "ours: a fixed Box2D step, 10 per scan");
     a.field("velocity_iterations", velocity_iterations, "-", "[1, 100]", "Box2D manual's suggestion, 8");
     a.field("position_iterations", position_iterations, "-", "[1, 100]", "Box2D manual's suggestion, 3");
+    a.field("far_movers_outside_box2d", far_movers_outside_box2d, "", "",
+            "ours: the same bits as b2World::Step, less work in a crowd (issue 14)");
   }
 };
 

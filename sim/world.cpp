@@ -58,6 +58,7 @@ World::World(const Scenario& scenario, std::mt19937_64& rng)
   dt_ = 1.0 / scenario_.physics.rate_hz;
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
+  far_discs_ = std::make_unique<FarDiscs>(*world_, scenario_.physics.far_movers_outside_box2d);
 
   // Random draws in a fixed order: start jitter, obstacle offsets, timing, spawns.
   const RandomizationSpec& rnd = scenario_.randomization;
@@ -175,6 +176,10 @@ void World::build_agents() {
     body->CreateFixture(&f);
     return body;
   };
+  auto push_body = [&](Agent& a, b2Body* body) {
+    a.bodies.push_back(body);
+    a.discs.push_back(far_discs_->add(body));
+  };
   std::int64_t id = 0;
   for (std::size_t i = 0; i < scenario_.obstacles.size(); ++i) {
     const MovingObstacleSpec& o = scenario_.obstacles[i];
@@ -189,7 +194,7 @@ void World::build_agents() {
       a->kind = AgentKind::cylinder;
       b2CircleShape c;
       c.m_radius = static_cast<float>(o.radius);
-      a->bodies.push_back(make_body(pose.center, 0.0, c, name));
+      push_body(*a, make_body(pose.center, 0.0, c, name));
     } else {
       a->kind = AgentKind::box;
       // Along the route, not the profile's first velocity (a weaving box does not start askew).
@@ -197,7 +202,7 @@ void World::build_agents() {
       a->box_angle = std::atan2(d.y(), d.x());
       b2PolygonShape poly;
       poly.SetAsBox(static_cast<float>(0.5 * o.size.x()), static_cast<float>(0.5 * o.size.y()));
-      a->bodies.push_back(make_body(pose.center, a->box_angle, poly, name));
+      push_body(*a, make_body(pose.center, a->box_angle, poly, name));
     }
     agents_.push_back(std::move(a));
   }
@@ -214,11 +219,11 @@ void World::build_agents() {
     b2CircleShape c;
     if (p.model == PersonModel::legs) {
       c.m_radius = static_cast<float>(p.leg_radius);
-      a->bodies.push_back(make_body(pose.legs[0], 0.0, c, name));
-      a->bodies.push_back(make_body(pose.legs[1], 0.0, c, name));
+      push_body(*a, make_body(pose.legs[0], 0.0, c, name));
+      push_body(*a, make_body(pose.legs[1], 0.0, c, name));
     } else {
       c.m_radius = static_cast<float>(p.body_radius);
-      a->bodies.push_back(make_body(pose.center, 0.0, c, name));
+      push_body(*a, make_body(pose.center, 0.0, c, name));
     }
     agents_.push_back(std::move(a));
   }
@@ -243,7 +248,9 @@ void World::drive_robot() {
 void World::step_physics_tick() {
   drive_robot();
   drive_agents_to(static_cast<double>(tick_ + 1) / scenario_.physics.rate_hz);
+  far_discs_->before_step(*robot_, robot_->GetFixtureList()->GetShape()->m_radius, static_cast<float>(dt_));
   world_->Step(static_cast<float>(dt_), scenario_.physics.velocity_iterations, scenario_.physics.position_iterations);
+  far_discs_->after_step(static_cast<float>(dt_));
   ++tick_;
   if (!collision_.happened && contacts_->first() != 0) {
     collision_.happened = true;
@@ -310,12 +317,12 @@ std::vector<AgentTruth> World::agents() const {
     g.id = a.id;
     g.kind = a.kind;
     // Legs straddle the analytic body centre; single bodies report where Box2D put them.
-    g.position = a.bodies.size() == 2 ? pose.center : from_b2(a.bodies[0]->GetPosition());
+    g.position = a.bodies.size() == 2 ? pose.center : body_position(a, 0);
     g.velocity = pose.velocity;
     if (a.kind == AgentKind::person) {
       g.radius = a.extent;
       if (a.bodies.size() == 2)
-        for (const b2Body* leg : a.bodies) g.legs.push_back({from_b2(leg->GetPosition()), a.person->leg_radius});
+        for (std::size_t k = 0; k < 2; ++k) g.legs.push_back({body_position(a, k), a.person->leg_radius});
     } else if (a.kind == AgentKind::cylinder) {
       g.radius = a.obstacle->radius;
     } else {
@@ -328,6 +335,23 @@ std::vector<AgentTruth> World::agents() const {
   return out;
 }
 
+int World::far_disc_count() const { return far_discs_->far_count(); }
+
+std::vector<std::array<double, 4>> World::mover_fat_aabbs() const {
+  std::vector<std::array<double, 4>> out;
+  for (const auto& a : agents_)
+    for (int disc : a->discs)
+      if (disc >= 0) {
+        const b2AABB box = far_discs_->fat_aabb(disc);
+        out.push_back({box.lowerBound.x, box.lowerBound.y, box.upperBound.x, box.upperBound.y});
+      }
+  return out;
+}
+
+Vec2 World::body_position(const Agent& a, std::size_t k) const {
+  return a.discs[k] >= 0 ? from_b2(far_discs_->position(a.discs[k])) : from_b2(a.bodies[k]->GetPosition());
+}
+
 double World::clearance() const {
   const Vec2 p = from_b2(robot_->GetPosition());
   double d = distance_to_map(p, scenario_.map);
@@ -337,9 +361,9 @@ double World::clearance() const {
   // (two bodies), box obstacles (their polygon) and discs, in agents() order.
   for (const auto& ap : agents_) {
     const Agent& a = *ap;
-    const Vec2 body = from_b2(a.bodies[0]->GetPosition());
+    const Vec2 body = body_position(a, 0);
     if (a.bodies.size() == 2) {
-      for (const b2Body* leg : a.bodies) d = std::min(d, distance_to_disc(p, from_b2(leg->GetPosition()), a.person->leg_radius));
+      for (std::size_t k = 0; k < 2; ++k) d = std::min(d, distance_to_disc(p, body_position(a, k), a.person->leg_radius));
     } else if (a.kind == AgentKind::box) {
       d = std::min(d, distance_to_convex_polygon(p, BoxShape{body, a.obstacle->size, a.box_angle}.corners()));
     } else {

@@ -4,6 +4,7 @@
 /// that do not react to the robot) and the Turtlebot-2 (a dynamic body, so touching
 /// anything is a real Box2D contact = a collision). Physics steps at a fixed rate with
 /// fixed iteration counts; the 10 Hz control loop runs in lockstep; time is a tick count.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -18,8 +19,11 @@
 
 class b2World;
 class b2Body;
+struct b2RayCastInput;
 
 namespace sidestep::sim {
+
+class FarDiscs;
 
 /// The KNOWN map rasterized: cells whose centre lies within half a cell diagonal of a
 /// wall, box or circle are occupied.
@@ -104,6 +108,12 @@ class World {
   Pose2 estimated_pose();
   std::vector<AgentTruth> agents() const;
 
+  /// Kinematic discs stepped outside b2World::Step now (physics.far_movers_outside_box2d).
+  int far_disc_count() const;
+  /// The broadphase fat AABBs of the agents' disc bodies as Box2D would have them, far discs
+  /// included (tests: they decide when contacts exist).
+  std::vector<std::array<double, 4>> mover_fat_aabbs() const;
+
   bool collided() const { return collision_.happened; }
   const CollisionInfo& collision() const { return collision_; }
   /// [m] gap between the robot's footprint and the nearest static shape (known or spawned)
@@ -138,6 +148,9 @@ class World {
   void prepare_lidar();
   void collect_beam_candidates();
   void fill_scan(Scan& out, bool cull);
+  /// The nearest far disc's fraction along beam `beam` (-1: none); lidar.cpp.
+  float far_disc_fraction(int beam, const b2RayCastInput& in, bool cull) const;
+  Vec2 body_position(const Agent& a, std::size_t k) const;  ///< of a.bodies[k], far discs included
 
   const Scenario& scenario_;
   std::mt19937_64& rng_;
@@ -146,6 +159,7 @@ class World {
   std::uniform_real_distribution<double> unit_uniform_{0.0, 1.0};
   std::unique_ptr<b2World> world_;
   std::unique_ptr<ContactLog> contacts_;
+  std::unique_ptr<FarDiscs> far_discs_;  // sim/far_discs.hpp
   b2Body* robot_ = nullptr;
   std::vector<std::unique_ptr<Agent>> agents_;
   std::vector<std::string> fixture_names_;  // fixture user data = index + 1

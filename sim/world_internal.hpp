@@ -5,6 +5,7 @@
 #include <limits>
 #include <optional>
 
+#include "sim/far_discs.hpp"
 #include "sim/motion.hpp"
 #include "sim/motion_profile.hpp"
 #include "sim/world.hpp"
@@ -29,6 +30,7 @@ struct World::Agent {
   const PersonSpec* person = nullptr;                    ///< people only
   const MovingObstacleSpec* obstacle = nullptr;          ///< obstacles only
   std::vector<b2Body*> bodies;                           ///< person legs: 2; otherwise 1
+  std::vector<int> discs;                                ///< per body: its FarDiscs index, -1: Box2D steps it
   double start_time = std::numeric_limits<double>::infinity();  ///< [s] +inf while waiting for the trigger
   bool waiting_for_trigger = false;
   double box_angle = 0.0;                                ///< [rad] box obstacles keep their initial heading
@@ -46,6 +48,7 @@ struct World::BeamCandidates {
     const b2Shape* shape;
     const b2Transform* transform;
     int child;
+    bool far;  ///< a far disc (sim/far_discs.hpp): b2World::RayCast does not see it where it is
   };
   struct Cone {
     int shape;   ///< index into shapes, -1: another kind (box2d)

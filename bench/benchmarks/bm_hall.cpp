@@ -10,7 +10,7 @@
 //    mean "closed loop per tick".
 //  - BM_HallSim/N: the simulator's stages per 10 Hz tick (physics: step_control_period,
 //    lidar: scan_into) with the robot driving across, as counters in microseconds of thread
-//    CPU time.
+//    CPU time; far_discs: the mean number of bodies stepped outside b2World::Step.
 // Run: build/sidestep_bench --benchmark_filter='BM_Hall' (scripts/scaling.sh renders them).
 #include <benchmark/benchmark.h>
 
@@ -102,7 +102,7 @@ void hall_sim(benchmark::State& state) {
     clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) * 1e-3;
   };
-  double physics_us = 0.0, lidar_us = 0.0;
+  double physics_us = 0.0, lidar_us = 0.0, far = 0.0;
   long ticks = 0;
   std::mt19937_64 rng(1);
   std::optional<sim::World> world;
@@ -124,11 +124,13 @@ void hall_sim(benchmark::State& state) {
     benchmark::DoNotOptimize(scan.ranges.data());
     physics_us += t1 - t0;
     lidar_us += t2 - t1;
+    far += world->far_disc_count();
     ++ticks;
   }
   const double n = static_cast<double>(std::max(ticks, 1L));
   state.counters["physics_us"] = physics_us / n;
   state.counters["lidar_us"] = lidar_us / n;
+  state.counters["far_discs"] = far / n;
   state.counters["walkers"] = static_cast<double>(state.range(0));
 }
 
