@@ -300,10 +300,6 @@ std::shared_ptr<const GoalField> GlobalPlanner::compute_goal_field(const Vec2& g
   return dijkstra_from(gy * map_.width + gx);
 }
 
-void GlobalPlanner::use_goal_field(std::shared_ptr<const GoalField> field) {
-  if (field) field_ = std::move(field);
-}
-
 GlobalPlanResult GlobalPlanner::plan_with_goal_field(const Vec2& start, const Vec2& goal) {
   int sx, sy, gx, gy;
   if (end_cells(start, goal, sx, sy, gx, gy) == GlobalPlanStatus::ok && field_->goal != gy * map_.width + gx)

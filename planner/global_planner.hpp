@@ -60,10 +60,6 @@ class GlobalPlanner {
   /// The field plan_with_goal_field() computes toward `goal`'s cell on the current costs;
   /// null when the goal is off the map or blocked. Does not change the planner.
   std::shared_ptr<const GoalField> compute_goal_field(const Vec2& goal) const;
-  /// Makes plan_with_goal_field() use `field` for its goal cell instead of computing it;
-  /// `field` must come from compute_goal_field() of a planner with the same map, sensed
-  /// cells and parameters (then plans are identical). Null is ignored.
-  void use_goal_field(std::shared_ptr<const GoalField> field);
 
   /// Extra occupied cells on top of the known map (a global costmap's obstacle layer,
   /// planner/obstacle_layer.hpp), replacing the previous set: distances around the old and

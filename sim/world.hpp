@@ -87,15 +87,16 @@ class World {
   /// Physics ticks up to the next control tick (physics.rate_hz / lidar.rate_hz of them).
   void step_control_period();
 
-  /// One lidar scan at the current instant: one b2World::RayCast per beam against every
-  /// fixture but the robot's, closest hit; no return = +inf, below range_min or dropout =
+  /// One lidar scan at the current instant: per beam b2World::RayCast's closest hit against
+  /// every fixture but the robot's (far discs, whose bodies lag, cast apart: sim/far_discs.hpp);
+  /// no return = +inf, below range_min or dropout =
   /// NaN; Gaussian range noise. stamp = sim time, sensor_pose = ground-truth robot pose.
   Scan scan();
   /// The same into an existing Scan (reuses its buffer). Each beam tests only the shapes
   /// whose bearing cone holds it and takes b2World::RayCast's result (same bits; see lidar.cpp).
   void scan_into(Scan& out);
-  /// The same scan with one b2World::RayCast per beam over the whole broadphase: the
-  /// reference scan_into() must equal bit for bit (tests, benchmarks).
+  /// The same scan with one b2World::RayCast per beam over the whole broadphase (and every
+  /// far disc): the reference scan_into() must equal bit for bit (tests, benchmarks).
   void scan_brute_force_into(Scan& out);
 
   RobotTruth robot() const;

@@ -70,8 +70,8 @@ KnownMapCache::LentPlanner KnownMapCache::lend_planner(const planner::OccupancyG
 }
 
 void KnownMapCache::GiveBack::operator()(planner::GlobalPlanner* p) const {
-  std::unique_ptr<planner::GlobalPlanner> owned(p);
-  if (cache == nullptr || owned == nullptr) return;
+  std::unique_ptr<planner::GlobalPlanner> owned(p);  // never null: unique_ptr calls no deleter on null
+  if (cache == nullptr) return;
   owned->set_sensed_cells({});  // back to the known map, outside the lock
   std::lock_guard lock(cache->mutex_);
   entry->idle.push_back(std::move(owned));
